@@ -1,0 +1,51 @@
+#pragma once
+/// Plain value types shared by every layer. Frames follow ../shared/PAPER_NOTES.md:
+/// W world (z up), P platform (origin midway between the drive wheels on the floor, x forward, z up),
+/// S force/torque sensor site, TCP tool centre point.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace clever {
+
+/// Planar pose of the platform in W: `W p = (p_x, p_y, p_phi)`.
+struct Pose2 {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double phi_rad = 0.0;
+};
+
+/// A force and a moment. The frame and the reference point are named by the variable, e.g. `F_user_P`.
+struct Wrench {
+  Eigen::Vector3d force_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d torque_Nm = Eigen::Vector3d::Zero();
+};
+
+/// Rigid transform: rotation and translation, e.g. `X_WP` maps P coordinates to W.
+struct Transform {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  Eigen::Vector3d operator*(const Eigen::Vector3d& v) const { return R * v + p; }
+  Transform operator*(const Transform& o) const { return {R * o.R, R * o.p + p}; }
+  Transform inverse() const { return {R.transpose(), -(R.transpose() * p)}; }
+};
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kGravity_mps2 = 9.81;
+
+/// Wraps an angle to (-pi, pi].
+inline double WrapAngle(double a_rad) {
+  double w = std::remainder(a_rad, 2.0 * kPi);
+  if (w <= -kPi) w += 2.0 * kPi;
+  return w;
+}
+
+/// The platform pose as a 3D transform X_WP (P on the floor, rotated about z).
+inline Transform PlatformTransform(const Pose2& p_W) {
+  Transform X;
+  X.R = Eigen::AngleAxisd(p_W.phi_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X.p = Eigen::Vector3d(p_W.x_m, p_W.y_m, 0.0);
+  return X;
+}
+
+}  // namespace clever
