@@ -32,6 +32,7 @@ endif()
 # Paths baked into the binaries so `clever` finds models and tools from any working directory.
 set(CLEVER_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
+configure_file(cmake/build_info.h.in ${PROJECT_BINARY_DIR}/generated/clever/build_info.h @ONLY)
 add_subdirectory(src)
 add_subdirectory(tools)
 

@@ -1,5 +1,6 @@
 # Layers, lowest first. Only `sim` and `render` may include MuJoCo.
 clever_add_layer(core        DEPS Eigen3::Eigen)
+target_include_directories(clever_core PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 clever_add_layer(control     DEPS clever::core)
 clever_add_layer(calibration DEPS clever::core)
 clever_add_layer(sensors     DEPS clever::core)
@@ -8,7 +9,6 @@ clever_add_layer(sim         DEPS clever::core clever::sensors mujoco::mujoco)
 clever_add_layer(scenario    DEPS clever::core clever::control clever::sensors clever::operator yaml-cpp)
 clever_add_layer(runner      DEPS clever::sim clever::control clever::calibration clever::operator
                                   clever::scenario nlohmann_json::nlohmann_json)
-target_compile_definitions(clever_runner PUBLIC CLEVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(CLEVER_WITH_RENDER)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
