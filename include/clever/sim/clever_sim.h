@@ -1,0 +1,108 @@
+#pragma once
+/// The physics adapter: the one place that owns MuJoCo's model and data for the Clever robot.
+/// Names of the robot's joints, actuators, sites and sensors are resolved to ids once, at load
+/// (see models/README.md for the contract); the step loop reads and writes by index.
+///
+/// Frames: W world; P platform (body `base`, origin midway between the drive wheels on the floor);
+/// S the F/T sensor site `ft_site`; TCP the site `tcp`.
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "clever/core/types.h"
+#include "clever/sim/mujoco_handles.h"
+
+namespace clever::sim {
+
+constexpr int kArmDof = 7;
+using ArmVector = Eigen::Matrix<double, kArmDof, 1>;
+
+/// Geometry read from the model, for the sensor models and bridges.
+struct RobotGeometry {
+  double wheel_radius_m = 0.0;
+  double track_m = 0.0;  ///< distance between the wheel centres
+  ArmVector q_min_rad = ArmVector::Zero();
+  ArmVector q_max_rad = ArmVector::Zero();
+  double gripper_max_opening_m = 0.0;  ///< per finger
+};
+
+/// Mass properties of everything distal of the F/T sensor (gripper, fingers and, when given, a payload body),
+/// from the model's body_mass and body_ipos: the ground truth for payload calibration.
+struct DistalMassTruth {
+  double mass_kg = 0.0;
+  Eigen::Vector3d com_S_m = Eigen::Vector3d::Zero();  ///< centre of gravity in the sensor frame
+};
+
+class CleverSim {
+ public:
+  /// Loads the model file and resolves the robot's names. `timestep_s` overrides the model's option when > 0.
+  /// Throws clever::InputError for a missing file, bad MJCF or a missing name.
+  CleverSim(const std::string& model_path, double timestep_s);
+
+  const mjModel* model() const { return model_.get(); }
+  const mjData* data() const { return data_.get(); }
+  mjData* mutable_data() { return data_.get(); }
+  const std::string& model_path() const { return model_path_; }
+  const RobotGeometry& geometry() const { return geometry_; }
+
+  /// Resets to the keyframe `home` if the model has one (else qpos0), then places the platform and arm.
+  void Reset(const Pose2& base_pose_W, const ArmVector* arm_q_rad);
+  /// Arm posture of the `home` keyframe (qpos0 of the arm joints when there is none).
+  ArmVector HomeArmQ() const;
+
+  // --- readings (valid after Reset() or Step()) ---
+  double time_s() const { return data_->time; }
+  std::array<double, 2> WheelEncoders_rad() const;  ///< left, right
+  /// MuJoCo's ideal F/T reading: wrench the arm exerts on the gripper subtree, in S, torque about S.
+  Wrench FtIdeal_S() const;
+  Transform X_WS() const;
+  Transform X_WTcp() const;
+  Transform X_WBase() const;  ///< ground truth platform pose (3D)
+  Pose2 BaseTruePose_W() const;
+  ArmVector ArmQ_rad() const;
+  ArmVector ArmQd_radps() const;
+  Eigen::Vector3d TcpLinearVelocity_W() const;
+  Eigen::Vector3d TcpAngularVelocity_W() const;
+  double GripperOpening_m() const;  ///< per finger
+  std::array<double, 2> FingerForces_N() const;
+  DistalMassTruth DistalMass(const std::string& payload_body = "") const;
+
+  // --- commands (held until changed) ---
+  void SetArmGoal(const ArmVector& q_rad);
+  void SetWheelVelocities(double left_radps, double right_radps);
+  void SetGripperOpening(double per_finger_m);
+  /// A hand's wrench at the TCP: force in W, moment in W about the TCP.
+  void SetTcpWrench_W(const Eigen::Vector3d& force_W_N, const Eigen::Vector3d& moment_W_Nm);
+  /// An extra world-frame force on a named body at its centre of mass (events, disturbances).
+  int BodyId(const std::string& name) const;
+
+  /// One physics step: gravity feed-forward of the arm servos, the operator wrench, then mj_step.
+  void Step();
+
+  int ArmQposAdr(int joint) const { return arm_qpos_adr_[joint]; }
+  int ArmDofAdr(int joint) const { return arm_dof_adr_[joint]; }
+  int tcp_site() const { return tcp_site_; }
+  int base_body() const { return base_body_; }
+  int gripper_body() const { return gripper_body_; }
+
+ private:
+  std::string model_path_;
+  ModelPtr model_;
+  DataPtr data_;
+  RobotGeometry geometry_;
+
+  int base_body_ = -1, base_qpos_adr_ = -1, base_dof_adr_ = -1;
+  int gripper_body_ = -1, ft_site_ = -1, tcp_site_ = -1;
+  int ft_force_adr_ = -1, ft_torque_adr_ = -1;
+  int wheel_left_enc_adr_ = -1, wheel_right_enc_adr_ = -1;
+  int wheel_left_act_ = -1, wheel_right_act_ = -1, gripper_act_ = -1;
+  int finger_left_qpos_adr_ = -1, finger_left_force_adr_ = -1, finger_right_force_adr_ = -1;
+  std::array<int, kArmDof> arm_qpos_adr_{}, arm_dof_adr_{}, arm_act_{};
+  int home_key_ = -1;
+
+  Eigen::Vector3d tcp_force_W_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d tcp_moment_W_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace clever::sim

@@ -1,0 +1,25 @@
+#pragma once
+/// RAII handles for MuJoCo's model and data, and model loading with a clear error.
+#include <mujoco/mujoco.h>
+
+#include <memory>
+#include <string>
+
+namespace clever::sim {
+
+struct ModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+struct DataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
+using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+
+/// Loads an MJCF (or .mjb) file. Throws clever::InputError naming the file and MuJoCo's message.
+ModelPtr LoadModel(const std::string& path);
+
+/// Resolves a name to an id; throws clever::InputError("model FILE has no TYPE named NAME") when missing.
+int RequireId(const mjModel* m, mjtObj type, const std::string& name, const std::string& model_file);
+
+}  // namespace clever::sim

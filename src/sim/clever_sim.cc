@@ -1,0 +1,225 @@
+#include "clever/sim/clever_sim.h"
+
+#include <cmath>
+
+#include "clever/core/error.h"
+
+namespace clever::sim {
+
+namespace {
+Transform FromMj(const mjtNum* pos, const mjtNum* mat) {
+  Transform X;
+  for (int r = 0; r < 3; ++r) {
+    X.p[r] = pos[r];
+    for (int c = 0; c < 3; ++c) X.R(r, c) = mat[3 * r + c];
+  }
+  return X;
+}
+}  // namespace
+
+CleverSim::CleverSim(const std::string& model_path, double timestep_s)
+    : model_path_(model_path), model_(LoadModel(model_path)) {
+  mjModel* m = model_.get();
+  if (timestep_s > 0) m->opt.timestep = timestep_s;
+  data_.reset(mj_makeData(m));
+  const auto& f = model_path_;
+
+  base_body_ = RequireId(m, mjOBJ_BODY, "base", f);
+  const int base_joint = RequireId(m, mjOBJ_JOINT, "base_free", f);
+  if (m->jnt_type[base_joint] != mjJNT_FREE) throw InputError(f, 0, "", "joint 'base_free' must be a free joint");
+  base_qpos_adr_ = m->jnt_qposadr[base_joint];
+  base_dof_adr_ = m->jnt_dofadr[base_joint];
+  gripper_body_ = RequireId(m, mjOBJ_BODY, "gripper", f);
+  ft_site_ = RequireId(m, mjOBJ_SITE, "ft_site", f);
+  tcp_site_ = RequireId(m, mjOBJ_SITE, "tcp", f);
+  ft_force_adr_ = m->sensor_adr[RequireId(m, mjOBJ_SENSOR, "ft_force", f)];
+  ft_torque_adr_ = m->sensor_adr[RequireId(m, mjOBJ_SENSOR, "ft_torque", f)];
+  wheel_left_enc_adr_ = m->sensor_adr[RequireId(m, mjOBJ_SENSOR, "wheel_left_pos", f)];
+  wheel_right_enc_adr_ = m->sensor_adr[RequireId(m, mjOBJ_SENSOR, "wheel_right_pos", f)];
+  wheel_left_act_ = RequireId(m, mjOBJ_ACTUATOR, "wheel_left_vel", f);
+  wheel_right_act_ = RequireId(m, mjOBJ_ACTUATOR, "wheel_right_vel", f);
+  gripper_act_ = RequireId(m, mjOBJ_ACTUATOR, "gripper_act", f);
+  const int finger_left = RequireId(m, mjOBJ_JOINT, "finger_left_joint", f);
+  finger_left_qpos_adr_ = m->jnt_qposadr[finger_left];
+  finger_left_force_adr_ = m->sensor_adr[RequireId(m, mjOBJ_SENSOR, "finger_left_force", f)];
+  finger_right_force_adr_ = m->sensor_adr[RequireId(m, mjOBJ_SENSOR, "finger_right_force", f)];
+  for (int i = 0; i < kArmDof; ++i) {
+    const int j = RequireId(m, mjOBJ_JOINT, "arm_j" + std::to_string(i + 1), f);
+    arm_qpos_adr_[i] = m->jnt_qposadr[j];
+    arm_dof_adr_[i] = m->jnt_dofadr[j];
+    arm_act_[i] = RequireId(m, mjOBJ_ACTUATOR, "arm_a" + std::to_string(i + 1), f);
+    geometry_.q_min_rad[i] = m->jnt_limited[j] ? m->jnt_range[2 * j] : -kPi;
+    geometry_.q_max_rad[i] = m->jnt_limited[j] ? m->jnt_range[2 * j + 1] : kPi;
+  }
+  const int wl_body = RequireId(m, mjOBJ_BODY, "wheel_left", f);
+  const int wr_body = RequireId(m, mjOBJ_BODY, "wheel_right", f);
+  const int wl_geom = RequireId(m, mjOBJ_GEOM, "wheel_left_geom", f);
+  geometry_.wheel_radius_m = m->geom_size[3 * wl_geom];
+  home_key_ = mj_name2id(m, mjOBJ_KEY, "home");
+  geometry_.gripper_max_opening_m =
+      m->jnt_limited[finger_left] ? m->jnt_range[2 * finger_left + 1] : 0.05;
+
+  // The track from the wheel positions in the platform frame at the model's reference configuration.
+  mj_kinematics(m, data_.get());
+  const Transform X_WB = X_WBase();
+  const Eigen::Vector3d pl = X_WB.inverse() * Eigen::Vector3d(data_->xpos + 3 * wl_body);
+  const Eigen::Vector3d pr = X_WB.inverse() * Eigen::Vector3d(data_->xpos + 3 * wr_body);
+  geometry_.track_m = std::abs(pl.y() - pr.y());
+  if (geometry_.wheel_radius_m <= 0 || geometry_.track_m <= 0) {
+    throw InputError(f, 0, "", "cannot read wheel radius and track from the model");
+  }
+  Reset(Pose2{}, nullptr);
+}
+
+ArmVector CleverSim::HomeArmQ() const {
+  ArmVector q;
+  const mjtNum* src = home_key_ >= 0 ? model_->key_qpos + home_key_ * model_->nq : model_->qpos0;
+  for (int i = 0; i < kArmDof; ++i) q[i] = src[arm_qpos_adr_[i]];
+  return q;
+}
+
+void CleverSim::Reset(const Pose2& base_pose_W, const ArmVector* arm_q_rad) {
+  mjModel* m = model_.get();
+  mjData* d = data_.get();
+  if (home_key_ >= 0) {
+    mj_resetDataKeyframe(m, d, home_key_);
+  } else {
+    mj_resetData(m, d);
+  }
+  // Place the platform: keep the keyframe's height, set x, y and yaw.
+  mjtNum* q = d->qpos + base_qpos_adr_;
+  q[0] = base_pose_W.x_m;
+  q[1] = base_pose_W.y_m;
+  q[3] = std::cos(base_pose_W.phi_rad / 2);
+  q[4] = 0;
+  q[5] = 0;
+  q[6] = std::sin(base_pose_W.phi_rad / 2);
+  const ArmVector arm = arm_q_rad ? *arm_q_rad : HomeArmQ();
+  for (int i = 0; i < kArmDof; ++i) {
+    d->qpos[arm_qpos_adr_[i]] = arm[i];
+  }
+  SetArmGoal(arm);
+  SetWheelVelocities(0, 0);
+  tcp_force_W_.setZero();
+  tcp_moment_W_.setZero();
+  mj_forward(m, d);
+}
+
+std::array<double, 2> CleverSim::WheelEncoders_rad() const {
+  return {data_->sensordata[wheel_left_enc_adr_], data_->sensordata[wheel_right_enc_adr_]};
+}
+
+Wrench CleverSim::FtIdeal_S() const {
+  Wrench w;
+  for (int i = 0; i < 3; ++i) {
+    w.force_N[i] = data_->sensordata[ft_force_adr_ + i];
+    w.torque_Nm[i] = data_->sensordata[ft_torque_adr_ + i];
+  }
+  return w;
+}
+
+Transform CleverSim::X_WS() const { return FromMj(data_->site_xpos + 3 * ft_site_, data_->site_xmat + 9 * ft_site_); }
+Transform CleverSim::X_WTcp() const {
+  return FromMj(data_->site_xpos + 3 * tcp_site_, data_->site_xmat + 9 * tcp_site_);
+}
+Transform CleverSim::X_WBase() const {
+  return FromMj(data_->xpos + 3 * base_body_, data_->xmat + 9 * base_body_);
+}
+
+Pose2 CleverSim::BaseTruePose_W() const {
+  const mjtNum* q = data_->qpos + base_qpos_adr_;
+  const double w = q[3], x = q[4], y = q[5], z = q[6];
+  return Pose2{q[0], q[1], std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))};
+}
+
+ArmVector CleverSim::ArmQ_rad() const {
+  ArmVector q;
+  for (int i = 0; i < kArmDof; ++i) q[i] = data_->qpos[arm_qpos_adr_[i]];
+  return q;
+}
+
+ArmVector CleverSim::ArmQd_radps() const {
+  ArmVector qd;
+  for (int i = 0; i < kArmDof; ++i) qd[i] = data_->qvel[arm_dof_adr_[i]];
+  return qd;
+}
+
+Eigen::Vector3d CleverSim::TcpLinearVelocity_W() const {
+  mjtNum v[6];
+  mj_objectVelocity(model_.get(), data_.get(), mjOBJ_SITE, tcp_site_, v, 0);
+  return {v[3], v[4], v[5]};
+}
+
+Eigen::Vector3d CleverSim::TcpAngularVelocity_W() const {
+  mjtNum v[6];
+  mj_objectVelocity(model_.get(), data_.get(), mjOBJ_SITE, tcp_site_, v, 0);
+  return {v[0], v[1], v[2]};
+}
+
+double CleverSim::GripperOpening_m() const { return data_->qpos[finger_left_qpos_adr_]; }
+
+std::array<double, 2> CleverSim::FingerForces_N() const {
+  return {data_->sensordata[finger_left_force_adr_], data_->sensordata[finger_right_force_adr_]};
+}
+
+int CleverSim::BodyId(const std::string& name) const {
+  return RequireId(model_.get(), mjOBJ_BODY, name, model_path_);
+}
+
+DistalMassTruth CleverSim::DistalMass(const std::string& payload_body) const {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  double mass = 0;
+  Eigen::Vector3d moment_W = Eigen::Vector3d::Zero();
+  auto add = [&](int b) {
+    mass += m->body_mass[b];
+    moment_W += m->body_mass[b] * Eigen::Vector3d(d->xipos + 3 * b);
+  };
+  for (int b = 0; b < m->nbody; ++b) {
+    // Is b in the gripper subtree?
+    int a = b;
+    while (a > 0 && a != gripper_body_) a = m->body_parentid[a];
+    if (a == gripper_body_) add(b);
+  }
+  if (!payload_body.empty()) add(BodyId(payload_body));
+  DistalMassTruth t;
+  t.mass_kg = mass;
+  t.com_S_m = X_WS().inverse() * (moment_W / mass);
+  return t;
+}
+
+void CleverSim::SetArmGoal(const ArmVector& q_rad) {
+  for (int i = 0; i < kArmDof; ++i) data_->ctrl[arm_act_[i]] = q_rad[i];
+}
+
+void CleverSim::SetWheelVelocities(double left_radps, double right_radps) {
+  data_->ctrl[wheel_left_act_] = left_radps;
+  data_->ctrl[wheel_right_act_] = right_radps;
+}
+
+void CleverSim::SetGripperOpening(double per_finger_m) { data_->ctrl[gripper_act_] = per_finger_m; }
+
+void CleverSim::SetTcpWrench_W(const Eigen::Vector3d& force_W_N, const Eigen::Vector3d& moment_W_Nm) {
+  tcp_force_W_ = force_W_N;
+  tcp_moment_W_ = moment_W_Nm;
+}
+
+void CleverSim::Step() {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  // The arm's servos hold position like geared modules with gravity compensation: feed forward the bias
+  // forces (gravity, Coriolis) of the arm dofs, computed by the last step.
+  for (int i = 0; i < kArmDof; ++i) d->qfrc_applied[arm_dof_adr_[i]] = d->qfrc_bias[arm_dof_adr_[i]];
+  // xfrc_applied acts at the body's centre of mass: move the hand's moment from the TCP there.
+  const Eigen::Vector3d p_tcp(d->site_xpos + 3 * tcp_site_);
+  const Eigen::Vector3d p_com(d->xipos + 3 * gripper_body_);
+  const Eigen::Vector3d moment_com = tcp_moment_W_ + (p_tcp - p_com).cross(tcp_force_W_);
+  mjtNum* xf = d->xfrc_applied + 6 * gripper_body_;
+  for (int i = 0; i < 3; ++i) {
+    xf[i] = tcp_force_W_[i];
+    xf[3 + i] = moment_com[i];
+  }
+  mj_step(m, d);
+}
+
+}  // namespace clever::sim
