@@ -1,0 +1,93 @@
+#pragma once
+/// Renders a MuJoCo model's state, plus an Overlay, to RGB pixels off-screen (OSMesa, no display).
+#include <mujoco/mujoco.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "clever/render/offscreen_context.h"
+#include "clever/render/overlay.h"
+
+namespace clever::render {
+
+/// Draft: no shadows, no reflections, no multisampling (about 7x faster on llvmpipe).
+/// High: shadows, reflections, 4x multisampling.
+enum class Quality { kDraft, kHigh };
+
+/// Where the camera is. Build one with Named(), Follow() or Top().
+struct CameraMode {
+  enum class Kind { kNamed, kFollow, kTop };
+  Kind kind = Kind::kFollow;
+  std::string name;  ///< kNamed: a <camera> of the model. kFollow, kTop: the body followed ("" in kTop: none).
+  double distance_m = 3.0;      ///< kFollow: from the look-at point.
+  double elevation_deg = -25.0; ///< kFollow: negative looks down.
+  double lookat_height_m = 0.5; ///< kFollow: look-at point above the body's origin.
+  double half_extent_m = 2.0;   ///< kTop: half of the world height seen (the width follows the aspect).
+
+  /// A camera defined in the model.
+  static CameraMode Named(std::string camera_name);
+  /// Behind and above the body, turning with its yaw.
+  static CameraMode Follow(std::string body_name = "base");
+  /// Straight down from far away with a narrow field of view (almost orthographic); world x to the right,
+  /// world y up in the image. Centred on the body, or on the model's centre when body_name is "".
+  static CameraMode Top(std::string body_name = "base");
+};
+
+struct RenderSettings {
+  int width = 640;
+  int height = 480;
+  Quality quality = Quality::kDraft;
+  CameraMode camera = CameraMode::Follow();
+  int max_overlay_geoms = 4000;  ///< Room in the scene for arrows, trail segments and markers.
+};
+
+/// Owns the MuJoCo visualisation state (mjvScene, mjrContext, mjvOption, mjvCamera) and an
+/// OffscreenContext for one model. The model must outlive the renderer.
+///
+/// The model's `<visual><global offwidth offheight/>` may be smaller than the requested size: the
+/// renderer then builds its off-screen buffer from a copy of the model whose offwidth/offheight are
+/// raised to the requested size (MuJoCo 2.2 would otherwise fill only the lower-left corner).
+class SceneRenderer {
+ public:
+  /// Throws clever::InputError for a bad size or an unknown camera or body name.
+  SceneRenderer(const mjModel* model, const RenderSettings& settings);
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  /// Builds the scene from `data` (positions must be current: mj_forward or mj_step ran), adds the
+  /// overlay and writes width*height*3 bytes of RGB, top row first, into `rgb_top_down`.
+  void Render(const mjData* data, const Overlay& overlay, std::vector<std::uint8_t>* rgb_top_down);
+
+  /// For benchmarks: mjr_render and mjr_readPixels of the scene the last Render() built, nothing else
+  /// (rows stay bottom-up).
+  void RenderLastSceneOnly(std::vector<std::uint8_t>* rgb_bottom_up);
+
+  int width() const { return settings_.width; }
+  int height() const { return settings_.height; }
+  /// Size of the off-screen buffer actually made (at least width() x height()).
+  int buffer_width() const { return context_.offWidth; }
+  int buffer_height() const { return context_.offHeight; }
+  /// Overlay geoms left out of the last frame because the scene was full.
+  int dropped_overlay_geoms() const { return dropped_geoms_; }
+
+ private:
+  void UpdateCamera(const mjData* data);
+  void AddOverlayGeoms(const Overlay& overlay);
+  mjvGeom* NextGeom();
+
+  const mjModel* model_;
+  RenderSettings settings_;
+  OffscreenContext gl_;
+  int tracked_body_ = -1;
+  int dropped_geoms_ = 0;
+  mjvScene scene_;
+  mjrContext context_;
+  mjvOption option_;
+  mjvCamera camera_;
+  mjvPerturb perturb_;
+  std::vector<std::uint8_t> rows_bottom_up_;
+};
+
+}  // namespace clever::render

@@ -1,0 +1,250 @@
+#include "clever/render/scene_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <stdexcept>
+#include <utility>
+
+#include "clever/core/error.h"
+
+namespace clever::render {
+namespace {
+
+constexpr double kRadToDeg = 57.29577951308232;
+
+/// Distance of the Top camera above its target; the narrow frustum makes the view nearly orthographic.
+constexpr double kTopDistance_m = 40.0;
+
+struct ModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+
+void SetRgba(mjvGeom* g, const Rgba& rgba) {
+  for (int i = 0; i < 4; ++i) g->rgba[i] = rgba[static_cast<std::size_t>(i)];
+}
+
+}  // namespace
+
+CameraMode CameraMode::Named(std::string camera_name) {
+  CameraMode c;
+  c.kind = Kind::kNamed;
+  c.name = std::move(camera_name);
+  return c;
+}
+
+CameraMode CameraMode::Follow(std::string body_name) {
+  CameraMode c;
+  c.kind = Kind::kFollow;
+  c.name = std::move(body_name);
+  return c;
+}
+
+CameraMode CameraMode::Top(std::string body_name) {
+  CameraMode c;
+  c.kind = Kind::kTop;
+  c.name = std::move(body_name);
+  return c;
+}
+
+SceneRenderer::SceneRenderer(const mjModel* model, const RenderSettings& settings)
+    : model_(model), settings_(settings), gl_(settings.width, settings.height) {
+  if (model == nullptr) throw InputError("SceneRenderer: the model is null");
+  if (settings.max_overlay_geoms < 0) {
+    throw InputError("SceneRenderer: max_overlay_geoms is " + std::to_string(settings.max_overlay_geoms) +
+                     ", expected >= 0");
+  }
+  mjv_defaultScene(&scene_);
+  mjr_defaultContext(&context_);
+  mjv_defaultOption(&option_);
+  mjv_defaultFreeCamera(model, &camera_);
+  mjv_defaultPerturb(&perturb_);
+
+  const CameraMode& cam = settings.camera;
+  if (cam.kind == CameraMode::Kind::kNamed) {
+    const int id = mj_name2id(model, mjOBJ_CAMERA, cam.name.c_str());
+    if (id < 0) throw InputError("SceneRenderer: the model has no camera named '" + cam.name + "'");
+    camera_.type = mjCAMERA_FIXED;
+    camera_.fixedcamid = id;
+  } else if (!cam.name.empty()) {
+    tracked_body_ = mj_name2id(model, mjOBJ_BODY, cam.name.c_str());
+    if (tracked_body_ < 0) {
+      throw InputError("SceneRenderer: the model has no body named '" + cam.name + "' for the " +
+                       (cam.kind == CameraMode::Kind::kFollow ? "follow" : "top") + " camera");
+    }
+  } else if (cam.kind == CameraMode::Kind::kFollow) {
+    throw InputError("SceneRenderer: the follow camera needs a body name");
+  }
+
+  // The off-screen buffer's size and multisampling come from the model's visual settings, so they are
+  // set on a throw-away copy of the model; nothing made by mjr_makeContext refers to the copy later.
+  std::unique_ptr<mjModel, ModelDeleter> copy(mj_copyModel(nullptr, model));
+  if (!copy) throw std::runtime_error("SceneRenderer: mj_copyModel failed");
+  copy->vis.global.offwidth = std::max(copy->vis.global.offwidth, settings.width);
+  copy->vis.global.offheight = std::max(copy->vis.global.offheight, settings.height);
+  copy->vis.quality.offsamples = settings.quality == Quality::kHigh ? 4 : 0;
+  const int font = settings.width >= 1200 ? mjFONTSCALE_150 : mjFONTSCALE_100;
+  mjr_makeContext(copy.get(), &context_, font);
+  copy.reset();
+
+  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+  if (context_.currentBuffer != mjFB_OFFSCREEN) {
+    mjr_freeContext(&context_);
+    throw std::runtime_error("SceneRenderer: MuJoCo could not make its off-screen framebuffer current");
+  }
+  if (context_.offWidth < settings.width || context_.offHeight < settings.height) {
+    const std::string made = std::to_string(context_.offWidth) + "x" + std::to_string(context_.offHeight);
+    mjr_freeContext(&context_);
+    throw std::runtime_error("SceneRenderer: off-screen buffer is " + made + ", smaller than the requested " +
+                             std::to_string(settings.width) + "x" + std::to_string(settings.height));
+  }
+
+  mjv_makeScene(model, &scene_, model->ngeom + model->nsite + model->njnt + 200 + settings.max_overlay_geoms);
+  const bool high = settings.quality == Quality::kHigh;
+  scene_.flags[mjRND_SHADOW] = high ? 1 : 0;
+  scene_.flags[mjRND_REFLECTION] = high ? 1 : 0;
+  rows_bottom_up_.resize(static_cast<std::size_t>(settings.width) * static_cast<std::size_t>(settings.height) * 3);
+}
+
+SceneRenderer::~SceneRenderer() {
+  gl_.MakeCurrent();
+  mjr_freeContext(&context_);
+  mjv_freeScene(&scene_);
+}
+
+void SceneRenderer::UpdateCamera(const mjData* data) {
+  const CameraMode& cam = settings_.camera;
+  if (cam.kind == CameraMode::Kind::kNamed) return;
+  double target[3] = {model_->stat.center[0], model_->stat.center[1], 0.0};
+  double yaw_rad = 0.0;
+  if (tracked_body_ >= 0) {
+    const double* p = data->xpos + 3 * tracked_body_;
+    const double* R = data->xmat + 9 * tracked_body_;
+    target[0] = p[0];
+    target[1] = p[1];
+    target[2] = p[2];
+    yaw_rad = std::atan2(R[3], R[0]);  // heading of the body's x axis in the world x-y plane
+  }
+  camera_.type = mjCAMERA_FREE;
+  if (cam.kind == CameraMode::Kind::kFollow) {
+    for (int i = 0; i < 3; ++i) camera_.lookat[i] = target[i];
+    camera_.lookat[2] += cam.lookat_height_m;
+    camera_.distance = cam.distance_m;
+    camera_.azimuth = yaw_rad * kRadToDeg;  // the camera looks along the body's heading
+    camera_.elevation = cam.elevation_deg;
+  } else {
+    camera_.lookat[0] = target[0];
+    camera_.lookat[1] = target[1];
+    camera_.lookat[2] = 0.0;
+    camera_.distance = kTopDistance_m;
+    camera_.azimuth = 90.0;  // with elevation -90: image up is world +y, image right is world +x
+    camera_.elevation = -90.0;
+  }
+}
+
+void SceneRenderer::Render(const mjData* data, const Overlay& overlay, std::vector<std::uint8_t>* rgb_top_down) {
+  if (data == nullptr || rgb_top_down == nullptr) throw InputError("SceneRenderer::Render: null data or output");
+  gl_.MakeCurrent();
+  UpdateCamera(data);
+  // mjv_updateScene takes a non-const mjData only for scratch use of its stack; the state is not changed.
+  mjv_updateScene(model_, const_cast<mjData*>(data), &option_, &perturb_, &camera_, mjCAT_ALL, &scene_);
+  if (settings_.camera.kind == CameraMode::Kind::kTop) {
+    for (mjvGLCamera& c : scene_.camera) {
+      const double near = 0.5 * kTopDistance_m;
+      c.frustum_near = static_cast<float>(near);
+      c.frustum_far = static_cast<float>(1.5 * kTopDistance_m);
+      c.frustum_center = 0.0f;
+      c.frustum_top = static_cast<float>(near * settings_.camera.half_extent_m / kTopDistance_m);
+      c.frustum_bottom = -c.frustum_top;
+    }
+  }
+  AddOverlayGeoms(overlay);
+
+  const mjrRect viewport{0, 0, settings_.width, settings_.height};
+  mjr_render(viewport, &scene_, &context_);
+  if (overlay.show_text && !overlay.text_lines.empty()) {
+    std::string text;
+    for (const std::string& line : overlay.text_lines) {
+      if (!text.empty()) text += '\n';
+      text += line;
+    }
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, text.c_str(), nullptr, &context_);
+  }
+  mjr_readPixels(rows_bottom_up_.data(), nullptr, viewport, &context_);
+
+  const std::size_t row = static_cast<std::size_t>(settings_.width) * 3;
+  const std::size_t h = static_cast<std::size_t>(settings_.height);
+  rgb_top_down->resize(row * h);
+  for (std::size_t y = 0; y < h; ++y) {
+    std::memcpy(rgb_top_down->data() + y * row, rows_bottom_up_.data() + (h - 1 - y) * row, row);
+  }
+}
+
+void SceneRenderer::RenderLastSceneOnly(std::vector<std::uint8_t>* rgb_bottom_up) {
+  gl_.MakeCurrent();
+  const mjrRect viewport{0, 0, settings_.width, settings_.height};
+  rgb_bottom_up->resize(static_cast<std::size_t>(settings_.width) * static_cast<std::size_t>(settings_.height) * 3);
+  mjr_render(viewport, &scene_, &context_);
+  mjr_readPixels(rgb_bottom_up->data(), nullptr, viewport, &context_);
+}
+
+mjvGeom* SceneRenderer::NextGeom() {
+  if (scene_.ngeom >= scene_.maxgeom) {
+    ++dropped_geoms_;
+    return nullptr;
+  }
+  mjvGeom* g = scene_.geoms + scene_.ngeom++;
+  mjv_initGeom(g, mjGEOM_SPHERE, nullptr, nullptr, nullptr, nullptr);
+  g->category = mjCAT_DECOR;
+  g->objtype = mjOBJ_UNKNOWN;
+  g->objid = -1;
+  g->emission = 0.3f;  // overlay colours stay recognisable in shade
+  g->specular = 0.2f;
+  return g;
+}
+
+void SceneRenderer::AddOverlayGeoms(const Overlay& overlay) {
+  dropped_geoms_ = 0;
+  if (overlay.show_arrows) {
+    for (const Arrow& a : overlay.arrows) {
+      const Eigen::Vector3d to = a.from_W + overlay.arrow_scale_m_per_unit * a.vector_W;
+      if ((to - a.from_W).norm() < 1e-3) continue;
+      mjvGeom* g = NextGeom();
+      if (g == nullptr) continue;
+      mjv_makeConnector(g, mjGEOM_ARROW, overlay.arrow_width_m, a.from_W.x(), a.from_W.y(), a.from_W.z(), to.x(),
+                        to.y(), to.z());
+      SetRgba(g, a.rgba);
+      std::strncpy(g->label, a.label.c_str(), sizeof(g->label) - 1);
+      g->label[sizeof(g->label) - 1] = '\0';
+    }
+  }
+  if (overlay.show_polylines) {
+    for (const Polyline& line : overlay.polylines) {
+      for (std::size_t i = 1; i < line.points_W.size(); ++i) {
+        const Eigen::Vector3d& p = line.points_W[i - 1];
+        const Eigen::Vector3d& q = line.points_W[i];
+        if ((q - p).norm() < 1e-9) continue;
+        mjvGeom* g = NextGeom();
+        if (g == nullptr) continue;
+        mjv_makeConnector(g, mjGEOM_CAPSULE, 0.5 * line.width_m, p.x(), p.y(), p.z(), q.x(), q.y(), q.z());
+        SetRgba(g, line.rgba);
+      }
+    }
+  }
+  if (overlay.show_markers) {
+    for (const Marker& m : overlay.markers) {
+      mjvGeom* g = NextGeom();
+      if (g == nullptr) continue;
+      const mjtNum size[3] = {m.radius_m, m.radius_m, m.radius_m};
+      const mjtNum pos[3] = {m.pos_W.x(), m.pos_W.y(), m.pos_W.z()};
+      const mjtNum mat[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+      const float rgba[4] = {m.rgba[0], m.rgba[1], m.rgba[2], m.rgba[3]};
+      mjv_initGeom(g, mjGEOM_SPHERE, size, pos, mat, rgba);
+      g->category = mjCAT_DECOR;
+      g->emission = 0.3f;
+    }
+  }
+}
+
+}  // namespace clever::render
