@@ -1,0 +1,199 @@
+#include "clever/operator/virtual_operator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "check.h"
+
+namespace clever::op {
+namespace {
+using internal::Num;
+
+std::int64_t ToTicks(double t_s, double dt_s) { return std::llround(t_s / dt_s); }
+
+std::string SegmentKey(std::size_t i) { return "timeline.segments[" + std::to_string(i) + "]"; }
+
+Wrench Rotated(const Eigen::Matrix3d& R, const Wrench& w) {
+  Wrench out;
+  out.force_N = R * w.force_N;
+  out.torque_Nm = R * w.torque_Nm;
+  return out;
+}
+
+Wrench Scaled(const Wrench& w, double s) {
+  Wrench out;
+  out.force_N = s * w.force_N;
+  out.torque_Nm = s * w.torque_Nm;
+  return out;
+}
+
+Wrench Plus(const Wrench& a, const Wrench& b) {
+  Wrench out;
+  out.force_N = a.force_N + b.force_N;
+  out.torque_Nm = a.torque_Nm + b.torque_Nm;
+  return out;
+}
+
+// Envelope of one zigzag symbol at local tick j of its period: half-cosine rise, hold, half-cosine fall, pause.
+double ZigzagEnvelope(std::int64_t j, std::int64_t rise, std::int64_t hold) {
+  if (j < rise) return 0.5 * (1.0 - std::cos(kPi * static_cast<double>(j) / static_cast<double>(rise)));
+  if (j < rise + hold) return 1.0;
+  if (j < 2 * rise + hold) {
+    return 0.5 * (1.0 + std::cos(kPi * static_cast<double>(j - rise - hold) / static_cast<double>(rise)));
+  }
+  return 0.0;
+}
+
+Eigen::Matrix3d FrameRotation_W(Frame frame, const Observation& obs) {
+  switch (frame) {
+    case Frame::kPlatform:
+      return PlatformTransform(obs.platform_W).R;
+    case Frame::kTool:
+      return obs.X_W_tcp.R;
+    case Frame::kWorld:
+      break;
+  }
+  return Eigen::Matrix3d::Identity();
+}
+}  // namespace
+
+void VirtualOperator::Params::Validate() const {
+  internal::RequirePositive(dt_s, "dt_s");
+  timeline.Validate();
+  tremor.Validate(dt_s);
+  for (std::size_t i = 0; i < timeline.segments.size(); ++i) {
+    const Segment& s = timeline.segments[i];
+    const std::string key = SegmentKey(i);
+    const std::int64_t n = ToTicks(s.start_s + s.duration_s, dt_s) - ToTicks(s.start_s, dt_s);
+    if (n < 1) {
+      throw InputError("", 0, key + ".duration_s",
+                       "must cover at least one tick of " + Num(dt_s) + " s, got " + Num(s.duration_s));
+    }
+    if (const auto* sine = std::get_if<SineShape>(&s.shape)) {
+      if (!(sine->frequency_hz < 0.5 / dt_s)) {
+        throw InputError("", 0, key + ".sine.frequency_hz",
+                         "must be below half the tick rate (" + Num(0.5 / dt_s) + " Hz), got " +
+                             Num(sine->frequency_hz));
+      }
+    }
+    if (const auto* zz = std::get_if<ZigzagShape>(&s.shape)) {
+      const std::int64_t period = 2 * ToTicks(zz->rise_s, dt_s) + ToTicks(zz->symbol_duration_s, dt_s) +
+                                  ToTicks(zz->pause_s, dt_s);
+      const std::int64_t pattern = zz->repetitions * static_cast<std::int64_t>(zz->symbols.size()) * period;
+      if (ToTicks(zz->symbol_duration_s, dt_s) < 1) {
+        throw InputError("", 0, key + ".zigzag.symbol_duration_s",
+                         "must cover at least one tick of " + Num(dt_s) + " s, got " +
+                             Num(zz->symbol_duration_s));
+      }
+      if (pattern > n) {
+        throw InputError("", 0, key + ".duration_s",
+                         "is shorter than its zigzag pattern (" + Num(zz->PatternDuration_s()) +
+                             " s = repetitions * symbols * (2 rise_s + symbol_duration_s + pause_s)), got " +
+                             Num(s.duration_s));
+      }
+    }
+  }
+}
+
+namespace {
+std::int64_t MaxDelayTicks(const VirtualOperator::Params& p) {
+  p.Validate();  // before anything is built from the parameters
+  std::int64_t d = 0;
+  for (const Segment& s : p.timeline.segments) {
+    if (const auto* lead = std::get_if<LeadShape>(&s.shape)) d = std::max(d, ToTicks(lead->reaction_delay_s, p.dt_s));
+  }
+  return d;
+}
+}  // namespace
+
+VirtualOperator::VirtualOperator(const Params& params, std::uint64_t seed)
+    : params_(params),
+      seen_(MaxDelayTicks(params)),
+      tremor_(params.tremor, params.dt_s, Rng(seed, "tremor")) {
+  const double dt = params_.dt_s;
+  for (const Segment& s : params_.timeline.segments) {
+    Compiled c;
+    c.start_tick = ToTicks(s.start_s, dt);
+    c.end_tick = ToTicks(s.start_s + s.duration_s, dt);
+    if (const auto* zz = std::get_if<ZigzagShape>(&s.shape)) {
+      c.rise_ticks = ToTicks(zz->rise_s, dt);
+      c.hold_ticks = ToTicks(zz->symbol_duration_s, dt);
+      c.pause_ticks = ToTicks(zz->pause_s, dt);
+      c.pattern_ticks = zz->repetitions * static_cast<std::int64_t>(zz->symbols.size()) *
+                        (2 * c.rise_ticks + c.hold_ticks + c.pause_ticks);
+    }
+    if (const auto* lead = std::get_if<LeadShape>(&s.shape)) {
+      c.delay_ticks = ToTicks(lead->reaction_delay_s, dt);
+      c.lead.emplace(*lead);
+    }
+    compiled_.push_back(std::move(c));
+  }
+  active_.reserve(compiled_.size());
+}
+
+Wrench VirtualOperator::Evaluate(std::size_t i, std::int64_t tick, const Observation& obs) {
+  const Segment& s = params_.timeline.segments[i];
+  Compiled& c = compiled_[i];
+  const std::int64_t j = tick - c.start_tick;  // local tick, in [0, end - start)
+  Wrench local;
+  if (const auto* k = std::get_if<ConstantShape>(&s.shape)) {
+    local = k->wrench;
+  } else if (const auto* ramp = std::get_if<RampShape>(&s.shape)) {
+    const double u = static_cast<double>(j) / static_cast<double>(c.end_tick - c.start_tick);
+    local = Plus(Scaled(ramp->from, 1.0 - u), Scaled(ramp->to, u));
+  } else if (const auto* sine = std::get_if<SineShape>(&s.shape)) {
+    const double t_s = static_cast<double>(j) * params_.dt_s;
+    local = Plus(sine->offset,
+                 Scaled(sine->amplitude, std::sin(2.0 * kPi * sine->frequency_hz * t_s + sine->phase_rad)));
+  } else if (const auto* zz = std::get_if<ZigzagShape>(&s.shape)) {
+    if (j < c.pattern_ticks) {
+      const std::int64_t period = 2 * c.rise_ticks + c.hold_ticks + c.pause_ticks;
+      const auto symbol = static_cast<std::size_t>((j / period) % static_cast<std::int64_t>(zz->symbols.size()));
+      local = Scaled(zz->symbols[symbol], ZigzagEnvelope(j % period, c.rise_ticks, c.hold_ticks));
+    }
+  } else {  // lead: already in W
+    return c.lead->Step(seen_.Delayed(c.delay_ticks));
+  }
+  return s.frame == Frame::kWorld ? local : Rotated(FrameRotation_W(s.frame, obs), local);
+}
+
+Wrench VirtualOperator::Step(std::int64_t tick, const Observation& obs) {
+  seen_.Push(tick, obs);
+  const Wrench tremor_W = tremor_.Step();
+  active_.clear();
+  Wrench sum_W;
+  for (std::size_t i = 0; i < compiled_.size(); ++i) {
+    if (tick < compiled_[i].start_tick || tick >= compiled_[i].end_tick) continue;
+    active_.push_back(i);
+    sum_W = Plus(sum_W, Evaluate(i, tick, obs));
+  }
+  if (!active_.empty()) sum_W = Plus(sum_W, tremor_W);
+  last_W_ = sum_W;
+  last_P_ = Rotated(PlatformTransform(obs.platform_W).R.transpose(), sum_W);
+  return sum_W;
+}
+
+bool VirtualOperator::lead_done() const {
+  bool any = false;
+  for (const Compiled& c : compiled_) {
+    if (!c.lead) continue;
+    if (!c.lead->done()) return false;
+    any = true;
+  }
+  return any;
+}
+
+bool VirtualOperator::lead_done(std::size_t segment) const {
+  const Compiled& c = compiled_.at(segment);
+  return c.lead && c.lead->done();
+}
+
+std::int64_t VirtualOperator::end_tick() const {
+  std::int64_t end = 0;
+  for (const Compiled& c : compiled_) end = std::max(end, c.end_tick);
+  return end;
+}
+
+}  // namespace clever::op
