@@ -1,0 +1,46 @@
+<!--
+  Factory hall shell: concrete floor 20 m x 12 m (x from -8 to 12 m, y from -6 to 6 m), 4 m walls,
+  six pillars, overhead lights. Static geoms only, geom group 0, contact bit 1 (contype 1, conaffinity 0:
+  static geoms never need to touch each other; robot and free objects select them by their conaffinity).
+  Include from a model in models/scenes/ as "parts/hall_shell.xml" (MuJoCo 2.2 resolves include paths
+  against the main file's directory). This part includes nothing itself, so it can be reused by any scene
+  in models/scenes/.
+-->
+<mujoco>
+  <default>
+    <default class="hall_static">
+      <geom group="0" contype="1" conaffinity="0" condim="3" friction="1 0.005 0.0001"/>
+    </default>
+  </default>
+
+  <asset>
+    <texture name="hall_floor_tex" type="2d" builtin="checker" rgb1="0.52 0.52 0.50" rgb2="0.46 0.46 0.45"
+             width="512" height="512" mark="edge" markrgb="0.35 0.35 0.35"/>
+    <material name="hall_floor" texture="hall_floor_tex" texrepeat="20 12" reflectance="0.03"/>
+    <material name="hall_wall" rgba="0.82 0.80 0.74 1"/>
+    <material name="hall_pillar" rgba="0.75 0.55 0.20 1"/>
+  </asset>
+
+  <worldbody>
+    <light name="hall_light_1" pos="0 -2 3.8" dir="0 0 -1" diffuse="0.5 0.5 0.5" attenuation="1 0 0"
+           castshadow="false"/>
+    <light name="hall_light_2" pos="4 2 3.8" dir="0 0 -1" diffuse="0.5 0.5 0.5" castshadow="false"/>
+    <light name="hall_sun" directional="true" pos="2 0 5" dir="0.3 0.2 -1" diffuse="0.5 0.5 0.5" castshadow="true"/>
+
+    <geom name="floor" class="hall_static" type="plane" pos="2 0 0" size="10 6 0.1" material="hall_floor"/>
+
+    <!-- Walls: 0.2 m thick, 4 m high, inner faces on the hall boundary. -->
+    <geom name="wall_north" class="hall_static" type="box" pos="2 6.1 2" size="10.2 0.1 2" material="hall_wall"/>
+    <geom name="wall_south" class="hall_static" type="box" pos="2 -6.1 2" size="10.2 0.1 2" material="hall_wall"/>
+    <geom name="wall_east" class="hall_static" type="box" pos="12.1 0 2" size="0.1 6 2" material="hall_wall"/>
+    <geom name="wall_west" class="hall_static" type="box" pos="-8.1 0 2" size="0.1 6 2" material="hall_wall"/>
+
+    <!-- Pillars 0.4 m x 0.4 m, clear of the robot start (origin) and the workstation (x about 1.8 m). -->
+    <geom name="pillar_1" class="hall_static" type="box" pos="-4 3.5 2" size="0.2 0.2 2" material="hall_pillar"/>
+    <geom name="pillar_2" class="hall_static" type="box" pos="-4 -3.5 2" size="0.2 0.2 2" material="hall_pillar"/>
+    <geom name="pillar_3" class="hall_static" type="box" pos="4 3.5 2" size="0.2 0.2 2" material="hall_pillar"/>
+    <geom name="pillar_4" class="hall_static" type="box" pos="4 -3.5 2" size="0.2 0.2 2" material="hall_pillar"/>
+    <geom name="pillar_5" class="hall_static" type="box" pos="8 3.5 2" size="0.2 0.2 2" material="hall_pillar"/>
+    <geom name="pillar_6" class="hall_static" type="box" pos="8 -3.5 2" size="0.2 0.2 2" material="hall_pillar"/>
+  </worldbody>
+</mujoco>
