@@ -53,11 +53,13 @@
         </default>
       </default>
       <!-- Finger pads: friction 1 and condim 4 (torsional friction resists the held object turning);
-           priority 1 so these parameters win against the object's. solimp close to 1 and a short solref
-           time constant keep the soft-contact creep of a held 10 kg box below a millimetre per second. -->
+           priority 1 so these parameters win against the object's. MuJoCo's soft friction lets a held object
+           creep; measured with a 10 kg box held at 150 N per finger (tests/sim/model_test.cc): default-like
+           solimp 0.99/0.995 crept 0.54 mm/s, solimp 0.998/0.999 with solref 0.004 creeps about 0.12 mm/s.
+           (solref 0.002 would halve it again but sits at MuJoCo's 2-timestep floor at dt = 1 ms.) -->
       <default class="clever_pad">
         <geom type="box" priority="1" condim="4" friction="1 0.01 0.0001" solref="0.004 1"
-              solimp="0.99 0.995 0.001" material="clever_pad"/>
+              solimp="0.998 0.999 0.001" material="clever_pad"/>
       </default>
     </default>
   </default>
