@@ -200,9 +200,10 @@
         </body>
       </body>
 
-      <!-- Mast at the rear carrying the pan/tilt unit; camera height about 1.4 m. -->
-      <geom name="mast" type="cylinder" size="0.03 0.39" pos="-0.33 0 0.91" mass="3.0" material="clever_mast"/>
-      <body name="pan_link" pos="-0.33 0 1.32">
+      <!-- Mast at the rear carrying the pan/tilt unit; camera height about 1.57 m, so that at home (tilt 0.38 rad
+           down, towards a 0.75 m table 1.6 m ahead) the elbow stays in the lower part of the image. -->
+      <geom name="mast" type="cylinder" size="0.03 0.465" pos="-0.33 0 0.985" mass="3.0" material="clever_mast"/>
+      <body name="pan_link" pos="-0.33 0 1.47">
         <!-- Pan/tilt unit (PTU-46 class): about 0.6 kg pan stage, 1 kg tilt stage with stereo cameras. -->
         <joint name="pan" type="hinge" axis="0 0 1" range="-2.7 2.7" damping="1" armature="0.02"/>
         <geom name="pan_geom" type="box" size="0.04 0.04 0.02" mass="0.6" material="clever_mast"/>

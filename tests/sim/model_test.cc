@@ -300,6 +300,17 @@ TEST_F(ModelTest, HomeStandsStillWithoutJump) {
     EXPECT_NEAR(d->qpos[2], qpos0[2], 5e-4) << rel << ": base sinks or jumps";
     EXPECT_LT(max_speed, 0.1) << rel;
     for (int i = 0; i < m->nq; ++i) EXPECT_NEAR(d->qpos[i], qpos0[static_cast<size_t>(i)], 5e-3) << rel << " qpos " << i;
+    // The keyframe's position-servo goals equal its joint positions (the robot is at rest at home).
+    const int key = Id(m.get(), mjOBJ_KEY, "home");
+    for (int a = 0; a < m->nu; ++a) {
+      if (m->actuator_trntype[a] != mjTRN_JOINT || m->actuator_gainprm[a * mjNGAIN] <= 0 ||
+          m->actuator_biasprm[a * mjNBIAS + 1] >= 0) {
+        continue;  // not a position servo (velocity servos have biasprm[1] = 0)
+      }
+      const int q = m->jnt_qposadr[m->actuator_trnid[2 * a]];
+      EXPECT_NEAR(m->key_ctrl[key * m->nu + a], m->key_qpos[key * m->nq + q], 1e-9)
+          << rel << ": " << mj_id2name(m.get(), mjOBJ_ACTUATOR, a);
+    }
     ExpectNoDataWarnings(d.get());
   }
 }
