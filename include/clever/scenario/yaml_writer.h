@@ -122,6 +122,9 @@ class DocCollector {
   void Describe(const std::string& p, Eigen::Vector3d& v, const char* u, const char* d, const Bounds& b) { Row(p, "[x, y, z]", v, u, d, b); }
   void Describe(const std::string& p, std::vector<double>& v, const char* u, const char* d, const Bounds& b) { Row(p, "list of numbers", v, u, d, b); }
   void Describe(const std::string& p, std::vector<std::string>& v, const char* u, const char* d, const Bounds& b) { Row(p, "list of strings", v, u, d, b); }
+  void Describe(const std::string& p, std::vector<std::vector<double>>& v, const char* u, const char* d, const Bounds& b) {
+    rows_->push_back({p, "list of number lists", u, v.empty() ? "[]" : std::to_string(v.size()) + " items", b.Describe(), d});
+  }
   template <class E, std::enable_if_t<IsNamedEnum<E>::value, int> = 0>
   void Describe(const std::string& p, E& v, const char* u, const char* d, const Bounds& b) {
     Row(p, "one of: " + EnumChoices<E>(), v, u, d, b);

@@ -1,0 +1,39 @@
+#pragma once
+/// Summary metrics of a run, accumulated during the loop. Every metric is documented in scenarios/README.md.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "clever/runner/mobile_manipulator.h"
+#include "clever/sim/arm_bridge.h"
+
+namespace clever::runner {
+
+class MetricsAccumulator {
+ public:
+  MetricsAccumulator(const scenario::Scenario& s, const sim::CleverSim& sim, const Pose2& base_start_W);
+  void OnArmCommand(const sim::ArmCommandResult& r);
+  void OnPlatformCommand(const ControlOutput& out, bool limited);
+  void OnStep(const sim::CleverSim& sim, const Pose2& odometry_W, bool ft_saturated, const Wrench& hand_W);
+  void OnControlPeriodEnd(const sim::CleverSim& sim, const ControlOutput& out);
+  std::map<std::string, double> Finish(const sim::CleverSim& sim, const Pose2& odometry_W,
+                                       const MobileManipulator& controller);
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+ private:
+  Pose2 base_start_W_;
+  Eigen::Vector3d tcp_start_W_, tcp_prev_W_;
+  double tcp_path_m_ = 0, base_path_m_ = 0;
+  Eigen::Vector2d base_prev_W_;
+  double max_op_force_N_ = 0, max_op_torque_Nm_ = 0;
+  double max_user_force_N_ = 0, max_user_torque_Nm_ = 0;
+  double max_abs_v_lin_ = 0, max_abs_v_rot_ = 0;
+  double max_odometry_error_m_ = 0;
+  double max_tcp_goal_error_m_ = 0;
+  double max_abs_kappa_ = 0;
+  long arm_position_clamps_ = 0, arm_velocity_clamps_ = 0, arm_refusals_ = 0, platform_limited_ = 0;
+  long ft_saturated_steps_ = 0;
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace clever::runner

@@ -1,0 +1,210 @@
+#pragma once
+/// A scenario: everything one run needs, as plain structs with defaults. The YAML keys, units, defaults and
+/// bounds are the visit lists in scenario_fields.h; `clever schema` prints them and scenarios/README.md is
+/// generated from them.
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "clever/sensors/ft_sensor_model.h"
+
+namespace clever::scenario {
+
+enum class ControlMode {
+  kHold,       ///< the arm holds its posture; the platform follows `platform_script`
+  kGuidance,   ///< force-guided motion (equations 1-3) with compensation and the platform controller
+  kShunting,   ///< guidance plus intention detection and the virtual preferred point (equations 15-16)
+};
+
+enum class GuidanceLaw { kPaper, kAdmittance };
+enum class LimitPolicyChoice { kClamp, kRefuse };
+enum class OperatorFrame { kWorld, kPlatform, kTool };
+enum class OperatorShape { kConstant, kRamp, kSine, kZigzag, kLead };
+
+struct InitialState {
+  double base_x_m = 0.0;
+  double base_y_m = 0.0;
+  double base_yaw_rad = 0.0;
+  std::vector<double> arm_q_rad;  ///< empty: the model's `home` keyframe
+  double gripper_opening_m = 0.03;
+};
+
+struct OdometrySettings {
+  double left_scale = 1.0;  ///< effective/nominal wheel radius ratio (slip, wear)
+  double right_scale = 1.0;
+  double encoder_resolution_rad = 0.0;
+};
+
+struct ArmBridgeSettings {
+  double qd_max_radps = 1.0;
+  double limit_margin_rad = 0.01;
+  LimitPolicyChoice limit_policy = LimitPolicyChoice::kClamp;
+};
+
+struct PlatformSettings {
+  double max_v_lin_mps = 0.5;
+  double max_v_rot_radps = 1.0;
+  double max_a_lin_mps2 = 1.0;
+  double max_a_rot_radps2 = 2.0;
+};
+
+/// Open-loop platform command over a time window (used when no controller drives the platform).
+struct PlatformCommandSegment {
+  double start_s = 0.0;
+  double duration_s = 1.0;
+  double v_lin_mps = 0.0;
+  double v_rot_radps = 0.0;
+};
+
+/// A sinusoidal goal offset on one arm joint, for exercising the arm.
+struct ArmMotionSegment {
+  double start_s = 0.0;
+  double duration_s = 1.0;
+  int joint = 1;  ///< 1..7
+  double amplitude_rad = 0.1;
+  double period_s = 4.0;
+};
+
+enum class EventAction { kCloseGripper, kOpenGripper, kSetGripper, kStop };
+
+struct Event {
+  double at_s = 0.0;
+  EventAction action = EventAction::kCloseGripper;
+  double value = 0.0;  ///< opening per finger for set_gripper, m
+};
+
+/// One operator segment (the scripted worker's hand); fields beyond the common ones apply to its shape.
+struct OperatorSegment {
+  double start_s = 0.0;
+  double duration_s = 1.0;
+  OperatorFrame frame = OperatorFrame::kWorld;
+  OperatorShape shape = OperatorShape::kConstant;
+  // constant / ramp (ramp goes from force_N/torque_Nm to to_force_N/to_torque_Nm)
+  Eigen::Vector3d force_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d torque_Nm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d to_force_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d to_torque_Nm = Eigen::Vector3d::Zero();
+  // sine: force_N/torque_Nm are the offset
+  Eigen::Vector3d amplitude_force_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d amplitude_torque_Nm = Eigen::Vector3d::Zero();
+  double frequency_hz = 0.5;
+  double phase_rad = 0.0;
+  // zigzag: symbols as flat lists [fx, fy, fz, tx, ty, tz] each
+  std::vector<std::vector<double>> symbols;
+  double symbol_duration_s = 1.0;
+  double rise_s = 0.2;
+  double pause_s = 0.2;
+  int repeats = 1;
+  // lead: waypoints as [x, y, z, yaw] in W
+  std::vector<std::vector<double>> waypoints;
+  double stiffness_N_per_m = 200.0;
+  double damping_Ns_per_m = 50.0;
+  double rot_stiffness_Nm_per_rad = 10.0;
+  double rot_damping_Nms_per_rad = 2.0;
+  double force_limit_N = 60.0;
+  double torque_limit_Nm = 8.0;
+  double reaction_delay_s = 0.2;
+  double position_tolerance_m = 0.02;
+  double yaw_tolerance_rad = 0.05;
+};
+
+struct TremorSettings {
+  double force_std_N = 0.0;
+  double torque_std_Nm = 0.0;
+  double bandwidth_hz = 5.0;
+};
+
+struct OperatorSettings {
+  TremorSettings tremor;
+  std::vector<OperatorSegment> segments;
+};
+
+struct GuidanceSettings {
+  GuidanceLaw law = GuidanceLaw::kPaper;
+  double v_max_mps = 0.15;
+  double omega_max_radps = 0.4;
+  double F_max_N = 40.0;
+  double M_max_Nm = 8.0;
+  bool planar = false;  ///< the arm restricted to the platform's x-y plane (section 4.7)
+  // admittance law (law: admittance)
+  double mass_kg = 10.0;
+  double damping_Ns_per_m = 200.0;
+  double inertia_kgm2 = 1.0;
+  double rot_damping_Nms_per_rad = 10.0;
+};
+
+struct PlatformControlSettings {
+  bool enabled = true;  ///< false: platform braked (guidance of the arm alone)
+  double g_P_per_s = 1.0;
+  std::vector<double> r_pref_P_m = {0.8, 0.0};  ///< preferred TCP point (x, y) in P
+  double v_lin_max_mps = 0.3;
+  double v_rot_max_radps = 0.6;
+};
+
+struct ShuntingSettings {
+  double rho_per_N2m = 1.0;
+  double epsilon_N2m = -50.0;
+  double h_m = 0.025;
+  double offset_limit_m = 1.0;
+};
+
+struct ControlSettings {
+  double f_c_hz = 4.0;
+  ControlMode mode = ControlMode::kHold;
+  GuidanceSettings guidance;
+  PlatformControlSettings platform;
+  ShuntingSettings shunting;
+};
+
+struct SensorSettings {
+  sensors::FtSensorModel::Params ft;
+  OdometrySettings odometry;
+};
+
+struct LoggingSettings {
+  double rate_hz = 0.0;  ///< 0: one row per control tick
+  bool state_file = true;  ///< record the full state for `clever render`
+  double state_rate_hz = 30.0;
+};
+
+struct StabilitySettings {
+  double max_kinetic_energy_J = 2000.0;
+  double max_penetration_m = 0.05;
+};
+
+enum class CompareOp { kLess, kLessEqual, kGreater, kGreaterEqual, kNear };
+
+struct Expectation {
+  std::string metric;
+  CompareOp op = CompareOp::kGreater;
+  double value = 0.0;
+  double tolerance = 0.0;  ///< for near
+};
+
+struct Scenario {
+  std::string name;          ///< default: the file name without .yaml
+  std::string description;
+  std::string model = "../models/scenes/factory_hall.xml";  ///< relative to the scenario file
+  double timestep_s = 0.001;
+  double duration_s = 10.0;
+  std::uint64_t seed = 1;
+  InitialState initial;
+  SensorSettings sensors;
+  ArmBridgeSettings arm_bridge;
+  PlatformSettings platform;
+  ControlSettings control;
+  std::vector<PlatformCommandSegment> platform_script;
+  std::vector<ArmMotionSegment> arm_script;
+  std::vector<Event> events;
+  OperatorSettings operator_;
+  LoggingSettings logging;
+  StabilitySettings stability;
+  std::vector<Expectation> expect;
+
+  // Filled by the loader, not read from YAML:
+  std::string source_file;      ///< the scenario file
+  std::string model_path;       ///< `model` resolved against the scenario's directory
+};
+
+}  // namespace clever::scenario

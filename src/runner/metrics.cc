@@ -1,0 +1,89 @@
+#include "clever/runner/metrics.h"
+
+#include <cmath>
+
+namespace clever::runner {
+
+MetricsAccumulator::MetricsAccumulator(const scenario::Scenario&, const sim::CleverSim& sim,
+                                       const Pose2& base_start_W)
+    : base_start_W_(sim.BaseTruePose_W()),
+      tcp_start_W_(sim.X_WTcp().p),
+      tcp_prev_W_(tcp_start_W_),
+      base_prev_W_(base_start_W.x_m, base_start_W.y_m) {
+  base_prev_W_ = Eigen::Vector2d(base_start_W_.x_m, base_start_W_.y_m);
+}
+
+void MetricsAccumulator::OnArmCommand(const sim::ArmCommandResult& r) {
+  arm_position_clamps_ += r.position_clamped;
+  arm_velocity_clamps_ += r.velocity_clamped;
+  arm_refusals_ += r.refused;
+}
+
+void MetricsAccumulator::OnPlatformCommand(const ControlOutput& out, bool limited) {
+  platform_limited_ += limited;
+  max_user_force_N_ = std::max(max_user_force_N_, out.user_P.force_N.norm());
+  max_user_torque_Nm_ = std::max(max_user_torque_Nm_, out.user_P.torque_Nm.norm());
+  max_abs_kappa_ = std::max(max_abs_kappa_, std::abs(out.kappa));
+}
+
+void MetricsAccumulator::OnStep(const sim::CleverSim& sim, const Pose2& odometry_W, bool ft_saturated,
+                                const Wrench& hand_W) {
+  const Eigen::Vector3d tcp = sim.X_WTcp().p;
+  tcp_path_m_ += (tcp - tcp_prev_W_).norm();
+  tcp_prev_W_ = tcp;
+  const Pose2 truth = sim.BaseTruePose_W();
+  const Eigen::Vector2d b(truth.x_m, truth.y_m);
+  base_path_m_ += (b - base_prev_W_).norm();
+  base_prev_W_ = b;
+  max_odometry_error_m_ =
+      std::max(max_odometry_error_m_, std::hypot(odometry_W.x_m - truth.x_m, odometry_W.y_m - truth.y_m));
+  max_op_force_N_ = std::max(max_op_force_N_, hand_W.force_N.norm());
+  max_op_torque_Nm_ = std::max(max_op_torque_Nm_, hand_W.torque_Nm.norm());
+  ft_saturated_steps_ += ft_saturated;
+}
+
+void MetricsAccumulator::OnControlPeriodEnd(const sim::CleverSim& sim, const ControlOutput& out) {
+  max_abs_v_lin_ = std::max(max_abs_v_lin_, std::abs(out.v_lin_mps));
+  max_abs_v_rot_ = std::max(max_abs_v_rot_, std::abs(out.v_rot_radps));
+  max_tcp_goal_error_m_ = std::max(max_tcp_goal_error_m_, (sim.X_WTcp().p - out.tcp_goal_W).norm());
+}
+
+std::map<std::string, double> MetricsAccumulator::Finish(const sim::CleverSim& sim, const Pose2& odometry_W,
+                                                         const MobileManipulator& controller) {
+  std::map<std::string, double> m;
+  const Pose2 end = sim.BaseTruePose_W();
+  const double dx = end.x_m - base_start_W_.x_m, dy = end.y_m - base_start_W_.y_m;
+  const double c = std::cos(base_start_W_.phi_rad), s = std::sin(base_start_W_.phi_rad);
+  m["base_displacement_m"] = std::hypot(dx, dy);
+  m["base_forward_displacement_m"] = c * dx + s * dy;
+  m["base_lateral_displacement_m"] = -s * dx + c * dy;
+  m["base_yaw_change_rad"] = WrapAngle(end.phi_rad - base_start_W_.phi_rad);
+  m["base_path_length_m"] = base_path_m_;
+  m["odometry_final_error_m"] = std::hypot(odometry_W.x_m - end.x_m, odometry_W.y_m - end.y_m);
+  m["odometry_final_yaw_error_rad"] = std::abs(WrapAngle(odometry_W.phi_rad - end.phi_rad));
+  m["odometry_max_error_m"] = max_odometry_error_m_;
+  const Eigen::Vector3d tcp = sim.X_WTcp().p;
+  m["tcp_displacement_m"] = (tcp - tcp_start_W_).norm();
+  m["tcp_path_length_m"] = tcp_path_m_;
+  m["tcp_max_goal_error_m"] = max_tcp_goal_error_m_;
+  m["operator_max_force_N"] = max_op_force_N_;
+  m["operator_max_torque_Nm"] = max_op_torque_Nm_;
+  m["user_max_force_N"] = max_user_force_N_;
+  m["user_max_torque_Nm"] = max_user_torque_Nm_;
+  m["platform_max_abs_v_lin_mps"] = max_abs_v_lin_;
+  m["platform_max_abs_v_rot_radps"] = max_abs_v_rot_;
+  m["platform_limited_ticks"] = static_cast<double>(platform_limited_);
+  m["arm_position_clamps"] = static_cast<double>(arm_position_clamps_);
+  m["arm_velocity_clamps"] = static_cast<double>(arm_velocity_clamps_);
+  m["arm_refusals"] = static_cast<double>(arm_refusals_);
+  m["ft_saturated_steps"] = static_cast<double>(ft_saturated_steps_);
+  m["kappa_max"] = max_abs_kappa_;
+  m["gripper_width_final_m"] = 2.0 * sim.GripperOpening_m();
+  m["payload_model_mass_kg"] = controller.payload().mass_kg;
+  if (arm_position_clamps_ > 0) warnings_.push_back("arm goals were clamped to the joint limits");
+  if (arm_velocity_clamps_ > 0) warnings_.push_back("arm goals were clamped to the joint velocity limit");
+  if (ft_saturated_steps_ > 0) warnings_.push_back("the F/T sensor saturated");
+  return m;
+}
+
+}  // namespace clever::runner

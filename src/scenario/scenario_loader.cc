@@ -1,0 +1,151 @@
+#include "clever/scenario/scenario_loader.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "clever/core/error.h"
+#include "clever/scenario/scenario_fields.h"
+#include "clever/scenario/yaml_reader.h"
+
+namespace clever::scenario {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// The YAML node at a key path, for locating cross-field errors (undefined when absent).
+YAML::Node NodeAt(const YAML::Node& root, const std::string& path) {
+  YAML::Node cur = root;
+  std::size_t start = 0;
+  while (start <= path.size()) {
+    const std::size_t dot = path.find('.', start);
+    const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    YAML::Node next;
+    if (cur.IsSequence()) {
+      const std::size_t idx = std::stoul(part);
+      if (idx >= cur.size()) return YAML::Node(YAML::NodeType::Undefined);
+      next = cur[idx];
+    } else if (cur.IsMap()) {
+      next = cur[part];
+    } else {
+      return YAML::Node(YAML::NodeType::Undefined);
+    }
+    if (!next.IsDefined()) return cur;  // the nearest enclosing node that exists
+    cur.reset(next);
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return cur;
+}
+
+class CrossChecks {
+ public:
+  CrossChecks(const YAML::Node& root, const SourceInfo& source) : root_(root), reader_(root, source, "") {}
+  void Require(bool ok, const std::string& path, const std::string& what) {
+    if (!ok) reader_.Fail(NodeAt(root_, path), path, what);
+  }
+
+ private:
+  const YAML::Node& root_;
+  YamlReader reader_;
+};
+
+void CheckScenario(const Scenario& s, const YAML::Node& root, const SourceInfo& source) {
+  CrossChecks c(root, source);
+  c.Require(s.initial.arm_q_rad.empty() || s.initial.arm_q_rad.size() == 7, "initial.arm_q_rad",
+            "expected 7 joint angles (or none for the home posture), got " +
+                std::to_string(s.initial.arm_q_rad.size()));
+  c.Require(s.control.platform.r_pref_P_m.size() == 2, "control.platform.r_pref_P_m",
+            "expected [x, y] of the preferred point in P");
+  if (s.control.platform.r_pref_P_m.size() == 2) {
+    c.Require(std::abs(s.control.platform.r_pref_P_m[0]) >= 0.05, "control.platform.r_pref_P_m",
+              "the preferred point lies on the wheel axis (|x| < 0.05 m): the decoupling matrix of equation 10 "
+              "is singular there (det = x); put it ahead of the axis, e.g. [0.8, 0]");
+  }
+  c.Require(s.sensors.ft.lowpass_cutoff_hz < 0.5 / s.timestep_s, "sensors.ft.lowpass_cutoff_hz",
+            "must be below the Nyquist frequency of the physics rate (" + std::to_string(0.5 / s.timestep_s) +
+                " Hz)");
+  const double control_ticks = 1.0 / (s.control.f_c_hz * s.timestep_s);
+  c.Require(std::abs(control_ticks - std::round(control_ticks)) < 1e-6, "control.f_c_hz",
+            "the control period must be a whole number of physics steps (1/(f_c * timestep) = " +
+                std::to_string(control_ticks) + ")");
+  for (std::size_t i = 0; i < s.operator_.segments.size(); ++i) {
+    const auto& seg = s.operator_.segments[i];
+    const std::string p = "operator.segments." + std::to_string(i);
+    if (seg.shape == OperatorShape::kZigzag) {
+      c.Require(!seg.symbols.empty(), p + ".symbols", "a zigzag needs at least one symbol");
+      for (std::size_t k = 0; k < seg.symbols.size(); ++k) {
+        c.Require(seg.symbols[k].size() == 6, p + ".symbols",
+                  "symbol " + std::to_string(k) + " must be [fx, fy, fz, mx, my, mz]");
+      }
+    }
+    if (seg.shape == OperatorShape::kLead) {
+      c.Require(!seg.waypoints.empty(), p + ".waypoints", "a lead needs at least one waypoint [x, y, z, yaw]");
+      for (std::size_t k = 0; k < seg.waypoints.size(); ++k) {
+        c.Require(seg.waypoints[k].size() == 4, p + ".waypoints",
+                  "waypoint " + std::to_string(k) + " must be [x, y, z, yaw]");
+      }
+    }
+  }
+  for (std::size_t i = 0; i < s.expect.size(); ++i) {
+    c.Require(!s.expect[i].metric.empty(), "expect." + std::to_string(i) + ".metric", "a metric name is required");
+  }
+}
+
+}  // namespace
+
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  YAML::Node root = LoadYamlFile(path);
+  if (!root.IsMap() && !root.IsNull()) {
+    throw InputError(path, root.Mark().line + 1, "", "a scenario must be a map of keys");
+  }
+  SourceInfo source{path, {}};
+  for (const auto& o : overrides) ApplyOverride(root, o, source);
+  Scenario s;
+  YamlReader reader(root, source, "");
+  VisitFields(reader, s);
+  reader.CheckNoUnknownKeys();
+  CheckScenario(s, root, source);
+
+  s.source_file = path;
+  if (s.name.empty()) s.name = fs::path(path).stem().string();
+  const fs::path model = fs::path(s.model);
+  s.model_path = model.is_absolute() ? model.string() : (fs::path(path).parent_path() / model).lexically_normal().string();
+  if (!fs::exists(s.model_path)) {
+    reader.Fail(NodeAt(root, "model"), "model", "model file '" + s.model_path + "' does not exist");
+  }
+  return s;
+}
+
+std::string ToResolvedYaml(const Scenario& s) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  YamlWriter w(out);
+  w.WriteStruct(s);
+  return std::string(out.c_str()) + "\n";
+}
+
+std::vector<FieldDoc> ScenarioSchema() {
+  std::vector<FieldDoc> rows;
+  Scenario s;
+  DocCollector d(&rows);
+  VisitFields(d, s);
+  return rows;
+}
+
+std::string ScenarioSchemaMarkdown() {
+  std::string md = "| key | type | unit | default | bounds | meaning |\n|---|---|---|---|---|---|\n";
+  for (const auto& r : ScenarioSchema()) {
+    auto esc = [](std::string x) {
+      std::string o;
+      for (char ch : x) o += ch == '|' ? std::string("\\|") : std::string(1, ch);
+      return o;
+    };
+    md += "| `" + r.path + "` | " + esc(r.type) + " | " + esc(r.unit) + " | " +
+          (r.default_value.empty() ? "" : "`" + esc(r.default_value) + "`") + " | " + esc(r.bounds) + " | " +
+          esc(r.doc) + " |\n";
+  }
+  return md;
+}
+
+}  // namespace clever::scenario
