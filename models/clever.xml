@@ -18,7 +18,8 @@
 
   <worldbody>
     <light name="sun" directional="true" pos="0 0 5" dir="0.2 0.3 -1" diffuse="0.8 0.8 0.8" castshadow="true"/>
-    <geom name="floor" type="plane" size="10 10 0.1" material="floor_mat" group="0" contype="1" conaffinity="0"/>
+    <!-- Building contact bit 8 (see robot/clever_robot.xml): touched by wheels, casters, chassis, gripper. -->
+    <geom name="floor" type="plane" size="10 10 0.1" material="floor_mat" group="0" contype="8" conaffinity="0"/>
   </worldbody>
 
   <include file="robot/clever_robot.xml"/>

@@ -13,9 +13,12 @@
     x forward, z up. qpos layout: base_free(7) wheels(2) arm_j1..7(7) fingers(2) pan, tilt(2) = 20.
   - All robot geoms are in geom group 2 (a laser/scanner ray cast skips them with geomgroup[2] = 0).
   - Arm zero configuration: arm straight up, all link frames parallel to `base`.
-  - Contact bits: 1 = static world (floor, walls, tables), 2 = robot, 4 = free objects.
-    Robot collision geoms: contype 2, conaffinity 5 -> they touch world and objects, never each other.
-    Geoms written by others with MuJoCo defaults (contype 1, conaffinity 1) also touch the robot.
+  - Contact bits: 1 = static furniture (tables, containers), 2 = robot, 4 = free objects,
+    8 = building (floor, walls, pillars). Robot geoms have contype 2, so they never touch each other
+    (no self-collision is modelled). Platform, mast, head and gripper: conaffinity 13 (furniture,
+    objects, building). Arm links: conaffinity 5 (furniture and objects, not floor/walls: the arm cannot
+    reach the walls from a sane posture, and skipping those pairs saves collision time every step).
+    Geoms written by others with MuJoCo defaults (contype 1, conaffinity 1) touch every robot geom.
   - Masses are per geom; MuJoCo computes each body's inertia from the geom shapes, so inertias are
     consistent with the drawn primitives by construction.
 -->
@@ -24,7 +27,7 @@
 
   <default>
     <default class="clever">
-      <geom group="2" contype="2" conaffinity="5" condim="3" friction="1 0.005 0.0001"/>
+      <geom group="2" contype="2" conaffinity="13" condim="3" friction="1 0.005 0.0001"/>
       <joint limited="true" damping="0" armature="0"/>
       <site group="2" size="0.01" rgba="1 0.2 0.2 1"/>
       <!-- Non-colliding geoms (covers, cameras, decoration); they keep their mass when one is given. -->
@@ -46,7 +49,7 @@
       <!-- Arm modules: housings and link tubes. Stiff position servos need large armature (reflected rotor
            inertia of the geared modules) and joint damping (integrated implicitly by the Euler integrator). -->
       <default class="clever_arm">
-        <geom material="clever_module"/>
+        <geom material="clever_module" conaffinity="5"/>
         <joint type="hinge"/>
         <default class="clever_tube">
           <geom type="cylinder" material="clever_tube"/>

@@ -315,6 +315,31 @@ TEST_F(ModelTest, HomeStandsStillWithoutJump) {
   }
 }
 
+TEST_F(ModelTest, LaserRaysSkipTheRobotAndHitTheHall) {
+  ModelPtr m = Load(ModelPath("scenes/factory_hall.xml"));
+  ASSERT_NE(m, nullptr);
+  DataPtr d(mj_makeData(m.get()));
+  mj_resetDataKeyframe(m.get(), d.get(), Id(m.get(), mjOBJ_KEY, "home"));
+  mj_forward(m.get(), d.get());
+  const mjtByte groups[mjNGROUP] = {1, 1, 0, 1, 1, 1};  // everything but the robot's group 2
+  const int base = Id(m.get(), mjOBJ_BODY, "base");
+  for (const char* site : {"laser", "scanner3d"}) {
+    const int s = Id(m.get(), mjOBJ_SITE, site);
+    const double* R = d->site_xmat + 9 * s;
+    // Straight ahead and 30 degrees to each side in the site's x-y plane.
+    for (double a : {-0.5236, 0.0, 0.5236}) {
+      const double dir[3] = {std::cos(a) * R[0] + std::sin(a) * R[1], std::cos(a) * R[3] + std::sin(a) * R[4],
+                             std::cos(a) * R[6] + std::sin(a) * R[7]};
+      int geom = -1;
+      const double dist = mj_ray(m.get(), d.get(), d->site_xpos + 3 * s, dir, groups, 1, -1, &geom);
+      ASSERT_GE(geom, 0) << site << " angle " << a;
+      EXPECT_NE(m->body_rootid[m->geom_bodyid[geom]], base) << site << " hit the robot";
+      EXPECT_GT(dist, 0.5) << site;
+      EXPECT_LT(dist, 15.0) << site;
+    }
+  }
+}
+
 TEST_F(ModelTest, DrivesSixtySecondsWhileArmMovesStably) {
   ModelPtr m = Load(ModelPath("clever.xml"));
   ASSERT_NE(m, nullptr);

@@ -3,13 +3,13 @@
   Table 0.8 m (x) x 1.2 m (y), top surface 0.75 m high, front edge 1.4 m ahead of the world origin (robot start).
   World coordinates throughout: MuJoCo 2.2 allows free joints only on children of the world body, so the
   cups and the workpiece cannot be grouped under a movable frame.
-  Contact bits: static geoms contype 1 / conaffinity 0; free objects contype 4 / conaffinity 7 (world,
-  robot, other objects). Cup walls are cylinders, which MuJoCo 2.2 collides with boxes by the general
-  convex routine (one contact point): a cylinder standing on the table top would rock. So each cup stands
-  on a thin box foot (box-box gives a full contact patch) and the wall cylinder does not collide with the
-  world (conaffinity 6), only with the robot and other objects.
-  Include from a model in models/scenes/ as "parts/table_with_cups.xml"; requires the "hall_static" class
-  from parts/hall_shell.xml or its own (defined below).
+  Contact bits (see robot/clever_robot.xml): furniture contype 1 / conaffinity 0; free objects contype 4 /
+  conaffinity 15 (furniture, robot, objects, building). Cup walls are cylinders, which MuJoCo 2.2 collides
+  with boxes by the general convex routine (one contact point): a cylinder standing on the table top would
+  rock. So each cup stands on a thin box foot (box-box gives a full contact patch) and the wall cylinder
+  and handle do not collide with furniture or floor (conaffinity 6), only with the robot and other objects.
+  Include from a model in models/scenes/ as "parts/table_with_cups.xml". Self-contained: its own ws_*
+  classes and materials, includes nothing.
 -->
 <mujoco>
   <default>
@@ -17,7 +17,7 @@
       <geom group="0" contype="1" conaffinity="0" condim="3" friction="1 0.005 0.0001"/>
     </default>
     <default class="ws_object">
-      <geom group="0" contype="4" conaffinity="7" condim="3" friction="0.8 0.005 0.0001"/>
+      <geom group="0" contype="4" conaffinity="15" condim="3" friction="0.8 0.005 0.0001"/>
       <default class="ws_cup_wall">
         <geom type="cylinder" size="0.04 0.05" pos="0 0 0.05" conaffinity="6" mass="0.27" material="ws_cup"/>
       </default>
