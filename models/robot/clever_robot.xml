@@ -247,8 +247,8 @@
               forcelimited="true" forcerange="-30 30"/>
     <!-- Arm position servos, ctrl = goal joint angle (rad). Gravity is fed forward by the adapter
          (qfrc_applied = qfrc_bias on arm dofs), so kp sets the stiffness against external loads:
-         a 50 N TCP push deflects the TCP by about 1 mm at home. forcerange above the static load of the
-         arm with a 10 kg payload at full reach (j2 about 140 Nm without feed-forward). -->
+         a 50 N TCP push deflects the TCP by about 1 mm at home. forcerange covers the static load of the
+         arm horizontal with 10 kg at the TCP (j2 about 170 N m) in case an adapter runs without feed-forward. -->
     <position name="arm_a1" joint="arm_j1" kp="100000" ctrllimited="true" ctrlrange="-2.9 2.9"
               forcelimited="true" forcerange="-250 250"/>
     <position name="arm_a2" joint="arm_j2" kp="100000" ctrllimited="true" ctrlrange="-2.0 2.0"
