@@ -20,11 +20,13 @@ inline void RequireFinite(double v, const std::string& key) {
 }
 
 inline void RequirePositive(double v, const std::string& key) {
-  if (!(v > 0.0) || !std::isfinite(v)) throw InputError("", 0, key, "must be finite and > 0, got " + Num(v));
+  if (!(v > 0.0) || !std::isfinite(v))
+    throw InputError("", 0, key, "must be finite and > 0, got " + Num(v));
 }
 
 inline void RequireAtLeastZero(double v, const std::string& key) {
-  if (!(v >= 0.0) || !std::isfinite(v)) throw InputError("", 0, key, "must be finite and >= 0, got " + Num(v));
+  if (!(v >= 0.0) || !std::isfinite(v))
+    throw InputError("", 0, key, "must be finite and >= 0, got " + Num(v));
 }
 
 inline void RequireFinite(const Wrench& w, const std::string& key) {

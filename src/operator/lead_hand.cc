@@ -7,7 +7,9 @@ namespace clever::op {
 
 LeadHand::LeadHand(const LeadShape& shape) : shape_(shape) { shape_.Validate("lead"); }
 
-double LeadHand::TcpYaw(const Transform& X_W_tcp) { return std::atan2(X_W_tcp.R(1, 0), X_W_tcp.R(0, 0)); }
+double LeadHand::TcpYaw(const Transform& X_W_tcp) {
+  return std::atan2(X_W_tcp.R(1, 0), X_W_tcp.R(0, 0));
+}
 
 bool LeadHand::Reached(const LeadWaypoint& w, const Observation& seen) const {
   const Eigen::Vector3d e_W = Eigen::Vector3d(w.x_m, w.y_m, w.z_m) - seen.X_W_tcp.p;
@@ -32,7 +34,8 @@ Wrench LeadHand::Step(const Observation& seen) {
   if (force_limited_) w_W.force_N *= shape_.force_limit_N / f_N;
 
   const double e_yaw_rad = WrapAngle(target.yaw_rad - TcpYaw(seen.X_W_tcp));
-  const double m_z_Nm = shape_.rot_stiffness_Nmprad * e_yaw_rad - shape_.rot_damping_Nmsprad * seen.w_tcp_W.z();
+  const double m_z_Nm =
+      shape_.rot_stiffness_Nmprad * e_yaw_rad - shape_.rot_damping_Nmsprad * seen.w_tcp_W.z();
   torque_limited_ = std::abs(m_z_Nm) > shape_.torque_limit_Nm;
   w_W.torque_Nm.z() = std::clamp(m_z_Nm, -shape_.torque_limit_Nm, shape_.torque_limit_Nm);
   return w_W;

@@ -24,10 +24,13 @@ Frame ParseFrame(const std::string& name) {
   for (Frame f : {Frame::kWorld, Frame::kPlatform, Frame::kTool}) {
     if (name == FrameName(f)) return f;
   }
-  throw InputError("", 0, "frame", "unknown frame '" + name + "' (expected world, platform or tool)");
+  throw InputError("", 0, "frame",
+                   "unknown frame '" + name + "' (expected world, platform or tool)");
 }
 
-void ConstantShape::Validate(const std::string& key) const { RequireFinite(wrench, key + ".wrench"); }
+void ConstantShape::Validate(const std::string& key) const {
+  RequireFinite(wrench, key + ".wrench");
+}
 
 void RampShape::Validate(const std::string& key) const {
   RequireFinite(from, key + ".from");
@@ -50,16 +53,19 @@ void ZigzagShape::Validate(const std::string& key) const {
   RequireAtLeastZero(rise_s, key + ".rise_s");
   RequireAtLeastZero(pause_s, key + ".pause_s");
   if (repetitions < 1) {
-    throw InputError("", 0, key + ".repetitions", "must be >= 1, got " + std::to_string(repetitions));
+    throw InputError("", 0, key + ".repetitions",
+                     "must be >= 1, got " + std::to_string(repetitions));
   }
 }
 
 double ZigzagShape::PatternDuration_s() const {
-  return repetitions * static_cast<double>(symbols.size()) * (2.0 * rise_s + symbol_duration_s + pause_s);
+  return repetitions * static_cast<double>(symbols.size()) *
+         (2.0 * rise_s + symbol_duration_s + pause_s);
 }
 
 void LeadShape::Validate(const std::string& key) const {
-  if (waypoints.empty()) throw InputError("", 0, key + ".waypoints", "must hold at least one target pose");
+  if (waypoints.empty())
+    throw InputError("", 0, key + ".waypoints", "must hold at least one target pose");
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     const LeadWaypoint& w = waypoints[i];
     const std::string k = key + ".waypoints[" + std::to_string(i) + "]";
@@ -77,8 +83,9 @@ void LeadShape::Validate(const std::string& key) const {
   RequirePositive(force_limit_N, key + ".force_limit_N");
   RequirePositive(torque_limit_Nm, key + ".torque_limit_Nm");
   if (!(reaction_delay_s >= 0.0 && reaction_delay_s <= 2.0)) {
-    throw InputError("", 0, key + ".reaction_delay_s",
-                     "must lie in [0, 2] s (human reaction times are 0.1-0.3 s), got " + Num(reaction_delay_s));
+    throw InputError(
+        "", 0, key + ".reaction_delay_s",
+        "must lie in [0, 2] s (human reaction times are 0.1-0.3 s), got " + Num(reaction_delay_s));
   }
 }
 

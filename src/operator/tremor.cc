@@ -13,8 +13,8 @@ void Tremor::Params::Validate(double dt_s) const {
   internal::RequirePositive(dt_s, "dt_s");
   if (!(bandwidth_hz > 0.0 && bandwidth_hz < 0.5 / dt_s)) {
     throw InputError("", 0, "tremor.bandwidth_hz",
-                     "must lie in (0, " + internal::Num(0.5 / dt_s) + ") Hz (below half the tick rate), got " +
-                         internal::Num(bandwidth_hz));
+                     "must lie in (0, " + internal::Num(0.5 / dt_s) +
+                         ") Hz (below half the tick rate), got " + internal::Num(bandwidth_hz));
   }
 }
 
@@ -24,7 +24,8 @@ Tremor::Tremor(const Params& params, double dt_s, Rng rng) : params_(params), rn
 }
 
 Wrench Tremor::Step() {
-  const double gain = started_ ? std::sqrt(1.0 - a_ * a_) : 1.0;  // first draw: stationary N(0, sigma^2)
+  const double gain =
+      started_ ? std::sqrt(1.0 - a_ * a_) : 1.0;  // first draw: stationary N(0, sigma^2)
   const double keep = started_ ? a_ : 0.0;
   for (int i = 0; i < 6; ++i) {
     const double sigma = i < 3 ? params_.std_force_N : params_.std_torque_Nm;

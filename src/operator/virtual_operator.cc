@@ -36,12 +36,15 @@ Wrench Plus(const Wrench& a, const Wrench& b) {
   return out;
 }
 
-// Envelope of one zigzag symbol at local tick j of its period: half-cosine rise, hold, half-cosine fall, pause.
+// Envelope of one zigzag symbol at local tick j of its period: half-cosine rise, hold, half-cosine
+// fall, pause.
 double ZigzagEnvelope(std::int64_t j, std::int64_t rise, std::int64_t hold) {
-  if (j < rise) return 0.5 * (1.0 - std::cos(kPi * static_cast<double>(j) / static_cast<double>(rise)));
+  if (j < rise)
+    return 0.5 * (1.0 - std::cos(kPi * static_cast<double>(j) / static_cast<double>(rise)));
   if (j < rise + hold) return 1.0;
   if (j < 2 * rise + hold) {
-    return 0.5 * (1.0 + std::cos(kPi * static_cast<double>(j - rise - hold) / static_cast<double>(rise)));
+    return 0.5 *
+           (1.0 + std::cos(kPi * static_cast<double>(j - rise - hold) / static_cast<double>(rise)));
   }
   return 0.0;
 }
@@ -68,8 +71,9 @@ void VirtualOperator::Params::Validate() const {
     const std::string key = SegmentKey(i);
     const std::int64_t n = ToTicks(s.start_s + s.duration_s, dt_s) - ToTicks(s.start_s, dt_s);
     if (n < 1) {
-      throw InputError("", 0, key + ".duration_s",
-                       "must cover at least one tick of " + Num(dt_s) + " s, got " + Num(s.duration_s));
+      throw InputError(
+          "", 0, key + ".duration_s",
+          "must cover at least one tick of " + Num(dt_s) + " s, got " + Num(s.duration_s));
     }
     if (const auto* sine = std::get_if<SineShape>(&s.shape)) {
       if (!(sine->frequency_hz < 0.5 / dt_s)) {
@@ -79,19 +83,21 @@ void VirtualOperator::Params::Validate() const {
       }
     }
     if (const auto* zz = std::get_if<ZigzagShape>(&s.shape)) {
-      const std::int64_t period = 2 * ToTicks(zz->rise_s, dt_s) + ToTicks(zz->symbol_duration_s, dt_s) +
-                                  ToTicks(zz->pause_s, dt_s);
-      const std::int64_t pattern = zz->repetitions * static_cast<std::int64_t>(zz->symbols.size()) * period;
+      const std::int64_t period = 2 * ToTicks(zz->rise_s, dt_s) +
+                                  ToTicks(zz->symbol_duration_s, dt_s) + ToTicks(zz->pause_s, dt_s);
+      const std::int64_t pattern =
+          zz->repetitions * static_cast<std::int64_t>(zz->symbols.size()) * period;
       if (ToTicks(zz->symbol_duration_s, dt_s) < 1) {
         throw InputError("", 0, key + ".zigzag.symbol_duration_s",
                          "must cover at least one tick of " + Num(dt_s) + " s, got " +
                              Num(zz->symbol_duration_s));
       }
       if (pattern > n) {
-        throw InputError("", 0, key + ".duration_s",
-                         "is shorter than its zigzag pattern (" + Num(zz->PatternDuration_s()) +
-                             " s = repetitions * symbols * (2 rise_s + symbol_duration_s + pause_s)), got " +
-                             Num(s.duration_s));
+        throw InputError(
+            "", 0, key + ".duration_s",
+            "is shorter than its zigzag pattern (" + Num(zz->PatternDuration_s()) +
+                " s = repetitions * symbols * (2 rise_s + symbol_duration_s + pause_s)), got " +
+                Num(s.duration_s));
       }
     }
   }
@@ -102,7 +108,8 @@ std::int64_t MaxDelayTicks(const VirtualOperator::Params& p) {
   p.Validate();  // before anything is built from the parameters
   std::int64_t d = 0;
   for (const Segment& s : p.timeline.segments) {
-    if (const auto* lead = std::get_if<LeadShape>(&s.shape)) d = std::max(d, ToTicks(lead->reaction_delay_s, p.dt_s));
+    if (const auto* lead = std::get_if<LeadShape>(&s.shape))
+      d = std::max(d, ToTicks(lead->reaction_delay_s, p.dt_s));
   }
   return d;
 }
@@ -145,12 +152,14 @@ Wrench VirtualOperator::Evaluate(std::size_t i, std::int64_t tick, const Observa
     local = Plus(Scaled(ramp->from, 1.0 - u), Scaled(ramp->to, u));
   } else if (const auto* sine = std::get_if<SineShape>(&s.shape)) {
     const double t_s = static_cast<double>(j) * params_.dt_s;
-    local = Plus(sine->offset,
-                 Scaled(sine->amplitude, std::sin(2.0 * kPi * sine->frequency_hz * t_s + sine->phase_rad)));
+    local = Plus(
+        sine->offset,
+        Scaled(sine->amplitude, std::sin(2.0 * kPi * sine->frequency_hz * t_s + sine->phase_rad)));
   } else if (const auto* zz = std::get_if<ZigzagShape>(&s.shape)) {
     if (j < c.pattern_ticks) {
       const std::int64_t period = 2 * c.rise_ticks + c.hold_ticks + c.pause_ticks;
-      const auto symbol = static_cast<std::size_t>((j / period) % static_cast<std::int64_t>(zz->symbols.size()));
+      const auto symbol =
+          static_cast<std::size_t>((j / period) % static_cast<std::int64_t>(zz->symbols.size()));
       local = Scaled(zz->symbols[symbol], ZigzagEnvelope(j % period, c.rise_ticks, c.hold_ticks));
     }
   } else {  // lead: already in W

@@ -31,7 +31,8 @@ void ButterworthLowPass::Params::Validate() const {
 
 ButterworthLowPass::ButterworthLowPass(const Params& params) : params_(params) {
   params_.Validate();
-  // Pre-warped analog cutoff: with s = 2 fs (z-1)/(z+1), K = tan(pi fc / fs) puts the -3 dB point at fc.
+  // Pre-warped analog cutoff: with s = 2 fs (z-1)/(z+1), K = tan(pi fc / fs) puts the -3 dB point
+  // at fc.
   const double K = std::tan(kPi * params_.cutoff_hz / params_.sample_rate_hz);
   if (params_.order == 1) {
     // H(s) = 1 / (1 + s/wc)  ->  H(z) = K (1 + z^-1) / ((1 + K) + (K - 1) z^-1).
@@ -41,7 +42,8 @@ ButterworthLowPass::ButterworthLowPass(const Params& params) : params_(params) {
     a1_ = (K - 1.0) * n;
   } else {
     // H(s) = 1 / (1 + sqrt2 s/wc + (s/wc)^2)  ->
-    // H(z) = K^2 (1 + 2 z^-1 + z^-2) / ((1 + sqrt2 K + K^2) + 2 (K^2 - 1) z^-1 + (1 - sqrt2 K + K^2) z^-2).
+    // H(z) = K^2 (1 + 2 z^-1 + z^-2) / ((1 + sqrt2 K + K^2) + 2 (K^2 - 1) z^-1 + (1 - sqrt2 K +
+    // K^2) z^-2).
     const double r2 = std::sqrt(2.0);
     const double n = 1.0 / (1.0 + r2 * K + K * K);
     b0_ = K * K * n;

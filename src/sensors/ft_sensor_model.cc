@@ -21,7 +21,8 @@ void RequireFinite(const Eigen::Vector3d& v, const char* key) {
 }
 
 void RequireAtLeastZero(double v, const char* key) {
-  if (!(v >= 0.0) || !std::isfinite(v)) throw InputError("", 0, key, "must be finite and >= 0, got " + Num(v));
+  if (!(v >= 0.0) || !std::isfinite(v))
+    throw InputError("", 0, key, "must be finite and >= 0, got " + Num(v));
 }
 
 void RequirePositive(double v, const char* key) {
@@ -55,13 +56,15 @@ void FtSensorModel::Params::Validate() const {
   if (!(sample_rate_hz > 0.0) || !std::isfinite(sample_rate_hz)) {
     throw InputError("", 0, "sample_rate_hz", "must be finite and > 0, got " + Num(sample_rate_hz));
   }
-  if (lowpass_cutoff_hz != 0.0 && !(lowpass_cutoff_hz > 0.0 && lowpass_cutoff_hz < 0.5 * sample_rate_hz)) {
+  if (lowpass_cutoff_hz != 0.0 &&
+      !(lowpass_cutoff_hz > 0.0 && lowpass_cutoff_hz < 0.5 * sample_rate_hz)) {
     throw InputError("", 0, "lowpass_cutoff_hz",
                      "must be 0 (off) or lie in (0, " + Num(0.5 * sample_rate_hz) +
                          ") Hz (below half the sample rate), got " + Num(lowpass_cutoff_hz));
   }
   if (lowpass_order != 1 && lowpass_order != 2) {
-    throw InputError("", 0, "lowpass_order", "must be 1 or 2, got " + std::to_string(lowpass_order));
+    throw InputError("", 0, "lowpass_order",
+                     "must be 1 or 2, got " + std::to_string(lowpass_order));
   }
 }
 
@@ -91,8 +94,8 @@ Wrench FtSensorModel::Measure(const Wrench& ideal_S) {
                                params_.range_force_N, a);
   }
   for (int a = 0; a < 3; ++a) {
-    out_S.torque_Nm[a] = channel(ideal_S.torque_Nm[a], params_.bias_torque_Nm[a], params_.noise_torque_Nm,
-                                 params_.range_torque_Nm, 3 + a);
+    out_S.torque_Nm[a] = channel(ideal_S.torque_Nm[a], params_.bias_torque_Nm[a],
+                                 params_.noise_torque_Nm, params_.range_torque_Nm, 3 + a);
   }
   return out_S;
 }

@@ -42,13 +42,15 @@ PlatformVelocity PlatformVelocityLimiter::Limit(const PlatformVelocity& desired_
   status_ = VelocityLimitStatus{};
   PlatformVelocity v = desired_P;
   v.v_lin_mps = Clamp(v.v_lin_mps, -params_.max_v_lin_mps, params_.max_v_lin_mps, &status_.v_lin);
-  v.v_rot_radps = Clamp(v.v_rot_radps, -params_.max_v_rot_radps, params_.max_v_rot_radps, &status_.v_rot);
+  v.v_rot_radps =
+      Clamp(v.v_rot_radps, -params_.max_v_rot_radps, params_.max_v_rot_radps, &status_.v_rot);
   // The last output lies within the speed bounds, so stepping from it toward v stays within them.
   const double dv_max = params_.max_a_lin_mps2 * params_.tick_period_s;
   const double dw_max = params_.max_a_rot_radps2 * params_.tick_period_s;
-  v.v_lin_mps = Clamp(v.v_lin_mps, last_P_.v_lin_mps - dv_max, last_P_.v_lin_mps + dv_max, &status_.a_lin);
-  v.v_rot_radps =
-      Clamp(v.v_rot_radps, last_P_.v_rot_radps - dw_max, last_P_.v_rot_radps + dw_max, &status_.a_rot);
+  v.v_lin_mps =
+      Clamp(v.v_lin_mps, last_P_.v_lin_mps - dv_max, last_P_.v_lin_mps + dv_max, &status_.a_lin);
+  v.v_rot_radps = Clamp(v.v_rot_radps, last_P_.v_rot_radps - dw_max, last_P_.v_rot_radps + dw_max,
+                        &status_.a_rot);
   last_P_ = v;
   return v;
 }

@@ -15,7 +15,8 @@ std::string Num(double v) {
 }
 
 void RequirePositiveFinite(double v, const char* key) {
-  if (!(v > 0.0) || !std::isfinite(v)) throw InputError("", 0, key, "must be finite and > 0, got " + Num(v));
+  if (!(v > 0.0) || !std::isfinite(v))
+    throw InputError("", 0, key, "must be finite and > 0, got " + Num(v));
 }
 
 // sin(x) / x, by its Taylor series where the quotient loses precision.
@@ -37,7 +38,8 @@ void WheelOdometry::Params::Validate() const {
   RequirePositiveFinite(update_period_s, "update_period_s");
 }
 
-WheelOdometry::WheelOdometry(const Params& params, const Pose2& start_W) : params_(params), pose_W_(start_W) {
+WheelOdometry::WheelOdometry(const Params& params, const Pose2& start_W)
+    : params_(params), pose_W_(start_W) {
   params_.Validate();
   pose_W_.phi_rad = WrapAngle(pose_W_.phi_rad);
 }

@@ -43,7 +43,8 @@ TEST(LeadHand, PullsWithTheSpringAndBrakesWithTheDamperBelowTheLimit) {
 
 TEST(LeadHand, ClampsTheForceMagnitudeKeepingItsDirection) {
   LeadHand hand(Shape());
-  // e = (1, 0, 0.5) - (-2, -4, 0.5) = (3, 4, 0): K e = (300, 400, 0), |.| = 500 -> 30 N along (0.6, 0.8).
+  // e = (1, 0, 0.5) - (-2, -4, 0.5) = (3, 4, 0): K e = (300, 400, 0), |.| = 500 -> 30 N along (0.6,
+  // 0.8).
   const Wrench w = hand.Step(At(-2.0, -4.0, 0.5, 0.0));
   EXPECT_TRUE(w.force_N.isApprox(Eigen::Vector3d(18, 24, 0), 1e-12)) << w.force_N.transpose();
   EXPECT_TRUE(hand.force_limited());
@@ -53,7 +54,8 @@ TEST(LeadHand, TurnsTheShortWayRoundWithAYawMomentAboutWorldZ) {
   LeadShape s = Shape();
   s.waypoints[0].yaw_rad = 3.0;
   LeadHand hand(s);
-  // wrap(3.0 - (-3.0)) = 6 - 2 pi = -0.2832 rad: M_z = 5 (-0.2832) = -1.416 N m (clockwise, through pi).
+  // wrap(3.0 - (-3.0)) = 6 - 2 pi = -0.2832 rad: M_z = 5 (-0.2832) = -1.416 N m (clockwise, through
+  // pi).
   const Wrench w = hand.Step(At(1.0, 0.0, 0.5, -3.0));
   EXPECT_NEAR(w.torque_Nm.z(), 5.0 * (6.0 - 2.0 * kPi), 1e-12);
   EXPECT_EQ(w.torque_Nm.x(), 0.0);
@@ -71,7 +73,8 @@ TEST(LeadHand, VisitsTheWaypointsInOrderAndLatchesDoneAtTheLast) {
   hand.Step(At(1.0, 0.0, 0.5, 0.0));  // at the final target, but the first is not yet visited
   EXPECT_EQ(hand.waypoint_index(), 0u);
   EXPECT_FALSE(hand.done());
-  // Within 1 cm of the first: switches, and pulls toward the second in the same step: 100 * 0.5 = 50 -> 30 N.
+  // Within 1 cm of the first: switches, and pulls toward the second in the same step: 100 * 0.5 =
+  // 50 -> 30 N.
   const Wrench w = hand.Step(At(0.505, 0.0, 0.5, 0.0));
   EXPECT_EQ(hand.waypoint_index(), 1u);
   EXPECT_NEAR(w.force_N.x(), 30.0, 1e-12);
@@ -91,7 +94,8 @@ TEST(LeadHand, NeedsTheYawWithinToleranceToo) {
 
 TEST(LeadHand, ReadsTheYawAsTheHeadingOfTheTcpXAxis) {
   Transform X;
-  X.R = Rz(0.8) * Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()).toRotationMatrix();  // tool down, yaw 0.8
+  X.R = Rz(0.8) *
+        Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()).toRotationMatrix();  // tool down, yaw 0.8
   EXPECT_NEAR(LeadHand::TcpYaw(X), 0.8, 1e-12);
 }
 

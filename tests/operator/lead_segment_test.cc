@@ -1,4 +1,5 @@
-// The lead segment in the loop: a simulated point mass (integrated here) led by the virtual operator.
+// The lead segment in the loop: a simulated point mass (integrated here) led by the virtual
+// operator.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -76,7 +77,8 @@ TEST(LeadSegment, LeadsAPointMassThroughItsWaypointsToTheTargetWithinTheLimits) 
     max_force_N = std::max(max_force_N, w.force_N.norm());
     max_moment_Nm = std::max(max_moment_Nm, w.torque_Nm.norm());
     body.Advance(w);
-    closest_to_via_m = std::min(closest_to_via_m, (body.p_W - Eigen::Vector3d(0.3, 0.0, 0.8)).norm());
+    closest_to_via_m =
+        std::min(closest_to_via_m, (body.p_W - Eigen::Vector3d(0.3, 0.0, 0.8)).norm());
     if (op.lead_done()) done_tick = k;
   }
   ASSERT_GE(done_tick, 0) << "never reached the target";
@@ -88,16 +90,17 @@ TEST(LeadSegment, LeadsAPointMassThroughItsWaypointsToTheTargetWithinTheLimits) 
   // Done is judged on the delayed view; the body is within tolerance plus what it moved in 50 ms.
   EXPECT_LT((body.p_W - Eigen::Vector3d(0.5, 0.2, 0.9)).norm(), 0.02);
   EXPECT_LT(std::abs(body.yaw_rad - 0.6), 0.06);
-  // Settles: 1 s or so at the force limit, then the poles of 5 s^2 + 60 s + 100 (-2 and -10 1/s) through two
-  // waypoints; measured: done at tick 3446, final error 9 mm, max |F| 30 N, closest to the via point 6 mm.
+  // Settles: 1 s or so at the force limit, then the poles of 5 s^2 + 60 s + 100 (-2 and -10 1/s)
+  // through two waypoints; measured: done at tick 3446, final error 9 mm, max |F| 30 N, closest to
+  // the via point 6 mm.
   EXPECT_LT(done_tick, 5000);
   EXPECT_TRUE(op.lead_done(0));
 }
 
 TEST(LeadSegment, TheReactionDelayLagsTheHandByWholeTicks) {
-  // Open loop: the TCP is moved along a prescribed path and the hand only reacts. With a delay of 40 ms
-  // (40 ticks) it answers at tick k exactly as the undelayed hand answered at tick k - 40; before 40 ticks
-  // of history it reacts to the first observation.
+  // Open loop: the TCP is moved along a prescribed path and the hand only reacts. With a delay of
+  // 40 ms (40 ticks) it answers at tick k exactly as the undelayed hand answered at tick k - 40;
+  // before 40 ticks of history it reacts to the first observation.
   const LeadWaypoint far{5.0, 5.0, 0.8, 0.0};  // never reached: no waypoint switching
   VirtualOperator prompt(WithSegment(LeadSegment({far}, 0.0)), 1);
   VirtualOperator delayed(WithSegment(LeadSegment({far}, 0.040)), 1);

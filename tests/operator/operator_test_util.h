@@ -5,7 +5,8 @@
 
 namespace clever::op::testing {
 
-inline Wrench MakeWrench(double fx, double fy, double fz, double mx = 0, double my = 0, double mz = 0) {
+inline Wrench MakeWrench(double fx, double fy, double fz, double mx = 0, double my = 0,
+                         double mz = 0) {
   Wrench w;
   w.force_N = Eigen::Vector3d(fx, fy, fz);
   w.torque_Nm = Eigen::Vector3d(mx, my, mz);

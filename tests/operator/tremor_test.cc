@@ -36,11 +36,12 @@ TEST(Tremor, IsReproducibleForASeedAndDifferentForAnother) {
 }
 
 TEST(Tremor, HasTheRequestedStdAndBandwidthOnEveryAxis) {
-  // Band-limited noise with pole a = exp(-2 pi 5 Hz 1 ms) = 0.9691: the autocorrelation at lag tau is
-  // exp(-2 pi f_b tau), so at tau = 1/(2 pi f_b) = 31.8 ms (32 ticks) it is exp(-32/31.83) = 0.366.
-  // 400 s of samples: about n (1 - a)/(1 + a) = 6300 independent ones, so the std's standard error is
-  // about 1/sqrt(2 * 6300) = 0.9 %; tolerances 4 % on the std (4 standard errors; measured residual up to
-  // 1.1 %), 0.06 on the correlation (measured residual up to 0.007) and 0.1 sd on the mean (measured 0.015).
+  // Band-limited noise with pole a = exp(-2 pi 5 Hz 1 ms) = 0.9691: the autocorrelation at lag tau
+  // is exp(-2 pi f_b tau), so at tau = 1/(2 pi f_b) = 31.8 ms (32 ticks) it is exp(-32/31.83) =
+  // 0.366. 400 s of samples: about n (1 - a)/(1 + a) = 6300 independent ones, so the std's standard
+  // error is about 1/sqrt(2 * 6300) = 0.9 %; tolerances 4 % on the std (4 standard errors; measured
+  // residual up to 1.1 %), 0.06 on the correlation (measured residual up to 0.007) and 0.1 sd on
+  // the mean (measured 0.015).
   const double sd_force = 2.0, sd_torque = 0.3, f_b = 5.0;
   Tremor tremor(Params(sd_force, sd_torque, f_b), kDt, Rng(11, "tremor"));
   const int n = 400000, lag = 32;
@@ -77,7 +78,8 @@ TEST(Tremor, AppliesOnlyWhileTheHandIsOnTheGripper) {
   s.shape = ConstantShape{testing::MakeWrench(5, 0, 0)};
   p.timeline.segments = {s};
   VirtualOperator op(p, 9);
-  Tremor reference(p.tremor, kDt, Rng(9, "tremor"));  // the operator draws its tremor from this stream
+  Tremor reference(p.tremor, kDt,
+                   Rng(9, "tremor"));  // the operator draws its tremor from this stream
   for (std::int64_t k = 0; k < 30; ++k) {
     const Wrench w = op.Step(k, testing::AtRest());
     const Wrench t = reference.Step();

@@ -60,12 +60,15 @@ TEST(VirtualOperator, RoundsStartAndEndToTheNearestTick) {
 
 TEST(VirtualOperator, BackToBackSegmentsNeverDoubleUpOnTheSharedTick) {
   VirtualOperator op(
-      WithSegments({Constant(0.0, 0.3, MakeWrench(1, 0, 0)), Constant(0.3, 0.3, MakeWrench(1, 0, 0))}, 0.01), 1);
+      WithSegments(
+          {Constant(0.0, 0.3, MakeWrench(1, 0, 0)), Constant(0.3, 0.3, MakeWrench(1, 0, 0))}, 0.01),
+      1);
   for (const Wrench& w : RunAtRest(op, 60)) EXPECT_EQ(w.force_N.x(), 1.0);
 }
 
 TEST(VirtualOperator, RampsLinearlyFromItsStartValueTowardItsEndValue) {
-  // Ticks [0, 100): w(j) = from + (to - from) j / 100; at j = 25: fx = 2 + (10 - 2) 0.25 = 4, mz = -0.25.
+  // Ticks [0, 100): w(j) = from + (to - from) j / 100; at j = 25: fx = 2 + (10 - 2) 0.25 = 4, mz =
+  // -0.25.
   Segment s;
   s.duration_s = 1.0;
   s.shape = RampShape{MakeWrench(2, 0, 0), MakeWrench(10, 0, 0, 0, 0, -1)};
@@ -79,7 +82,8 @@ TEST(VirtualOperator, RampsLinearlyFromItsStartValueTowardItsEndValue) {
 
 TEST(VirtualOperator, SineFollowsOffsetPlusAmplitudeTimesSineOfLocalTime) {
   // Starts at 0.5 s (tick 500, dt 1 ms); at tick 600 the local time is 0.1 s:
-  // fy = 1 + 2 sin(2 pi 2 0.1 + pi/6) = 1 + 2 sin(0.4 pi + pi/6); mz uses amplitude -0.5 (antiphase).
+  // fy = 1 + 2 sin(2 pi 2 0.1 + pi/6) = 1 + 2 sin(0.4 pi + pi/6); mz uses amplitude -0.5
+  // (antiphase).
   Segment s;
   s.start_s = 0.5;
   s.duration_s = 2.0;
@@ -94,12 +98,13 @@ TEST(VirtualOperator, SineFollowsOffsetPlusAmplitudeTimesSineOfLocalTime) {
   const double sn = std::sin(0.4 * kPi + kPi / 6);
   EXPECT_NEAR(w[600].force_N.y(), 1.0 + 2.0 * sn, 1e-12);
   EXPECT_NEAR(w[600].torque_Nm.z(), -0.5 * sn, 1e-12);
-  EXPECT_NEAR(w[500].force_N.y(), 1.0 + 2.0 * std::sin(kPi / 6), 1e-12);  // local t = 0: offset + 2 * 0.5
+  EXPECT_NEAR(w[500].force_N.y(), 1.0 + 2.0 * std::sin(kPi / 6),
+              1e-12);  // local t = 0: offset + 2 * 0.5
 }
 
 TEST(VirtualOperator, ZigzagHoldsEachSymbolBetweenSmoothRisesAndFallsAndPauses) {
-  // dt 0.01: rise 10 ticks, hold 30, fall 10, pause 10: period 60 ticks; symbols +10 N and -10 N along y,
-  // two repetitions: pattern 240 ticks; the segment lasts 3 s = 300 ticks.
+  // dt 0.01: rise 10 ticks, hold 30, fall 10, pause 10: period 60 ticks; symbols +10 N and -10 N
+  // along y, two repetitions: pattern 240 ticks; the segment lasts 3 s = 300 ticks.
   Segment s;
   s.duration_s = 3.0;
   ZigzagShape z;
@@ -141,25 +146,29 @@ TEST(VirtualOperator, OverlappingSegmentsAdd) {
 }
 
 TEST(VirtualOperator, ToolFrameWrenchFollowsTheTcpOrientation) {
-  VirtualOperator op(WithSegments({Constant(0.0, 1.0, MakeWrench(1, 0, 0, 0, 0.5, 0), Frame::kTool)}, 0.01), 1);
+  VirtualOperator op(
+      WithSegments({Constant(0.0, 1.0, MakeWrench(1, 0, 0, 0, 0.5, 0), Frame::kTool)}, 0.01), 1);
   Observation obs;
-  obs.X_W_tcp.R = Rz(kPi / 2);  // tool x is W y, tool y is W -x
+  obs.X_W_tcp.R = Rz(kPi / 2);   // tool x is W y, tool y is W -x
   obs.platform_W.phi_rad = 1.0;  // must not matter
   const Wrench w = op.Step(0, obs);
   EXPECT_TRUE(w.force_N.isApprox(Eigen::Vector3d(0, 1, 0), 1e-12)) << w.force_N.transpose();
   EXPECT_TRUE(w.torque_Nm.isApprox(Eigen::Vector3d(-0.5, 0, 0), 1e-12)) << w.torque_Nm.transpose();
   // Tool pointing down (rotated pi about W x): a push along tool z is a push along W -z.
-  VirtualOperator down(WithSegments({Constant(0.0, 1.0, MakeWrench(0, 0, 2), Frame::kTool)}, 0.01), 1);
+  VirtualOperator down(WithSegments({Constant(0.0, 1.0, MakeWrench(0, 0, 2), Frame::kTool)}, 0.01),
+                       1);
   obs.X_W_tcp.R = Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()).toRotationMatrix();
   EXPECT_TRUE(down.Step(0, obs).force_N.isApprox(Eigen::Vector3d(0, 0, -2), 1e-12));
 }
 
 TEST(VirtualOperator, PlatformFrameWrenchFollowsThePlatformYawOnly) {
-  VirtualOperator op(WithSegments({Constant(0.0, 1.0, MakeWrench(1, 0, 0, 0, 0, 0.3), Frame::kPlatform)}, 0.01),
-                     1);
+  VirtualOperator op(
+      WithSegments({Constant(0.0, 1.0, MakeWrench(1, 0, 0, 0, 0, 0.3), Frame::kPlatform)}, 0.01),
+      1);
   Observation obs;
   obs.platform_W = Pose2{2.0, 3.0, kPi / 2};  // P x is W y; the position does not rotate anything
-  obs.X_W_tcp.R = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitX()).toRotationMatrix();  // must not matter
+  obs.X_W_tcp.R =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitX()).toRotationMatrix();  // must not matter
   const Wrench w = op.Step(0, obs);
   EXPECT_TRUE(w.force_N.isApprox(Eigen::Vector3d(0, 1, 0), 1e-12)) << w.force_N.transpose();
   EXPECT_NEAR(w.torque_Nm.z(), 0.3, 1e-12);
@@ -168,7 +177,8 @@ TEST(VirtualOperator, PlatformFrameWrenchFollowsThePlatformYawOnly) {
 }
 
 TEST(VirtualOperator, ReportsTheLastWrenchInThePlatformFrame) {
-  // A world +x push seen from a platform yawed by +90 degrees points along P -y; the z moment is unchanged.
+  // A world +x push seen from a platform yawed by +90 degrees points along P -y; the z moment is
+  // unchanged.
   VirtualOperator op(WithSegments({Constant(0.0, 1.0, MakeWrench(1, 0, 0, 0, 0, 2))}, 0.01), 1);
   Observation obs;
   obs.platform_W.phi_rad = kPi / 2;

@@ -17,8 +17,9 @@ Wrench MakeWrench(double fx, double fy, double fz, double tx, double ty, double 
   return w;
 }
 
-// Amplitude of the steady-state response of `f_hz` on channel fx, by projecting the output on sin and cos
-// over a whole number of periods (exact for a pure sinusoid, unlike picking the peak between samples).
+// Amplitude of the steady-state response of `f_hz` on channel fx, by projecting the output on sin
+// and cos over a whole number of periods (exact for a pure sinusoid, unlike picking the peak
+// between samples).
 double SteadyStateGain(FtSensorModel& sensor, double f_hz, double fs_hz) {
   const int per_period = static_cast<int>(std::lround(fs_hz / f_hz));
   const int settle = 50 * per_period, measure = 20 * per_period;
@@ -73,7 +74,8 @@ TEST(FtSensorModel, NoiseHasZeroMeanAndTheRequestedStdOnEveryAxis) {
   for (int a = 0; a < 6; ++a) {
     const double sd = a < 3 ? 0.5 : 0.02;
     const double mean = sum[a] / n, std = std::sqrt(sum2[a] / n - mean * mean);
-    // Standard errors: mean sd/sqrt(n) = 0.005 sd, std sd/sqrt(2n) = 0.0035 sd; allow about 5 of them.
+    // Standard errors: mean sd/sqrt(n) = 0.005 sd, std sd/sqrt(2n) = 0.0035 sd; allow about 5 of
+    // them.
     EXPECT_NEAR(mean, 0.0, 0.025 * sd) << "axis " << a;
     EXPECT_NEAR(std, sd, 0.02 * sd) << "axis " << a;
   }
@@ -120,7 +122,8 @@ TEST(FtSensorModel, SaturatesBeforeTheLowPassSoTheFilteredStepSettlesAtTheRange)
     fx = sensor.Measure(MakeWrench(300, 0, 0, 0, 0, 0)).force_N.x();
     EXPECT_TRUE(sensor.saturated());
   }
-  // After 1 s = 20 time constants of a 20 Hz filter the output sits on the clipped value, not on 300.
+  // After 1 s = 20 time constants of a 20 Hz filter the output sits on the clipped value, not on
+  // 300.
   EXPECT_NEAR(fx, 100.0, 1e-6);
 }
 
@@ -129,7 +132,8 @@ TEST(FtSensorModel, LowPassHasUnitGainAtDcAndStartsAtRest) {
   p.lowpass_cutoff_hz = 5.0;
   FtSensorModel sensor(p, 1);
   // Primed on the first sample: a constant input comes out unchanged from the start.
-  for (int k = 0; k < 10; ++k) EXPECT_NEAR(sensor.Measure(MakeWrench(3, 0, 0, 0, 0, -2)).force_N.x(), 3, 1e-12);
+  for (int k = 0; k < 10; ++k)
+    EXPECT_NEAR(sensor.Measure(MakeWrench(3, 0, 0, 0, 0, -2)).force_N.x(), 3, 1e-12);
 }
 
 TEST(FtSensorModel, LowPassOfEitherOrderIsMinus3dBAtTheCutoff) {
@@ -139,14 +143,15 @@ TEST(FtSensorModel, LowPassOfEitherOrderIsMinus3dBAtTheCutoff) {
     p.lowpass_order = order;
     FtSensorModel sensor(p, 1);
     // Bilinear transform with the cutoff pre-warped: |H(fc)| = 1/sqrt(2) exactly.
-    EXPECT_NEAR(SteadyStateGain(sensor, 10.0, 1000.0), 1.0 / std::sqrt(2.0), 1e-4) << "order " << order;
+    EXPECT_NEAR(SteadyStateGain(sensor, 10.0, 1000.0), 1.0 / std::sqrt(2.0), 1e-4)
+        << "order " << order;
   }
 }
 
 TEST(FtSensorModel, LowPassAttenuatesADecadeAboveTheCutoffAsAButterworthOfItsOrder) {
   // The bilinear map sends f to the analog frequency tan(pi f/fs)/tan(pi fc/fs) in units of fc:
-  // tan(pi 100/1000)/tan(pi 10/1000) = 0.324920/0.031426 = 10.339. Butterworth |H| = 1/sqrt(1 + W^(2n)):
-  // order 1: 1/sqrt(1 + 10.339^2) = 0.09627; order 2: 1/sqrt(1 + 10.339^4) = 0.009354.
+  // tan(pi 100/1000)/tan(pi 10/1000) = 0.324920/0.031426 = 10.339. Butterworth |H| = 1/sqrt(1 +
+  // W^(2n)): order 1: 1/sqrt(1 + 10.339^2) = 0.09627; order 2: 1/sqrt(1 + 10.339^4) = 0.009354.
   const double W = std::tan(kPi * 0.1) / std::tan(kPi * 0.01);
   for (int order : {1, 2}) {
     FtSensorModel::Params p;

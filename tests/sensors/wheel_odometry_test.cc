@@ -37,7 +37,8 @@ TEST(WheelOdometry, EqualWheelAnglesDriveAStraightLineAlongTheHeading) {
 
 TEST(WheelOdometry, OppositeWheelAnglesTurnOnTheSpot) {
   WheelOdometry odo(Nominal());
-  // dphi = (d_r - d_l)/track = 2 r q / track; a quarter turn needs q = (pi/2) 0.5 / 0.2 = 3.927 rad.
+  // dphi = (d_r - d_l)/track = 2 r q / track; a quarter turn needs q = (pi/2) 0.5 / 0.2 = 3.927
+  // rad.
   const double q = (kPi / 2) * 0.5 / (2 * 0.1);
   Drive(odo, -q, q, 50);
   EXPECT_NEAR(odo.pose().x_m, 0.0, 1e-12);
@@ -49,8 +50,9 @@ TEST(WheelOdometry, OppositeWheelAnglesTurnOnTheSpot) {
 }
 
 TEST(WheelOdometry, ArcIntegrationFollowsACircleExactlyEvenWithCoarseUpdates) {
-  // A circle of radius R = 2 m, counter-clockwise, centre at (0, R): after turning theta the pose is
-  // (R sin theta, R (1 - cos theta), theta). Wheel travel: d_l = (R - b/2) theta, d_r = (R + b/2) theta.
+  // A circle of radius R = 2 m, counter-clockwise, centre at (0, R): after turning theta the pose
+  // is (R sin theta, R (1 - cos theta), theta). Wheel travel: d_l = (R - b/2) theta, d_r = (R +
+  // b/2) theta.
   const double R = 2.0, b = 0.5, r = 0.1;
   for (int steps : {4, 1000}) {
     WheelOdometry odo(Nominal());
@@ -96,7 +98,8 @@ TEST(WheelOdometry, QuantizesReadingsToWholeEncoderCounts) {
   EXPECT_EQ(odo.pose().x_m, 0.0);
   odo.Update(0.0275, 0.0275);  // two whole counts: 0.02 rad * 0.1 m = 2 mm
   EXPECT_NEAR(odo.pose().x_m, 0.002, 1e-15);
-  // The error never exceeds one count of travel: drive 1 m in 997 uneven steps, x within r * res = 1 mm.
+  // The error never exceeds one count of travel: drive 1 m in 997 uneven steps, x within r * res =
+  // 1 mm.
   WheelOdometry smooth(p);
   Drive(smooth, 10.0031, 10.0031, 997);
   EXPECT_NEAR(smooth.pose().x_m, 1.00031, 0.1 * 0.01);
@@ -108,7 +111,7 @@ TEST(WheelOdometry, ResetSetsThePoseAndRelatchesTheEncoders) {
   Drive(odo, 5.0, 7.0, 10);
   odo.Reset(Pose2{3.0, -1.0, 4.0});
   EXPECT_NEAR(odo.pose().phi_rad, 4.0 - 2 * kPi, 1e-12);  // wrapped
-  odo.Update(123.0, -45.0);  // latched: no jump
+  odo.Update(123.0, -45.0);                               // latched: no jump
   EXPECT_EQ(odo.pose().x_m, 3.0);
   EXPECT_EQ(odo.pose().y_m, -1.0);
   EXPECT_EQ(odo.v_lin_mps(), 0.0);

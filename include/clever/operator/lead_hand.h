@@ -1,7 +1,7 @@
 #pragma once
 /// The closed-loop part of a lead segment: a spring-damper hand pulling the TCP through waypoints.
-/// It acts on the observation it is given; the reaction delay is applied by the caller (VirtualOperator
-/// passes the observation of reaction_delay ticks ago). See LeadShape for the law.
+/// It acts on the observation it is given; the reaction delay is applied by the caller
+/// (VirtualOperator passes the observation of reaction_delay ticks ago). See LeadShape for the law.
 #include <cstddef>
 
 #include "clever/core/types.h"
@@ -15,9 +15,9 @@ class LeadHand {
   /// Validates `shape` (key "lead").
   explicit LeadHand(const LeadShape& shape);
 
-  /// The hand's wrench in W (moment about the TCP) reacting to `seen`. Advances to the next waypoint when
-  /// `seen` is within the tolerances of the current one (and then pulls toward the next one at once);
-  /// at the last one sets done() (latched) and keeps holding it.
+  /// The hand's wrench in W (moment about the TCP) reacting to `seen`. Advances to the next
+  /// waypoint when `seen` is within the tolerances of the current one (and then pulls toward the
+  /// next one at once); at the last one sets done() (latched) and keeps holding it.
   Wrench Step(const Observation& seen);
 
   bool done() const { return done_; }

@@ -1,11 +1,13 @@
 #pragma once
-/// The script of the virtual operator: a timeline of segments, each a wrench shape over a time window.
-/// Plain data with Validate(); VirtualOperator turns it into integer tick ranges and plays it.
+/// The script of the virtual operator: a timeline of segments, each a wrench shape over a time
+/// window. Plain data with Validate(); VirtualOperator turns it into integer tick ranges and plays
+/// it.
 ///
-/// Wrench components of a segment are given in its `frame` (World, Platform or Tool) and always as a force
-/// and a moment about the TCP; the operator outputs their sum as a world-frame force and a world-frame
-/// moment about the TCP. Overlapping segments add. A segment covers the half-open tick range
-/// [round(start_s/dt), round((start_s + duration_s)/dt)), so back-to-back segments never double up.
+/// Wrench components of a segment are given in its `frame` (World, Platform or Tool) and always as
+/// a force and a moment about the TCP; the operator outputs their sum as a world-frame force and a
+/// world-frame moment about the TCP. Overlapping segments add. A segment covers the half-open tick
+/// range [round(start_s/dt), round((start_s + duration_s)/dt)), so back-to-back segments never
+/// double up.
 #include <string>
 #include <variant>
 #include <vector>
@@ -14,8 +16,8 @@
 
 namespace clever::op {
 
-/// The frame a segment's wrench components are given in. Platform follows the platform yaw (P), Tool
-/// follows the TCP orientation; in every frame the moment is about the TCP.
+/// The frame a segment's wrench components are given in. Platform follows the platform yaw (P),
+/// Tool follows the TCP orientation; in every frame the moment is about the TCP.
 enum class Frame { kWorld, kPlatform, kTool };
 
 /// "world", "platform", "tool".
@@ -37,8 +39,9 @@ struct RampShape {
   void Validate(const std::string& key) const;
 };
 
-/// Per component: offset + amplitude sin(2 pi f t + phase), t = j dt since the segment's start tick.
-/// One frequency and phase for all components; a negative amplitude component is in antiphase.
+/// Per component: offset + amplitude sin(2 pi f t + phase), t = j dt since the segment's start
+/// tick. One frequency and phase for all components; a negative amplitude component is in
+/// antiphase.
 struct SineShape {
   Wrench offset;
   Wrench amplitude;
@@ -47,10 +50,11 @@ struct SineShape {
   void Validate(const std::string& key) const;
 };
 
-/// A sequence of held wrench "symbols", played `repetitions` times from the segment's start. Each symbol:
-/// half-cosine rise over rise_s, hold symbol_duration_s, half-cosine fall over rise_s, then zero for pause_s.
-/// Each of the three durations is rounded to whole ticks. After the pattern the shape is zero; the segment's
-/// duration must not be shorter than the pattern (repetitions * symbols * (2 rise + hold + pause)).
+/// A sequence of held wrench "symbols", played `repetitions` times from the segment's start. Each
+/// symbol: half-cosine rise over rise_s, hold symbol_duration_s, half-cosine fall over rise_s, then
+/// zero for pause_s. Each of the three durations is rounded to whole ticks. After the pattern the
+/// shape is zero; the segment's duration must not be shorter than the pattern (repetitions *
+/// symbols * (2 rise + hold + pause)).
 struct ZigzagShape {
   std::vector<Wrench> symbols;     ///< Non-empty.
   double symbol_duration_s = 1.0;  ///< Hold time at full value, > 0.
@@ -62,8 +66,8 @@ struct ZigzagShape {
   double PatternDuration_s() const;
 };
 
-/// A target pose of the TCP for the lead shape: position in W and yaw (heading of the TCP x axis in the
-/// W x-y plane).
+/// A target pose of the TCP for the lead shape: position in W and yaw (heading of the TCP x axis in
+/// the W x-y plane).
 struct LeadWaypoint {
   double x_m = 0.0;
   double y_m = 0.0;
@@ -71,9 +75,10 @@ struct LeadWaypoint {
   double yaw_rad = 0.0;
 };
 
-/// Closed loop: the hand pulls the TCP toward the waypoints in order through a spring-damper, on what it
-/// observed reaction_delay_s ago. A waypoint counts as reached when the seen TCP is within both tolerances;
-/// the last one is the final target (then lead_done). Force and yaw moment, in W, about the TCP:
+/// Closed loop: the hand pulls the TCP toward the waypoints in order through a spring-damper, on
+/// what it observed reaction_delay_s ago. A waypoint counts as reached when the seen TCP is within
+/// both tolerances; the last one is the final target (then lead_done). Force and yaw moment, in W,
+/// about the TCP:
 ///   F = clampnorm(K (p_target - p_tcp) - C v_tcp, force_limit_N)
 ///   M = (0, 0, clamp(K_r wrap(yaw_target - yaw_tcp) - C_r w_tcp_z, torque_limit_Nm))
 /// The segment's frame must be World (targets are in W).
@@ -94,12 +99,13 @@ struct LeadShape {
 using Shape = std::variant<ConstantShape, RampShape, SineShape, ZigzagShape, LeadShape>;
 
 struct Segment {
-  std::string name;        ///< Free text for logs.
-  double start_s = 0.0;    ///< >= 0
-  double duration_s = 1.0; ///< > 0 (at least one tick)
+  std::string name;         ///< Free text for logs.
+  double start_s = 0.0;     ///< >= 0
+  double duration_s = 1.0;  ///< > 0 (at least one tick)
   Frame frame = Frame::kWorld;
   Shape shape = ConstantShape{};
-  /// Checks the fields that do not depend on the tick period; `key` prefixes the field names in errors.
+  /// Checks the fields that do not depend on the tick period; `key` prefixes the field names in
+  /// errors.
   void Validate(const std::string& key = "segment") const;
 };
 

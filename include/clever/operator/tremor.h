@@ -1,9 +1,10 @@
 #pragma once
-/// Hand tremor: band-limited Gaussian noise on the six wrench components, in W (moment about the TCP).
-/// Each component is white Gaussian noise through a first-order low-pass (discretised exactly, impulse
-/// invariant): y[k] = a y[k-1] + sigma sqrt(1 - a^2) n[k], a = exp(-2 pi f_b dt), n ~ N(0, 1), started from
-/// the stationary distribution, so its std is sigma from the first tick and its autocorrelation at lag
-/// tau is exp(-2 pi f_b tau) (a -3 dB bandwidth of about f_b for f_b << 1/dt).
+/// Hand tremor: band-limited Gaussian noise on the six wrench components, in W (moment about the
+/// TCP). Each component is white Gaussian noise through a first-order low-pass (discretised
+/// exactly, impulse invariant): y[k] = a y[k-1] + sigma sqrt(1 - a^2) n[k], a = exp(-2 pi f_b dt),
+/// n ~ N(0, 1), started from the stationary distribution, so its std is sigma from the first tick
+/// and its autocorrelation at lag tau is exp(-2 pi f_b tau) (a -3 dB bandwidth of about f_b for f_b
+/// << 1/dt).
 #include "clever/core/rng.h"
 #include "clever/core/types.h"
 

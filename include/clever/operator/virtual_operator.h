@@ -1,15 +1,15 @@
 #pragma once
-/// The scripted virtual operator: "a worker's hand on the gripper". Plays a Timeline of wrench segments,
-/// adds optional tremor, and returns each physics tick the wrench the hand applies at the TCP:
-/// a force in W and a moment in W about the TCP (the simulation adapter moves it to the body's centre of
-/// mass for xfrc_applied).
+/// The scripted virtual operator: "a worker's hand on the gripper". Plays a Timeline of wrench
+/// segments, adds optional tremor, and returns each physics tick the wrench the hand applies at the
+/// TCP: a force in W and a moment in W about the TCP (the simulation adapter moves it to the body's
+/// centre of mass for xfrc_applied).
 ///
-/// Times are converted to integer tick ranges once, at construction (round to nearest tick); Step() compares
-/// ticks only. Segment i is active on ticks [start_tick(i), end_tick(i)). Overlapping segments add.
-/// Frames use the current observation (the Tool frame follows the TCP orientation, the Platform frame the
-/// platform yaw); lead segments react to the observation of reaction_delay ticks ago.
-/// Tremor is drawn every tick (so its sequence does not depend on the script) and added on ticks where at
-/// least one segment is active (the hand is on the gripper).
+/// Times are converted to integer tick ranges once, at construction (round to nearest tick); Step()
+/// compares ticks only. Segment i is active on ticks [start_tick(i), end_tick(i)). Overlapping
+/// segments add. Frames use the current observation (the Tool frame follows the TCP orientation,
+/// the Platform frame the platform yaw); lead segments react to the observation of reaction_delay
+/// ticks ago. Tremor is drawn every tick (so its sequence does not depend on the script) and added
+/// on ticks where at least one segment is active (the hand is on the gripper).
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -29,30 +29,32 @@ class VirtualOperator {
     Timeline timeline;
     Tremor::Params tremor;
     double dt_s = 0.001;  ///< Physics tick period, > 0.
-    /// Throws clever::InputError with the field name and the bound: the timeline's own checks, plus each
-    /// segment at least one tick long, sine frequencies below half the tick rate, zigzag patterns that fit
-    /// their segment.
+    /// Throws clever::InputError with the field name and the bound: the timeline's own checks, plus
+    /// each segment at least one tick long, sine frequencies below half the tick rate, zigzag
+    /// patterns that fit their segment.
     void Validate() const;
   };
 
   /// Validates `params`. Tremor draws from Rng(seed, "tremor").
   VirtualOperator(const Params& params, std::uint64_t seed);
 
-  /// Call once per physics tick, ticks consecutive (the first may be any; a gap throws clever::RunError).
-  /// Returns the hand's wrench: force_N in W, torque_Nm = moment in W about the TCP.
+  /// Call once per physics tick, ticks consecutive (the first may be any; a gap throws
+  /// clever::RunError). Returns the hand's wrench: force_N in W, torque_Nm = moment in W about the
+  /// TCP.
   Wrench Step(std::int64_t tick, const Observation& obs);
 
   /// The last returned wrench (W, about the TCP); zero before the first Step().
   const Wrench& last_wrench_W() const { return last_W_; }
-  /// The same wrench expressed in the platform frame P (rotated by the platform yaw), still about the TCP:
-  /// the op_* log columns.
+  /// The same wrench expressed in the platform frame P (rotated by the platform yaw), still about
+  /// the TCP: the op_* log columns.
   const Wrench& last_wrench_P() const { return last_P_; }
 
   /// Indices into timeline.segments of the segments active in the last Step(), ascending.
   const std::vector<std::size_t>& active_segments() const { return active_; }
   bool active() const { return !active_.empty(); }
 
-  /// Whether every lead segment of the timeline has reached its final target (false if there is none).
+  /// Whether every lead segment of the timeline has reached its final target (false if there is
+  /// none).
   bool lead_done() const;
   /// Whether lead segment `segment` has reached its final target (false for other shapes).
   bool lead_done(std::size_t segment) const;

@@ -1,7 +1,7 @@
 #pragma once
-/// A discrete Butterworth low-pass of order 1 or 2 for one channel: the analog prototype mapped by the
-/// bilinear transform with the cutoff pre-warped, so the gain is exactly 1 at DC and 1/sqrt(2) at `cutoff_hz`.
-/// Pure code, no allocation: safe in the step loop.
+/// A discrete Butterworth low-pass of order 1 or 2 for one channel: the analog prototype mapped by
+/// the bilinear transform with the cutoff pre-warped, so the gain is exactly 1 at DC and 1/sqrt(2)
+/// at `cutoff_hz`. Pure code, no allocation: safe in the step loop.
 
 namespace clever::sensors {
 
@@ -18,8 +18,8 @@ class ButterworthLowPass {
   /// Validates `params`.
   explicit ButterworthLowPass(const Params& params);
 
-  /// Filters one sample. The first sample after construction or Reset() sets the filter at rest on that
-  /// value (as if it had been held forever), so there is no start-up transient from zero.
+  /// Filters one sample. The first sample after construction or Reset() sets the filter at rest on
+  /// that value (as if it had been held forever), so there is no start-up transient from zero.
   double Filter(double x);
 
   /// Forgets the history; the next sample primes the state again.

@@ -1,17 +1,18 @@
 #pragma once
 /// Model of the wrist force/torque sensor over the ideal MuJoCo reading.
 ///
-/// Frame and sign: the input and the output are expressed in the sensor frame S, torque about the origin of S.
-/// The sign is MuJoCo's: the wrench the parent (arm side) exerts on the child subtree (gripper side). A hand
-/// pushing the gripper with +20 N along W y reads about -20 N along y (for S aligned with W); the gripper's
-/// own weight reads +m g along S z when S z points up.
+/// Frame and sign: the input and the output are expressed in the sensor frame S, torque about the
+/// origin of S. The sign is MuJoCo's: the wrench the parent (arm side) exerts on the child subtree
+/// (gripper side). A hand pushing the gripper with +20 N along W y reads about -20 N along y (for S
+/// aligned with W); the gripper's own weight reads +m g along S z when S z points up.
 ///
 /// Signal chain, per sample, in the order of a real sensor (analog gauges, ADC, digital filter):
-///   raw = ideal + bias + noise      (bias constant; noise Gaussian, independent per axis and sample)
-///   adc = clamp(raw, -range, range) (per axis; saturated() reports whether any axis was clipped)
-///   out = low-pass(adc)             (optional Butterworth, discretised at sample_rate_hz)
-/// Clipping comes before the filter because the ADC clips what the gauges deliver; the filter then smooths
-/// the clipped signal, so a saturated sample is flagged even if the filtered output is below the range.
+///   raw = ideal + bias + noise      (bias constant; noise Gaussian, independent per axis and
+///   sample) adc = clamp(raw, -range, range) (per axis; saturated() reports whether any axis was
+///   clipped) out = low-pass(adc)             (optional Butterworth, discretised at sample_rate_hz)
+/// Clipping comes before the filter because the ADC clips what the gauges deliver; the filter then
+/// smooths the clipped signal, so a saturated sample is flagged even if the filtered output is
+/// below the range.
 #include <array>
 #include <cstdint>
 
@@ -24,12 +25,13 @@ namespace clever::sensors {
 class FtSensorModel {
  public:
   struct Params {
-    Eigen::Vector3d bias_force_N = Eigen::Vector3d::Zero();    ///< Offset added to the force, in S.
-    Eigen::Vector3d bias_torque_Nm = Eigen::Vector3d::Zero();  ///< Offset added to the torque, in S.
-    double noise_force_N = 0.0;     ///< Gaussian standard deviation per force axis (>= 0).
-    double noise_torque_Nm = 0.0;   ///< Gaussian standard deviation per torque axis (>= 0).
-    double range_force_N = 400.0;   ///< Full scale per force axis (> 0): |f_i| is clamped to it.
-    double range_torque_Nm = 40.0;  ///< Full scale per torque axis (> 0).
+    Eigen::Vector3d bias_force_N = Eigen::Vector3d::Zero();  ///< Offset added to the force, in S.
+    Eigen::Vector3d bias_torque_Nm =
+        Eigen::Vector3d::Zero();     ///< Offset added to the torque, in S.
+    double noise_force_N = 0.0;      ///< Gaussian standard deviation per force axis (>= 0).
+    double noise_torque_Nm = 0.0;    ///< Gaussian standard deviation per torque axis (>= 0).
+    double range_force_N = 400.0;    ///< Full scale per force axis (> 0): |f_i| is clamped to it.
+    double range_torque_Nm = 40.0;   ///< Full scale per torque axis (> 0).
     double lowpass_cutoff_hz = 0.0;  ///< 0 = no filter; else in (0, sample_rate_hz / 2).
     int lowpass_order = 2;           ///< Butterworth order, 1 or 2 (used when the filter is on).
     double sample_rate_hz = 1000.0;  ///< Rate at which Measure() is called (> 0).

@@ -1,7 +1,8 @@
 #pragma once
-/// Limits a platform velocity command per control tick: first the speed bounds, then the acceleration
-/// bounds relative to the last output. Linear and angular parts are limited independently (so a clamp may
-/// change the curvature of the commanded motion), as a diff-drive base controller does.
+/// Limits a platform velocity command per control tick: first the speed bounds, then the
+/// acceleration bounds relative to the last output. Linear and angular parts are limited
+/// independently (so a clamp may change the curvature of the commanded motion), as a diff-drive
+/// base controller does.
 #include "clever/sensors/wheel_kinematics.h"
 
 namespace clever::sensors {

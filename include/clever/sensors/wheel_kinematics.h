@@ -1,8 +1,9 @@
 #pragma once
 /// Differential drive kinematics between the platform velocity in P and the two wheel rates.
 ///
-/// Conventions: v_lin_mps along P x (forward), v_rot_radps about P z (counter-clockwise positive); wheel
-/// rates in rad/s, positive when the wheel rolls the platform forward. Left wheel at +track/2 along P y.
+/// Conventions: v_lin_mps along P x (forward), v_rot_radps about P z (counter-clockwise positive);
+/// wheel rates in rad/s, positive when the wheel rolls the platform forward. Left wheel at +track/2
+/// along P y.
 ///   inverse:  w_l = (v - w_z track/2) / r,   w_r = (v + w_z track/2) / r
 ///   forward:  v = r (w_r + w_l) / 2,         w_z = r (w_r - w_l) / track
 namespace clever::sensors {
