@@ -30,7 +30,8 @@ PayloadParams Truth() {
 
 std::vector<CalibrationSample> EightPoseSamples() {
   std::vector<CalibrationSample> samples;
-  for (const auto& R : clever::calibration::DefaultCalibrationOrientations(GripperDown(), clever::kPi / 2.0, 8)) {
+  for (const auto& R :
+       clever::calibration::DefaultCalibrationOrientations(GripperDown(), clever::kPi / 2.0, 8)) {
     samples.push_back({R, clever::calibration::PredictReading(Truth(), R)});
   }
   return samples;
@@ -60,7 +61,9 @@ void BM_OnlineRlsUpdate(benchmark::State& state) {
   clever::calibration::OnlinePayloadSample s;
   std::vector<clever::calibration::OnlinePayloadSample> sweep;
   for (int k = 0; k < 64; ++k) {
-    s.R_WS = GripperDown() * Eigen::AngleAxisd(0.02 * k, Eigen::Vector3d(1, 0.5, 0).normalized()).toRotationMatrix();
+    s.R_WS =
+        GripperDown() *
+        Eigen::AngleAxisd(0.02 * k, Eigen::Vector3d(1, 0.5, 0).normalized()).toRotationMatrix();
     s.reading_S = clever::calibration::PredictReading(Truth(), s.R_WS);
     sweep.push_back(s);
   }

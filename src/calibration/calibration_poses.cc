@@ -19,10 +19,12 @@ std::string Num(double x) {
   return buf;
 }
 
-// Gravity directions in S for one layout: `centre` copies of the home direction a, `antipode` of -a, and a ring of
-// `ring` directions at polar angle `ring_rad` from a.
-std::vector<Eigen::Vector3d> Layout(const Eigen::Vector3d& a, int centre, int antipode, int ring, double ring_rad) {
-  const Eigen::Vector3d helper = std::abs(a.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+// Gravity directions in S for one layout: `centre` copies of the home direction a, `antipode` of
+// -a, and a ring of `ring` directions at polar angle `ring_rad` from a.
+std::vector<Eigen::Vector3d> Layout(const Eigen::Vector3d& a, int centre, int antipode, int ring,
+                                    double ring_rad) {
+  const Eigen::Vector3d helper =
+      std::abs(a.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   const Eigen::Vector3d e1 = helper.cross(a).normalized();
   const Eigen::Vector3d e2 = a.cross(e1);
   std::vector<Eigen::Vector3d> d;
@@ -36,9 +38,10 @@ std::vector<Eigen::Vector3d> Layout(const Eigen::Vector3d& a, int centre, int an
   return d;
 }
 
-// R_WS = R_WS_home R_tilt with R_tilt the smallest rotation that turns the home gravity direction a into d
-// (gravity in S is R_tilt^T a = d, and the tilt angle is the angle between a and d).
-std::vector<Eigen::Matrix3d> ToOrientations(const Eigen::Matrix3d& R_WS_home, const Eigen::Vector3d& a,
+// R_WS = R_WS_home R_tilt with R_tilt the smallest rotation that turns the home gravity direction a
+// into d (gravity in S is R_tilt^T a = d, and the tilt angle is the angle between a and d).
+std::vector<Eigen::Matrix3d> ToOrientations(const Eigen::Matrix3d& R_WS_home,
+                                            const Eigen::Vector3d& a,
                                             const std::vector<Eigen::Vector3d>& d) {
   std::vector<Eigen::Matrix3d> out;
   out.reserve(d.size());
@@ -61,16 +64,18 @@ PoseSetCondition ConditionOfPoseSet(const std::vector<Eigen::Matrix3d>& R_WS_set
   return {ConditionNumber(A_force), ConditionNumber(A_torque)};
 }
 
-std::vector<Eigen::Matrix3d> DefaultCalibrationOrientations(const Eigen::Matrix3d& R_WS_home, double max_tilt_rad,
-                                                            int count) {
+std::vector<Eigen::Matrix3d> DefaultCalibrationOrientations(const Eigen::Matrix3d& R_WS_home,
+                                                            double max_tilt_rad, int count) {
   if (count < kMinCalibrationPoses || count > kMaxCalibrationPoses) {
-    throw InputError("calibration pose count must be in [" + std::to_string(kMinCalibrationPoses) + ", " +
-                     std::to_string(kMaxCalibrationPoses) + "], got " + std::to_string(count));
+    throw InputError("calibration pose count must be in [" + std::to_string(kMinCalibrationPoses) +
+                     ", " + std::to_string(kMaxCalibrationPoses) + "], got " +
+                     std::to_string(count));
   }
   if (!(max_tilt_rad > 0.0 && max_tilt_rad <= kPi + 1e-12)) {
     throw InputError("max_tilt_rad must be in (0, pi], got " + Num(max_tilt_rad));
   }
-  if (!R_WS_home.allFinite() || (R_WS_home.transpose() * R_WS_home - Eigen::Matrix3d::Identity()).norm() > 1e-6 ||
+  if (!R_WS_home.allFinite() ||
+      (R_WS_home.transpose() * R_WS_home - Eigen::Matrix3d::Identity()).norm() > 1e-6 ||
       R_WS_home.determinant() < 0.0) {
     throw InputError("R_WS_home is not a rotation");
   }
@@ -98,8 +103,9 @@ std::vector<Eigen::Matrix3d> DefaultCalibrationOrientations(const Eigen::Matrix3
   }
   const double limit = PayloadCalibrationParams{}.max_condition_number;
   if (!(best_worst <= limit)) {
-    throw InputError("a max tilt of " + Num(max_tilt_rad * 180.0 / kPi) + " deg gives at best a pose set with " +
-                     "condition number " + Num(best_worst) + " > " + Num(limit) +
+    throw InputError("a max tilt of " + Num(max_tilt_rad * 180.0 / kPi) +
+                     " deg gives at best a pose set with " + "condition number " + Num(best_worst) +
+                     " > " + Num(limit) +
                      ", which the calibration would refuse: allow a larger tilt from home");
   }
   return ToOrientations(R_WS_home, a, best);

@@ -2,8 +2,9 @@
 
 namespace clever::calibration {
 
-Wrench UserWrench_P_aboutTcp(const PayloadParams& params, const Eigen::Matrix3d& R_WS, const Wrench& reading_S,
-                             const Transform& X_PS, const Eigen::Vector3d& p_S_tcp) {
+Wrench UserWrench_P_aboutTcp(const PayloadParams& params, const Eigen::Matrix3d& R_WS,
+                             const Wrench& reading_S, const Transform& X_PS,
+                             const Eigen::Vector3d& p_S_tcp) {
   const Wrench ext_S = ExternalWrench_S(params, R_WS, reading_S);
   const Eigen::Vector3d F_hand_S_N = -ext_S.force_N;
   const Eigen::Vector3d M_hand_S_Nm = -ext_S.torque_Nm;  // about S's origin

@@ -39,7 +39,8 @@ const char* ToString(OnlineUpdateStatus status) {
 void OnlinePayloadEstimator::Params::Validate() const {
   if (!(forgetting_factor > 0.0 && forgetting_factor <= 1.0)) {
     char buf[128];
-    std::snprintf(buf, sizeof(buf), "OnlinePayloadEstimator: forgetting_factor must be in (0, 1], got %g",
+    std::snprintf(buf, sizeof(buf),
+                  "OnlinePayloadEstimator: forgetting_factor must be in (0, 1], got %g",
                   forgetting_factor);
     throw InputError(buf);
   }
@@ -77,12 +78,14 @@ PayloadParams OnlinePayloadEstimator::Estimate() const {
   p.f_bias_N = bias_.f_bias_N;
   p.t_bias_Nm = bias_.t_bias_Nm;
   p.mass_kg = state_.theta_kg_kgm(0);
-  p.com_S_m = std::abs(p.mass_kg) > 1e-9 ? Eigen::Vector3d(state_.theta_kg_kgm.tail<3>() / p.mass_kg)
-                                         : Eigen::Vector3d::Zero();
+  p.com_S_m = std::abs(p.mass_kg) > 1e-9
+                  ? Eigen::Vector3d(state_.theta_kg_kgm.tail<3>() / p.mass_kg)
+                  : Eigen::Vector3d::Zero();
   return p;
 }
 
-OnlineUpdateResult OnlinePayloadEstimator::Update(const OnlinePayloadSample& sample, bool contact_possible) {
+OnlineUpdateResult OnlinePayloadEstimator::Update(const OnlinePayloadSample& sample,
+                                                  bool contact_possible) {
   OnlineUpdateResult result;
   const Eigen::Vector3d g_S = sample.R_WS.transpose() * GravityAcceleration_W();
   Eigen::Matrix<double, 6, 4> H = Eigen::Matrix<double, 6, 4>::Zero();
@@ -108,21 +111,26 @@ OnlineUpdateResult OnlinePayloadEstimator::Update(const OnlinePayloadSample& sam
   }
   const Eigen::Matrix<double, 6, 6> HPHt = H * state_.P * H.transpose();
   const double force_gate_N =
-      params_.contact_force_threshold_N + params_.contact_gate_sigmas * std::sqrt(HPHt.topLeftCorner<3, 3>().trace());
-  const double torque_gate_Nm = params_.contact_torque_threshold_Nm +
-                                params_.contact_gate_sigmas * std::sqrt(HPHt.bottomRightCorner<3, 3>().trace());
+      params_.contact_force_threshold_N +
+      params_.contact_gate_sigmas * std::sqrt(HPHt.topLeftCorner<3, 3>().trace());
+  const double torque_gate_Nm =
+      params_.contact_torque_threshold_Nm +
+      params_.contact_gate_sigmas * std::sqrt(HPHt.bottomRightCorner<3, 3>().trace());
   if (!(r.head<3>().norm() <= force_gate_N) || !(r.tail<3>().norm() <= torque_gate_Nm)) {
     return refuse(OnlineUpdateStatus::kContactDetected);
   }
 
   // Whitened rows: measurement covariance I.
   Eigen::Matrix<double, 6, 1> w;
-  w << Eigen::Vector3d::Constant(1.0 / params_.force_noise_sd_N), Eigen::Vector3d::Constant(1.0 / params_.torque_noise_sd_Nm);
+  w << Eigen::Vector3d::Constant(1.0 / params_.force_noise_sd_N),
+      Eigen::Vector3d::Constant(1.0 / params_.torque_noise_sd_Nm);
   const Eigen::Matrix<double, 6, 4> Hw = w.asDiagonal() * H;
   const Eigen::Matrix<double, 6, 1> rw = w.asDiagonal() * r;
   const double lambda = params_.forgetting_factor;
-  const Eigen::Matrix<double, 6, 6> S = lambda * Eigen::Matrix<double, 6, 6>::Identity() + Hw * state_.P * Hw.transpose();
-  const Eigen::Matrix<double, 4, 6> K = (S.ldlt().solve(Hw * state_.P)).transpose();  // P Hw^T S^-1 (S, P symmetric)
+  const Eigen::Matrix<double, 6, 6> S =
+      lambda * Eigen::Matrix<double, 6, 6>::Identity() + Hw * state_.P * Hw.transpose();
+  const Eigen::Matrix<double, 4, 6> K =
+      (S.ldlt().solve(Hw * state_.P)).transpose();  // P Hw^T S^-1 (S, P symmetric)
   state_.theta_kg_kgm += K * rw;
   Eigen::Matrix4d P = (state_.P - K * Hw * state_.P) / lambda;
   P = 0.5 * (P + P.transpose());

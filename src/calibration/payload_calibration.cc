@@ -33,7 +33,8 @@ std::string Deg(double angle_rad) {
   return buf;
 }
 
-// Axes come out of an SVD with either sign: make the largest component positive so messages are reproducible.
+// Axes come out of an SVD with either sign: make the largest component positive so messages are
+// reproducible.
 Eigen::Vector3d SignFixed(const Eigen::Vector3d& v) {
   Eigen::Index i = 0;
   v.cwiseAbs().maxCoeff(&i);
@@ -55,10 +56,12 @@ Eigen::Vector3d Perpendicular(const Eigen::Vector3d& v) {
 void CheckSamples(const std::vector<CalibrationSample>& samples) {
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const CalibrationSample& s = samples[i];
-    const double orthogonality_error = (s.R_WS.transpose() * s.R_WS - Eigen::Matrix3d::Identity()).norm();
+    const double orthogonality_error =
+        (s.R_WS.transpose() * s.R_WS - Eigen::Matrix3d::Identity()).norm();
     if (!s.R_WS.allFinite() || orthogonality_error > 1e-6 || s.R_WS.determinant() < 0.0) {
-      throw InputError("calibration sample " + std::to_string(i) + ": R_WS is not a rotation (|R^T R - I| = " +
-                       Num(orthogonality_error) + ", det = " + Num(s.R_WS.determinant()) + ")");
+      throw InputError("calibration sample " + std::to_string(i) +
+                       ": R_WS is not a rotation (|R^T R - I| = " + Num(orthogonality_error) +
+                       ", det = " + Num(s.R_WS.determinant()) + ")");
     }
     if (!s.reading_S.force_N.allFinite() || !s.reading_S.torque_Nm.allFinite()) {
       throw InputError("calibration sample " + std::to_string(i) + ": the reading is not finite");
@@ -66,11 +69,14 @@ void CheckSamples(const std::vector<CalibrationSample>& samples) {
   }
 }
 
-// Mean gravity direction in S (the first one when they cancel) and the largest angle of any from it.
-void GravitySpread(const std::vector<CalibrationSample>& samples, Eigen::Vector3d* mean_S, double* max_angle_rad) {
+// Mean gravity direction in S (the first one when they cancel) and the largest angle of any from
+// it.
+void GravitySpread(const std::vector<CalibrationSample>& samples, Eigen::Vector3d* mean_S,
+                   double* max_angle_rad) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (const auto& s : samples) sum += GravityDirection_S(s.R_WS);
-  *mean_S = sum.norm() > 1e-9 ? Eigen::Vector3d(sum.normalized()) : GravityDirection_S(samples.front().R_WS);
+  *mean_S = sum.norm() > 1e-9 ? Eigen::Vector3d(sum.normalized())
+                              : GravityDirection_S(samples.front().R_WS);
   *max_angle_rad = 0.0;
   for (const auto& s : samples) {
     const double c = std::clamp(GravityDirection_S(s.R_WS).dot(*mean_S), -1.0, 1.0);
@@ -95,7 +101,8 @@ LeastSquares Solve(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) {
   return out;
 }
 
-void FillResiduals(const std::vector<CalibrationSample>& samples, PayloadCalibrationResult* result) {
+void FillResiduals(const std::vector<CalibrationSample>& samples,
+                   PayloadCalibrationResult* result) {
   double sum_f2 = 0.0, sum_t2 = 0.0;
   result->residuals_S.clear();
   result->residuals_S.reserve(samples.size());
@@ -113,7 +120,8 @@ void FillResiduals(const std::vector<CalibrationSample>& samples, PayloadCalibra
 void CheckMass(double mass_kg, const PayloadCalibrationParams& params) {
   if (!(mass_kg >= params.min_mass_kg)) {
     throw InputError("estimated mass " + Num(mass_kg) + " kg is below " + Num(params.min_mass_kg) +
-                     " kg: the readings may use the opposite sign convention (expected: the wrench the arm exerts "
+                     " kg: the readings may use the opposite sign convention (expected: the wrench "
+                     "the arm exerts "
                      "on the gripper, +m g along S's z when z points up)");
   }
 }
@@ -132,9 +140,10 @@ PayloadCalibrationResult CalibratePayload(const std::vector<CalibrationSample>& 
   params.Validate();
   const int n = static_cast<int>(samples.size());
   if (n < 3) {
-    throw InputError("payload calibration needs at least 3 orientations, got " + std::to_string(n) + ": add " +
-                     std::to_string(3 - n) +
-                     " more with a different gravity direction in the sensor frame (6 or more recommended)");
+    throw InputError(
+        "payload calibration needs at least 3 orientations, got " + std::to_string(n) + ": add " +
+        std::to_string(3 - n) +
+        " more with a different gravity direction in the sensor frame (6 or more recommended)");
   }
   CheckSamples(samples);
 
@@ -152,12 +161,13 @@ PayloadCalibrationResult CalibratePayload(const std::vector<CalibrationSample>& 
     Eigen::Vector3d mean_S;
     double spread_rad = 0.0;
     GravitySpread(samples, &mean_S, &spread_rad);
-    throw InputError("the " + std::to_string(n) + " orientations keep gravity within " +
-                     Deg(spread_rad) + " deg of one direction in the sensor frame, " + Vec(mean_S) +
-                     ", so the mass cannot be told from the force bias (" +
-                     ConditionText("force", force.condition_number, params.max_condition_number) +
-                     "): add an orientation that tilts the gravity direction in S away from that direction "
-                     "(30 deg or more)");
+    throw InputError(
+        "the " + std::to_string(n) + " orientations keep gravity within " + Deg(spread_rad) +
+        " deg of one direction in the sensor frame, " + Vec(mean_S) +
+        ", so the mass cannot be told from the force bias (" +
+        ConditionText("force", force.condition_number, params.max_condition_number) +
+        "): add an orientation that tilts the gravity direction in S away from that direction "
+        "(30 deg or more)");
   }
   const LeastSquares torque = Solve(A_torque, b_torque);
   if (!(torque.condition_number <= params.max_condition_number)) {
@@ -166,10 +176,13 @@ PayloadCalibrationResult CalibratePayload(const std::vector<CalibrationSample>& 
     GravitySpread(samples, &mean_S, &spread_rad);
     const Eigen::Vector3d weak_axis_S = SignFixed(torque.weakest_direction.tail<3>().normalized());
     Eigen::Vector3d normal_S = weak_axis_S.cross(mean_S);
-    normal_S = SignFixed(normal_S.norm() > 1e-6 ? Eigen::Vector3d(normal_S.normalized()) : Perpendicular(weak_axis_S));
-    throw InputError("the " + std::to_string(n) + " orientations leave gravity in one plane in the sensor frame " +
-                     "(normal " + Vec(normal_S) + "), with too little spread in it to find the centre of gravity " +
-                     "along " + Vec(weak_axis_S) + " (" +
+    normal_S = SignFixed(normal_S.norm() > 1e-6 ? Eigen::Vector3d(normal_S.normalized())
+                                                : Perpendicular(weak_axis_S));
+    throw InputError("the " + std::to_string(n) +
+                     " orientations leave gravity in one plane in the sensor frame " + "(normal " +
+                     Vec(normal_S) +
+                     "), with too little spread in it to find the centre of gravity " + "along " +
+                     Vec(weak_axis_S) + " (" +
                      ConditionText("torque", torque.condition_number, params.max_condition_number) +
                      "): add an orientation with the gravity direction out of that plane");
   }
@@ -188,13 +201,16 @@ PayloadCalibrationResult CalibratePayload(const std::vector<CalibrationSample>& 
 }
 
 PayloadCalibrationResult CalibrateMassOnly(const std::vector<CalibrationSample>& samples,
-                                           const SensorBias& fixed_bias, const PayloadCalibrationParams& params) {
+                                           const SensorBias& fixed_bias,
+                                           const PayloadCalibrationParams& params) {
   params.Validate();
   const int n = static_cast<int>(samples.size());
   if (n < 2) {
-    throw InputError("mass-only re-calibration needs at least 2 orientations with non-parallel gravity directions "
-                     "in the sensor frame, got " +
-                     std::to_string(n) + ": add an orientation that tilts the gripper (30 deg or more)");
+    throw InputError(
+        "mass-only re-calibration needs at least 2 orientations with non-parallel gravity "
+        "directions "
+        "in the sensor frame, got " +
+        std::to_string(n) + ": add an orientation that tilts the gripper (30 deg or more)");
   }
   CheckSamples(samples);
 
@@ -214,12 +230,13 @@ PayloadCalibrationResult CalibrateMassOnly(const std::vector<CalibrationSample>&
     Eigen::Vector3d mean_S;
     double spread_rad = 0.0;
     GravitySpread(samples, &mean_S, &spread_rad);
-    throw InputError("the " + std::to_string(n) + " orientations keep gravity within " +
-                     Deg(spread_rad) + " deg of " + Vec(mean_S) +
-                     " in the sensor frame, so the centre of gravity along that axis is undetermined (" +
-                     ConditionText("torque", torque.condition_number, params.max_condition_number) +
-                     "): add an orientation that tilts the gravity direction in S away from that axis "
-                     "(30 deg or more)");
+    throw InputError(
+        "the " + std::to_string(n) + " orientations keep gravity within " + Deg(spread_rad) +
+        " deg of " + Vec(mean_S) +
+        " in the sensor frame, so the centre of gravity along that axis is undetermined (" +
+        ConditionText("torque", torque.condition_number, params.max_condition_number) +
+        "): add an orientation that tilts the gravity direction in S away from that axis "
+        "(30 deg or more)");
   }
 
   PayloadCalibrationResult result;

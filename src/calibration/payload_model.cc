@@ -25,7 +25,8 @@ Wrench PredictReading(const PayloadParams& params, const Eigen::Matrix3d& R_WS) 
   return w;
 }
 
-Wrench ExternalWrench_S(const PayloadParams& params, const Eigen::Matrix3d& R_WS, const Wrench& reading_S) {
+Wrench ExternalWrench_S(const PayloadParams& params, const Eigen::Matrix3d& R_WS,
+                        const Wrench& reading_S) {
   const Wrench predicted = PredictReading(params, R_WS);
   Wrench w;
   w.force_N = reading_S.force_N - predicted.force_N;

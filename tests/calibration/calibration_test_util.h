@@ -1,5 +1,6 @@
 #pragma once
-// Helpers shared by the calibration tests: synthetic readings in the sensor's convention (payload_model.h).
+// Helpers shared by the calibration tests: synthetic readings in the sensor's convention
+// (payload_model.h).
 #include <Eigen/Geometry>
 #include <vector>
 
@@ -22,7 +23,8 @@ inline Eigen::Matrix3d Rot(double angle_rad, const Eigen::Vector3d& axis) {
 // Bias of several N and a few tenths of N m, as a real sensor drifts.
 inline SensorBias TypicalBias() { return {{3.2, -4.1, 5.5}, {0.31, -0.22, 0.15}}; }
 
-inline PayloadParams Payload(double mass_kg, const Eigen::Vector3d& com_S_m, const SensorBias& bias = TypicalBias()) {
+inline PayloadParams Payload(double mass_kg, const Eigen::Vector3d& com_S_m,
+                             const SensorBias& bias = TypicalBias()) {
   PayloadParams p;
   p.f_bias_N = bias.f_bias_N;
   p.t_bias_Nm = bias.t_bias_Nm;
@@ -32,8 +34,8 @@ inline PayloadParams Payload(double mass_kg, const Eigen::Vector3d& com_S_m, con
 }
 
 // One raw reading with independent Gaussian noise per component.
-inline Wrench NoisyReading(const PayloadParams& truth, const Eigen::Matrix3d& R_WS, double force_sd_N,
-                           double torque_sd_Nm, Rng& rng) {
+inline Wrench NoisyReading(const PayloadParams& truth, const Eigen::Matrix3d& R_WS,
+                           double force_sd_N, double torque_sd_Nm, Rng& rng) {
   Wrench w = PredictReading(truth, R_WS);
   for (int k = 0; k < 3; ++k) {
     w.force_N(k) += rng.Normal(0.0, force_sd_N);
@@ -43,10 +45,9 @@ inline Wrench NoisyReading(const PayloadParams& truth, const Eigen::Matrix3d& R_
 }
 
 // Calibration samples: at each orientation the mean of `averaged` raw readings.
-inline std::vector<CalibrationSample> AveragedSamples(const PayloadParams& truth,
-                                                      const std::vector<Eigen::Matrix3d>& orientations,
-                                                      int averaged, double force_sd_N, double torque_sd_Nm,
-                                                      Rng& rng) {
+inline std::vector<CalibrationSample> AveragedSamples(
+    const PayloadParams& truth, const std::vector<Eigen::Matrix3d>& orientations, int averaged,
+    double force_sd_N, double torque_sd_Nm, Rng& rng) {
   std::vector<CalibrationSample> out;
   for (const auto& R_WS : orientations) {
     CalibrationSample s;
@@ -61,8 +62,8 @@ inline std::vector<CalibrationSample> AveragedSamples(const PayloadParams& truth
   return out;
 }
 
-inline std::vector<CalibrationSample> ExactSamples(const PayloadParams& truth,
-                                                   const std::vector<Eigen::Matrix3d>& orientations) {
+inline std::vector<CalibrationSample> ExactSamples(
+    const PayloadParams& truth, const std::vector<Eigen::Matrix3d>& orientations) {
   std::vector<CalibrationSample> out;
   for (const auto& R_WS : orientations) out.push_back({R_WS, PredictReading(truth, R_WS)});
   return out;

@@ -19,8 +19,9 @@ using testing::Rot;
 
 constexpr double kDt_s = 0.01;  // 100 Hz readings
 
-// A slow wrist sweep: two tilts of up to 0.6 rad about S's x and y at 0.5 and 0.37 rad/s phase rates (peak
-// angular speed about 0.6 * 0.5 + 0.6 * 0.37 = 0.52 rad/s at worst, mostly below 0.4 rad/s).
+// A slow wrist sweep: two tilts of up to 0.6 rad about S's x and y at 0.5 and 0.37 rad/s phase
+// rates (peak angular speed about 0.6 * 0.5 + 0.6 * 0.37 = 0.52 rad/s at worst, mostly below 0.4
+// rad/s).
 Eigen::Matrix3d SweepOrientation(double t_s) {
   return GripperDownHome() * Rot(0.6 * std::sin(0.5 * t_s), {1, 0, 0}) *
          Rot(0.6 * std::sin(0.37 * t_s + 1.0), {0, 1, 0});
@@ -36,7 +37,8 @@ OnlinePayloadSample SweepSample(const PayloadParams& truth, double t_s, Rng& rng
   OnlinePayloadSample s;
   s.R_WS = SweepOrientation(t_s);
   s.reading_S = testing::NoisyReading(truth, s.R_WS, 0.5, 0.02, rng);
-  s.reading_S.force_N -= hand_force_S_N;  // the sensor reads minus the hand's force (payload_model.h)
+  s.reading_S.force_N -=
+      hand_force_S_N;  // the sensor reads minus the hand's force (payload_model.h)
   s.w_WS_radps = AngularVelocity_S(t_s);
   s.wdot_WS_radps2 = (AngularVelocity_S(t_s + kDt_s) - s.w_WS_radps) / kDt_s;
   return s;
@@ -49,23 +51,27 @@ OnlinePayloadEstimator::Params SlowParams() {
 }
 
 // Runs the sweep from t0 for n samples with no contact; returns how many were accepted.
-int RunSweep(OnlinePayloadEstimator& est, const PayloadParams& truth, double t0_s, int n, Rng& rng) {
+int RunSweep(OnlinePayloadEstimator& est, const PayloadParams& truth, double t0_s, int n,
+             Rng& rng) {
   int accepted = 0;
-  for (int k = 0; k < n; ++k) accepted += est.Update(SweepSample(truth, t0_s + k * kDt_s, rng), false).updated;
+  for (int k = 0; k < n; ++k)
+    accepted += est.Update(SweepSample(truth, t0_s + k * kDt_s, rng), false).updated;
   return accepted;
 }
 
 TEST(OnlinePayloadEstimator, ConvergesFromAWrongStartWhileTheWristSweepsSlowly) {
   Rng rng(3, "online_noise");
   const PayloadParams truth = Payload(3.5, {0.03, -0.02, 0.14});
-  const PayloadParams start = Payload(2.0, {0.0, 0.0, 0.10});  // 1.5 kg and 5 cm off; bias already known
+  const PayloadParams start =
+      Payload(2.0, {0.0, 0.0, 0.10});  // 1.5 kg and 5 cm off; bias already known
   OnlinePayloadEstimator est(SlowParams(), start);
   const int accepted = RunSweep(est, truth, 0.0, 6000, rng);
   const PayloadParams e = est.Estimate();
   const double mass_err_kg = std::abs(e.mass_kg - truth.mass_kg);
   const double cog_err_m = (e.com_S_m - truth.com_S_m).norm();
-  std::printf("online RLS after 60 s at 100 Hz: %d/6000 accepted, mass error %.2f g, CoG error %.3f mm\n",
-              accepted, mass_err_kg * 1e3, cog_err_m * 1e3);
+  std::printf(
+      "online RLS after 60 s at 100 Hz: %d/6000 accepted, mass error %.2f g, CoG error %.3f mm\n",
+      accepted, mass_err_kg * 1e3, cog_err_m * 1e3);
   EXPECT_EQ(accepted, 6000);  // the wide gate of a large covariance lets the wrong start converge
   EXPECT_LE(mass_err_kg, std::max(0.01 * truth.mass_kg, 0.020));
   EXPECT_LE(cog_err_m, 0.003);
@@ -86,11 +92,12 @@ TEST(OnlinePayloadEstimator, HoldsStillWhileContactIsScriptedOrDetected) {
   }
   EXPECT_EQ(est.state().theta_kg_kgm, before);
 
-  // Unscripted contact of 10 N: the residual (about 10 N) exceeds the 3 N threshold plus the now small
-  // uncertainty term, so it is detected and ignored.
+  // Unscripted contact of 10 N: the residual (about 10 N) exceeds the 3 N threshold plus the now
+  // small uncertainty term, so it is detected and ignored.
   for (int k = 0; k < 300; ++k) {
     const auto r = est.Update(SweepSample(truth, 43.0 + k * kDt_s, rng, {10, 0, 0}), false);
-    ASSERT_TRUE(r.contact_detected) << "sample " << k << ", residual " << r.force_residual_S_N.norm() << " N";
+    ASSERT_TRUE(r.contact_detected)
+        << "sample " << k << ", residual " << r.force_residual_S_N.norm() << " N";
     EXPECT_FALSE(r.updated);
     EXPECT_STREQ(ToString(r.status), "contact detected");
   }
@@ -128,7 +135,8 @@ TEST(OnlinePayloadEstimator, AfterAGraspACovarianceResetLetsItFollowTheNewPayloa
   RunSweep(est, loaded, 30.0, 4000, rng);
   const PayloadParams e = est.Estimate();
   std::printf("after grasp and covariance reset: mass error %.2f g, CoG error %.3f mm\n",
-              std::abs(e.mass_kg - loaded.mass_kg) * 1e3, (e.com_S_m - loaded.com_S_m).norm() * 1e3);
+              std::abs(e.mass_kg - loaded.mass_kg) * 1e3,
+              (e.com_S_m - loaded.com_S_m).norm() * 1e3);
   EXPECT_LE(std::abs(e.mass_kg - loaded.mass_kg), 0.029);
   EXPECT_LE((e.com_S_m - loaded.com_S_m).norm(), 0.003);
   EXPECT_EQ(e.f_bias_N, gripper.f_bias_N);  // bias stays fixed
@@ -137,8 +145,12 @@ TEST(OnlinePayloadEstimator, AfterAGraspACovarianceResetLetsItFollowTheNewPayloa
 TEST(OnlinePayloadEstimator, RejectsAForgettingFactorAboveOne) {
   OnlinePayloadEstimator::Params p;
   p.forgetting_factor = 1.2;
-  EXPECT_THAT([&] { OnlinePayloadEstimator(p, Payload(1.0, {0, 0, 0.1})); },
-              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("forgetting_factor must be in (0, 1]")));
+  EXPECT_THAT(
+      [&] {
+        OnlinePayloadEstimator(p, Payload(1.0, {0, 0, 0.1}));
+      },
+      ::testing::ThrowsMessage<InputError>(
+          ::testing::HasSubstr("forgetting_factor must be in (0, 1]")));
 }
 
 }  // namespace

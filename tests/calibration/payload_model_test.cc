@@ -17,7 +17,8 @@ TEST(PayloadModel, GravityPointsAlongMinusZInASensorFrameAlignedWithTheWorld) {
 }
 
 TEST(PayloadModel, AGripperOf900GramsReadsPlus8Point8NewtonsAlongZWhenTheSiteZPointsUp) {
-  // MUJOCO_NOTES: the arm holds the gripper up, f_S = -m g_S = -(0.9)(0, 0, -9.81) = (0, 0, +8.829) N.
+  // MUJOCO_NOTES: the arm holds the gripper up, f_S = -m g_S = -(0.9)(0, 0, -9.81) = (0, 0, +8.829)
+  // N.
   const PayloadParams p = testing::Payload(0.9, Eigen::Vector3d::Zero(), SensorBias{});
   const Wrench w = PredictReading(p, Eigen::Matrix3d::Identity());
   EXPECT_NEAR(w.force_N.z(), 8.829, 1e-12);
@@ -25,8 +26,8 @@ TEST(PayloadModel, AGripperOf900GramsReadsPlus8Point8NewtonsAlongZWhenTheSiteZPo
 }
 
 TEST(PayloadModel, ACentreOfGravityAlongPlusXReadsANegativeTorqueAboutY) {
-  // Gravity's torque about S is c x (m g_S) = (0.1, 0, 0) x (0, 0, -8.829) = (0, +0.8829, 0) N m; the arm holds it
-  // with the opposite torque, so the reading is (0, -0.8829, 0) N m.
+  // Gravity's torque about S is c x (m g_S) = (0.1, 0, 0) x (0, 0, -8.829) = (0, +0.8829, 0) N m;
+  // the arm holds it with the opposite torque, so the reading is (0, -0.8829, 0) N m.
   const PayloadParams p = testing::Payload(0.9, {0.1, 0.0, 0.0}, SensorBias{});
   const Wrench w = PredictReading(p, Eigen::Matrix3d::Identity());
   EXPECT_TRUE(w.torque_Nm.isApprox(Eigen::Vector3d(0, -0.8829, 0), 1e-12));
@@ -42,7 +43,8 @@ TEST(PayloadModel, PredictedReadingAddsTheBias) {
 }
 
 TEST(PayloadModel, AHandPushingPlus20NewtonsAlongYIsSeenAsMinus20InTheExternalWrench) {
-  // MUJOCO_NOTES: the sensor reads the arm's wrench on the gripper, so the hand's +20 N y reads -20 N y.
+  // MUJOCO_NOTES: the sensor reads the arm's wrench on the gripper, so the hand's +20 N y reads -20
+  // N y.
   const PayloadParams p = testing::Payload(0.9, {0.0, 0.0, 0.08});
   Wrench reading = PredictReading(p, Eigen::Matrix3d::Identity());
   reading.force_N.y() -= 20.0;
