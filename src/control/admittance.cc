@@ -61,10 +61,10 @@ Admittance::Admittance(const Params& params) : params_(params) {
     const double M = rot ? params_.inertia_kgm2[a] : params_.mass_kg[a];
     const double D = rot ? params_.damping_Nmsprad[a] : params_.damping_Nspm[a];
     const double K = rot ? params_.stiffness_Nmprad[a] : params_.stiffness_Npm[a];
-    // Zero-order hold: exp([[A, B], [0, 0]] T) = [[Ad, Bd], [0, 1]] with A = [[0, 1], [-K/M, -D/M]],
-    // B = (0, 1/M).
+    // Zero-order hold: exp([[A, B], [0, 0]] T) = [[Ad, Bd], [0, 1]] with A = [[0, 1], [-K/M,
+    // -D/M]], B = (0, 1/M).
     Eigen::Matrix3d augmented = Eigen::Matrix3d::Zero();
-    augmented << 0.0, 1.0, 0.0,  //
+    augmented << 0.0, 1.0, 0.0,   //
         -K / M, -D / M, 1.0 / M,  //
         0.0, 0.0, 0.0;
     const Eigen::Matrix3d E = Expm(augmented * T_s);
@@ -85,7 +85,8 @@ Admittance::Result Admittance::Step(const TcpPose& current, const Wrench& user_P
   const double s = std::clamp(scale, 0.0, 1.0);
   const double T_s = 1.0 / params_.f_c_hz;
   Vector6d error, force;
-  error << current.r_P - reference_P_.r_P, RotationVector(current.A_P * reference_P_.A_P.transpose());
+  error << current.r_P - reference_P_.r_P,
+      RotationVector(current.A_P * reference_P_.A_P.transpose());
   force << s * user_P.force_N, s * user_P.torque_Nm;
 
   Vector6d delta = Vector6d::Zero();

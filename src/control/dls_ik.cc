@@ -14,13 +14,15 @@ namespace {
 
 void RequirePositive(const char* name, double value) {
   if (!(std::isfinite(value) && value > 0.0)) {
-    throw InputError(std::string("DlsIk.") + name + " must be finite and > 0, got " + std::to_string(value));
+    throw InputError(std::string("DlsIk.") + name + " must be finite and > 0, got " +
+                     std::to_string(value));
   }
 }
 
 void RequireNonNegative(const char* name, double value) {
   if (!(std::isfinite(value) && value >= 0.0)) {
-    throw InputError(std::string("DlsIk.") + name + " must be finite and >= 0, got " + std::to_string(value));
+    throw InputError(std::string("DlsIk.") + name + " must be finite and >= 0, got " +
+                     std::to_string(value));
   }
 }
 
@@ -35,7 +37,8 @@ struct TaskError {
   double orientation_rad = 0.0;
 };
 
-TaskError ComputeError(const Transform& X_target, const Transform& X_tip, const DlsIk::Vector6d& weights) {
+TaskError ComputeError(const Transform& X_target, const Transform& X_tip,
+                       const DlsIk::Vector6d& weights) {
   TaskError err;
   err.e << X_target.p - X_tip.p, RotationVector(X_target.R * X_tip.R.transpose());
   for (int i = 0; i < 3; ++i) {
@@ -57,8 +60,8 @@ void DlsIk::Params::Validate() const {
   RequirePositive("orientation_tolerance_rad", orientation_tolerance_rad);
   for (int i = 0; i < 6; ++i) {
     if (!(std::isfinite(task_weights[i]) && task_weights[i] >= 0.0)) {
-      throw InputError("DlsIk.task_weights[" + std::to_string(i) + "] must be finite and >= 0, got " +
-                       std::to_string(task_weights[i]));
+      throw InputError("DlsIk.task_weights[" + std::to_string(i) +
+                       "] must be finite and >= 0, got " + std::to_string(task_weights[i]));
     }
   }
   if (task_weights.maxCoeff() <= 0.0) throw InputError("DlsIk.task_weights must have a weight > 0");
@@ -67,7 +70,8 @@ void DlsIk::Params::Validate() const {
   RequirePositive("max_joint_step_rad", max_joint_step_rad);
   RequirePositive("max_iteration_step_rad", max_iteration_step_rad);
   RequirePositive("max_position_error_per_iteration_m", max_position_error_per_iteration_m);
-  RequirePositive("max_orientation_error_per_iteration_rad", max_orientation_error_per_iteration_rad);
+  RequirePositive("max_orientation_error_per_iteration_rad",
+                  max_orientation_error_per_iteration_rad);
   RequireNonNegative("null_space_gain", null_space_gain);
   if (null_space_gain > 1.0) {
     throw InputError("DlsIk.null_space_gain must be <= 1, got " + std::to_string(null_space_gain));
@@ -121,8 +125,8 @@ DlsIk::Result DlsIk::Solve(const Transform& X_base_target, const Eigen::VectorXd
   bool step_limited = false;
   int it = 0;
   for (; it < P.max_iterations; ++it) {
-    const bool task_done =
-        err.position_m <= P.position_tolerance_m && err.orientation_rad <= P.orientation_tolerance_rad;
+    const bool task_done = err.position_m <= P.position_tolerance_m &&
+                           err.orientation_rad <= P.orientation_tolerance_rad;
     if (task_done && !has_posture) break;
 
     const SerialChain::Jacobian6 Jw = weights.asDiagonal() * chain_.Jacobian(q);
@@ -203,8 +207,8 @@ DlsIk::Result DlsIk::Solve(const Transform& X_base_target, const Eigen::VectorXd
       if (!newly_frozen) break;
     }
     if (task_done && dq_null.cwiseAbs().maxCoeff() < P.null_space_tolerance_rad) break;
-    // Backtracking: a step is taken only if it does not increase the weighted error, or keeps the task
-    // within tolerance (posture steps). So the error never grows over a call.
+    // Backtracking: a step is taken only if it does not increase the weighted error, or keeps the
+    // task within tolerance (posture steps). So the error never grows over a call.
     const double old_weighted = (weights.asDiagonal() * err.e).norm();
     Eigen::VectorXd q_next = q;
     TaskError err_next = err;
@@ -221,9 +225,10 @@ DlsIk::Result DlsIk::Solve(const Transform& X_base_target, const Eigen::VectorXd
       q = q_next;
       err = err_next;
     }
-    const bool done_now =
-        err.position_m <= P.position_tolerance_m && err.orientation_rad <= P.orientation_tolerance_rad;
-    // A local minimum of the error: the error is orthogonal to every feasible motion, or nothing moves.
+    const bool done_now = err.position_m <= P.position_tolerance_m &&
+                          err.orientation_rad <= P.orientation_tolerance_rad;
+    // A local minimum of the error: the error is orthogonal to every feasible motion, or nothing
+    // moves.
     if (!done_now && (gradient_cosine < 1e-6 || moved < 1e-12)) {
       stalled = true;
       ++it;
@@ -235,8 +240,8 @@ DlsIk::Result DlsIk::Solve(const Transform& X_base_target, const Eigen::VectorXd
   result.iterations = it;
   result.position_error_m = err.position_m;
   result.orientation_error_rad = err.orientation_rad;
-  result.converged =
-      err.position_m <= P.position_tolerance_m && err.orientation_rad <= P.orientation_tolerance_rad;
+  result.converged = err.position_m <= P.position_tolerance_m &&
+                     err.orientation_rad <= P.orientation_tolerance_rad;
   result.step_limited = step_limited && !result.converged;
   if (!result.converged) {
     double masked_distance2 = 0.0;

@@ -10,7 +10,8 @@ namespace clever::control {
 
 void Intention::Params::Validate() const {
   if (!(std::isfinite(rho_per_N2m) && rho_per_N2m > 0.0)) {
-    throw InputError("Intention.rho_per_N2m must be finite and > 0, got " + std::to_string(rho_per_N2m));
+    throw InputError("Intention.rho_per_N2m must be finite and > 0, got " +
+                     std::to_string(rho_per_N2m));
   }
   if (!std::isfinite(epsilon_N2m)) {
     throw InputError("Intention.epsilon_N2m must be finite, got " + std::to_string(epsilon_N2m));

@@ -19,7 +19,8 @@ std::array<bool, 6> TaskRows(const DlsIk::Vector6d& weights) {
 
 void ManipulabilityMap::Params::Validate() const {
   auto finite = [](const char* name, double v) {
-    if (!std::isfinite(v)) throw InputError(std::string("ManipulabilityMap.") + name + " must be finite");
+    if (!std::isfinite(v))
+      throw InputError(std::string("ManipulabilityMap.") + name + " must be finite");
   };
   finite("x_min_m", x_min_m);
   finite("x_max_m", x_max_m);
@@ -27,25 +28,29 @@ void ManipulabilityMap::Params::Validate() const {
   finite("y_max_m", y_max_m);
   finite("z_m", z_m);
   if (!(x_min_m <= x_max_m)) {
-    throw InputError("ManipulabilityMap.x_min_m must be <= x_max_m, got " + std::to_string(x_min_m) + " > " +
-                     std::to_string(x_max_m));
+    throw InputError("ManipulabilityMap.x_min_m must be <= x_max_m, got " +
+                     std::to_string(x_min_m) + " > " + std::to_string(x_max_m));
   }
   if (!(y_min_m <= y_max_m)) {
-    throw InputError("ManipulabilityMap.y_min_m must be <= y_max_m, got " + std::to_string(y_min_m) + " > " +
-                     std::to_string(y_max_m));
+    throw InputError("ManipulabilityMap.y_min_m must be <= y_max_m, got " +
+                     std::to_string(y_min_m) + " > " + std::to_string(y_max_m));
   }
   if (!(std::isfinite(step_m) && step_m > 0.0)) {
-    throw InputError("ManipulabilityMap.step_m must be finite and > 0, got " + std::to_string(step_m));
+    throw InputError("ManipulabilityMap.step_m must be finite and > 0, got " +
+                     std::to_string(step_m));
   }
   const double cells = ((x_max_m - x_min_m) / step_m + 1.0) * ((y_max_m - y_min_m) / step_m + 1.0);
   if (cells > 1e6) {
-    throw InputError("ManipulabilityMap.step_m gives " + std::to_string(cells) + " cells, more than 1e6");
+    throw InputError("ManipulabilityMap.step_m gives " + std::to_string(cells) +
+                     " cells, more than 1e6");
   }
-  if (!A_tool_P.allFinite() || (A_tool_P.transpose() * A_tool_P - Eigen::Matrix3d::Identity()).norm() > 1e-9) {
+  if (!A_tool_P.allFinite() ||
+      (A_tool_P.transpose() * A_tool_P - Eigen::Matrix3d::Identity()).norm() > 1e-9) {
     throw InputError("ManipulabilityMap.A_tool_P must be a rotation matrix");
   }
   if (ik_calls_per_cell < 1) {
-    throw InputError("ManipulabilityMap.ik_calls_per_cell must be >= 1, got " + std::to_string(ik_calls_per_cell));
+    throw InputError("ManipulabilityMap.ik_calls_per_cell must be >= 1, got " +
+                     std::to_string(ik_calls_per_cell));
   }
   ik.Validate();
 }
@@ -56,12 +61,15 @@ ManipulabilityMap::ManipulabilityMap(const SerialChain& chain, const Params& par
 ManipulabilityMap::Map ManipulabilityMap::Compute(const Eigen::VectorXd& q_seed) const {
   if (q_seed.size() != chain_.num_joints()) {
     throw std::invalid_argument("ManipulabilityMap: q_seed has " + std::to_string(q_seed.size()) +
-                                " entries, the chain has " + std::to_string(chain_.num_joints()) + " joints");
+                                " entries, the chain has " + std::to_string(chain_.num_joints()) +
+                                " joints");
   }
   Map map;
   // + 1e-9: a range that is a whole number of steps includes its end despite rounding.
-  map.nx = static_cast<int>(std::floor((params_.x_max_m - params_.x_min_m) / params_.step_m + 1e-9)) + 1;
-  map.ny = static_cast<int>(std::floor((params_.y_max_m - params_.y_min_m) / params_.step_m + 1e-9)) + 1;
+  map.nx =
+      static_cast<int>(std::floor((params_.x_max_m - params_.x_min_m) / params_.step_m + 1e-9)) + 1;
+  map.ny =
+      static_cast<int>(std::floor((params_.y_max_m - params_.y_min_m) / params_.step_m + 1e-9)) + 1;
   map.cells.resize(static_cast<std::size_t>(map.nx * map.ny));
   const std::array<bool, 6> rows = TaskRows(params_.ik.task_weights);
 
@@ -80,7 +88,8 @@ ManipulabilityMap::Map ManipulabilityMap::Compute(const Eigen::VectorXd& q_seed)
   bool warm_valid = true;
   for (int iy = 0; iy < map.ny; ++iy) {
     for (int k = 0; k < map.nx; ++k) {
-      const int ix = (iy % 2 == 0) ? k : map.nx - 1 - k;  // serpentine: neighbours follow each other
+      const int ix =
+          (iy % 2 == 0) ? k : map.nx - 1 - k;  // serpentine: neighbours follow each other
       Cell& cell = map.cells[static_cast<std::size_t>(ix + map.nx * iy)];
       cell.x_m = params_.x_min_m + ix * params_.step_m;
       cell.y_m = params_.y_min_m + iy * params_.step_m;
@@ -95,10 +104,10 @@ ManipulabilityMap::Map ManipulabilityMap::Compute(const Eigen::VectorXd& q_seed)
         start = map.at(ix, iy - 1).q;
       }
       DlsIk::Result result = solve(target, start);
-      // A local solver can stall on a joint limit (e.g. the base joint asked to turn the long way round):
-      // retry from the seed and from the seed with its first joint turned by multiples of 90°.
-      // The mirrored seed (all joints negated) tries the other elbow/wrist branch. Cells beyond the
-      // chain's reach bound are not retried.
+      // A local solver can stall on a joint limit (e.g. the base joint asked to turn the long way
+      // round): retry from the seed and from the seed with its first joint turned by multiples of
+      // 90°. The mirrored seed (all joints negated) tries the other elbow/wrist branch. Cells
+      // beyond the chain's reach bound are not retried.
       constexpr double kTurns[] = {0.0, 0.5 * kPi, -0.5 * kPi, kPi, -kPi};
       const Eigen::Vector3d d = target.p - chain_.FirstJointOrigin();
       double masked_distance2 = 0.0;
@@ -126,7 +135,8 @@ ManipulabilityMap::Map ManipulabilityMap::Compute(const Eigen::VectorXd& q_seed)
   return map;
 }
 
-std::optional<ManipulabilityMap::Cell> ManipulabilityMap::ProposePreferredPoint(const Map& map, double x_min_m) {
+std::optional<ManipulabilityMap::Cell> ManipulabilityMap::ProposePreferredPoint(const Map& map,
+                                                                                double x_min_m) {
   std::optional<Cell> best;
   for (const Cell& cell : map.cells) {
     if (!cell.reachable || cell.x_m < x_min_m) continue;

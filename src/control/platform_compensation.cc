@@ -48,7 +48,8 @@ PlatformCompensation::Result PlatformCompensation::Step(const Eigen::Vector2d& r
   result.delta_w_z_rad = WrapAngle(dphi);
 
   const double moved_m = std::hypot(p_now_W.x_m - p_prev_W.x_m, p_now_W.y_m - p_prev_W.y_m);
-  if (moved_m > params_.max_translation_m || std::abs(result.delta_w_z_rad) > params_.max_rotation_rad) {
+  if (moved_m > params_.max_translation_m ||
+      std::abs(result.delta_w_z_rad) > params_.max_rotation_rad) {
     result.status = Status::kOdometryJump;
   }
   return result;

@@ -40,7 +40,8 @@ PlatformController::PlatformController(const Params& params) : params_(params) {
   params_.Validate();
 }
 
-Eigen::Matrix2d PlatformController::DecouplingMatrix(double phi_rad, const Eigen::Vector2d& r_pref_P) {
+Eigen::Matrix2d PlatformController::DecouplingMatrix(double phi_rad,
+                                                     const Eigen::Vector2d& r_pref_P) {
   const double c = std::cos(phi_rad), s = std::sin(phi_rad);
   const double rx = r_pref_P.x(), ry = r_pref_P.y();
   Eigen::Matrix2d phi;
@@ -80,7 +81,7 @@ PlatformController::Result PlatformController::Step(const Input& input) const {
   }
   const Eigen::Vector2d r_pref_W = PreferredPointInWorld(input.p_W, r_pref_P);  // eq 12
   const Eigen::Vector2d v =
-      input.r_dot_tool_W + params_.g_P_per_s * (input.r_tool_W - r_pref_W);  // eq 14
+      input.r_dot_tool_W + params_.g_P_per_s * (input.r_tool_W - r_pref_W);            // eq 14
   const Eigen::Vector2d u = InverseDecouplingMatrix(input.p_W.phi_rad, r_pref_P) * v;  // eq 13
   double scale = 1.0;
   if (std::abs(u.x()) > params_.v_lin_max_mps) {

@@ -49,8 +49,9 @@ SerialChain::SerialChain(std::vector<RevoluteJoint> joints, const Transform& X_l
     joint.axis_J /= norm;
     if (!std::isfinite(joint.q_min_rad) || !std::isfinite(joint.q_max_rad) ||
         !(joint.q_min_rad < joint.q_max_rad)) {
-      throw InputError(JointField(i, "q_min_rad") + " must be finite and < q_max_rad, got q_min_rad = " +
-                       std::to_string(joint.q_min_rad) + ", q_max_rad = " + std::to_string(joint.q_max_rad));
+      throw InputError(
+          JointField(i, "q_min_rad") + " must be finite and < q_max_rad, got q_min_rad = " +
+          std::to_string(joint.q_min_rad) + ", q_max_rad = " + std::to_string(joint.q_max_rad));
     }
     if (i > 0) reach_bound_m_ += joint.X_parent_joint.p.norm();
   }
@@ -60,8 +61,9 @@ SerialChain::SerialChain(std::vector<RevoluteJoint> joints, const Transform& X_l
 
 void SerialChain::CheckSize(const Eigen::VectorXd& q) const {
   if (q.size() != num_joints()) {
-    throw std::invalid_argument("SerialChain: q has " + std::to_string(q.size()) + " entries, the chain has " +
-                                std::to_string(num_joints()) + " joints");
+    throw std::invalid_argument("SerialChain: q has " + std::to_string(q.size()) +
+                                " entries, the chain has " + std::to_string(num_joints()) +
+                                " joints");
   }
 }
 
@@ -109,14 +111,16 @@ double SerialChain::Manipulability(const Eigen::VectorXd& q) const {
   return ManipulabilityOf(Jacobian(q), {true, true, true, true, true, true});
 }
 
-double SerialChain::Manipulability(const Eigen::VectorXd& q, const std::array<bool, 6>& task_rows) const {
+double SerialChain::Manipulability(const Eigen::VectorXd& q,
+                                   const std::array<bool, 6>& task_rows) const {
   return ManipulabilityOf(Jacobian(q), task_rows);
 }
 
 Eigen::VectorXd SerialChain::ClampToLimits(const Eigen::VectorXd& q) const {
   CheckSize(q);
   Eigen::VectorXd out = q;
-  for (int i = 0; i < num_joints(); ++i) out[i] = std::clamp(q[i], joints_[i].q_min_rad, joints_[i].q_max_rad);
+  for (int i = 0; i < num_joints(); ++i)
+    out[i] = std::clamp(q[i], joints_[i].q_min_rad, joints_[i].q_max_rad);
   return out;
 }
 

@@ -12,8 +12,8 @@ namespace {
 
 void RequirePositive(const char* name, double value) {
   if (!(std::isfinite(value) && value > 0.0)) {
-    throw InputError(std::string("VirtualPreferredPoint.") + name + " must be finite and > 0, got " +
-                     std::to_string(value));
+    throw InputError(std::string("VirtualPreferredPoint.") + name +
+                     " must be finite and > 0, got " + std::to_string(value));
   }
 }
 

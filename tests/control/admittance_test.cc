@@ -46,15 +46,18 @@ TEST(Admittance, MassSpringDamperStepResponseMatchesTheClosedForm) {
   params.stiffness_Npm.y() = 400.0;
   Admittance admittance(params);
   const double M = 60.0, D = 250.0, K = 400.0, F = 30.0;
-  const double wn = std::sqrt(K / M), zeta = D / (2.0 * std::sqrt(K * M)), wd = wn * std::sqrt(1 - zeta * zeta);
+  const double wn = std::sqrt(K / M), zeta = D / (2.0 * std::sqrt(K * M)),
+               wd = wn * std::sqrt(1 - zeta * zeta);
   TcpPose pose;
   for (int k = 1; k <= 40; ++k) {
     const auto result = admittance.Step(pose, Force({0, F, 0}));
     ASSERT_FALSE(result.saturated);
     pose = result.next;
     const double t = k / 4.0;
-    const double expected = F / K * (1.0 - std::exp(-zeta * wn * t) *
-                                               (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t)));
+    const double expected =
+        F / K *
+        (1.0 - std::exp(-zeta * wn * t) *
+                   (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t)));
     EXPECT_NEAR(pose.r_P.y(), expected, 1e-12) << "k = " << k;
   }
   EXPECT_NEAR(pose.r_P.y(), F / K, 1e-6);  // settled at the static deflection
@@ -75,7 +78,8 @@ TEST(Admittance, TheSpringPullsBackToTheReference) {
 }
 
 TEST(Admittance, RotationAboutOneAxisFollowsTheMassDamperClosedForm) {
-  // I = 5 kg m², D = 20 N m s/rad, M_z = 4 N m: tau = 0.25 s, theta(t) = M/D (t - tau (1 - e^(-t/tau))).
+  // I = 5 kg m², D = 20 N m s/rad, M_z = 4 N m: tau = 0.25 s, theta(t) = M/D (t - tau (1 -
+  // e^(-t/tau))).
   Admittance admittance(Admittance::Params{});
   TcpPose pose;
   Wrench w;
@@ -118,7 +122,8 @@ TEST(Admittance, PlanarMaskAndScaleZeroHoldTheOtherAxes) {
 TEST(Admittance, ValidateNamesTheOffendingField) {
   Admittance::Params params;
   params.mass_kg.y() = 0.0;
-  EXPECT_THAT([&] { Admittance a(params); }, ThrowsMessage<InputError>(HasSubstr("mass_kg[y] must be finite and > 0")));
+  EXPECT_THAT([&] { Admittance a(params); },
+              ThrowsMessage<InputError>(HasSubstr("mass_kg[y] must be finite and > 0")));
 }
 
 }  // namespace

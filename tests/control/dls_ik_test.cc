@@ -13,14 +13,14 @@ namespace clever::control {
 namespace {
 
 using ::testing::HasSubstr;
-using ::testing::ThrowsMessage;
 using testing::PlanarChain;
 using testing::RandomChain;
 using testing::RandomConfiguration;
+using ::testing::ThrowsMessage;
 
 // Calls Solve once per control period until converged, out of reach, or `max_calls`.
-DlsIk::Result SolveOverPeriods(const DlsIk& ik, const Transform& target, Eigen::VectorXd q, int max_calls,
-                               int* calls = nullptr) {
+DlsIk::Result SolveOverPeriods(const DlsIk& ik, const Transform& target, Eigen::VectorXd q,
+                               int max_calls, int* calls = nullptr) {
   DlsIk::Result result;
   for (int c = 0; c < max_calls; ++c) {
     result = ik.Solve(target, q);
@@ -34,8 +34,9 @@ DlsIk::Result SolveOverPeriods(const DlsIk& ik, const Transform& target, Eigen::
 }
 
 TEST(DlsIk, ReachesRandomReachableTargetsOnASevenJointChain) {
-  // Targets from FK of random q; the start is that q perturbed by up to ±0.6 rad per joint (the warm
-  // start of tracking). Tolerance asked: 1e-4 m / 1e-3 rad (the solver stops at 1e-5 m / 1e-4 rad).
+  // Targets from FK of random q; the start is that q perturbed by up to ±0.6 rad per joint (the
+  // warm start of tracking). Tolerance asked: 1e-4 m / 1e-3 rad (the solver stops at 1e-5 m / 1e-4
+  // rad).
   const SerialChain chain = RandomChain(2024);
   const DlsIk ik(chain, DlsIk::Params{});
   Rng rng(31, "ik_targets");
@@ -49,8 +50,9 @@ TEST(DlsIk, ReachesRandomReachableTargetsOnASevenJointChain) {
     const Transform target = chain.ForwardKinematics(q_true);
     const DlsIk::Result result = SolveOverPeriods(ik, target, q0, 40);
     EXPECT_TRUE(result.converged) << "trial " << trial << "\n q_true = " << q_true.transpose()
-                                  << "\n q0 = " << q0.transpose() << "\n errors " << result.position_error_m
-                                  << " m, " << result.orientation_error_rad << " rad";
+                                  << "\n q0 = " << q0.transpose() << "\n errors "
+                                  << result.position_error_m << " m, "
+                                  << result.orientation_error_rad << " rad";
     EXPECT_LT(result.position_error_m, 1e-4) << "trial " << trial;
     EXPECT_LT(result.orientation_error_rad, 1e-3) << "trial " << trial;
     const Transform reached = chain.ForwardKinematics(result.q);
@@ -85,9 +87,9 @@ TEST(DlsIk, AnOutOfReachTargetIsClampedWithBoundedJointSteps) {
 }
 
 TEST(DlsIk, ATargetInsideTheInnerHoleIsReportedAsOutOfReach) {
-  // Two-link arm (0.5, 0.4): no point closer than l1 - l2 = 0.1 m to the base is reachable, though the
-  // reach bound (0.9 m) does not exclude it. The solver folds the arm (q2 -> limit 3.1 rad,
-  // r = sqrt(0.41 + 0.4 cos 3.1) ≈ 0.1002 m) and reports the stall as out of reach.
+  // Two-link arm (0.5, 0.4): no point closer than l1 - l2 = 0.1 m to the base is reachable, though
+  // the reach bound (0.9 m) does not exclude it. The solver folds the arm (q2 -> limit 3.1 rad, r =
+  // sqrt(0.41 + 0.4 cos 3.1) ≈ 0.1002 m) and reports the stall as out of reach.
   const SerialChain chain = PlanarChain({0.5, 0.4});
   DlsIk::Params params;
   params.task_weights << 1, 1, 0, 0, 0, 0;
@@ -111,7 +113,8 @@ TEST(DlsIk, JointLimitsAreNeverViolated) {
     Eigen::VectorXd q = RandomConfiguration(chain, rng);
     for (int c = 0; c < 10; ++c) {
       const DlsIk::Result result = ik.Solve(target, q);
-      ASSERT_TRUE(chain.WithinLimits(result.q)) << "trial " << trial << " q = " << result.q.transpose();
+      ASSERT_TRUE(chain.WithinLimits(result.q))
+          << "trial " << trial << " q = " << result.q.transpose();
       q = result.q;
     }
   }
@@ -137,7 +140,8 @@ TEST(DlsIk, TheNullSpaceTermPullsTowardThePreferredPostureWithoutMovingTheTip) {
     EXPECT_LT((reached.p - target.p).norm(), 1e-4) << "trial " << trial;
     EXPECT_LT(RotationVector(reached.R * target.R.transpose()).norm(), 1e-3) << "trial " << trial;
     // The posture moved toward q_pref along the one free direction: the distance shrank.
-    EXPECT_LT((q - params.q_pref_rad).norm(), (q0 - params.q_pref_rad).norm() - 1e-3) << "trial " << trial;
+    EXPECT_LT((q - params.q_pref_rad).norm(), (q0 - params.q_pref_rad).norm() - 1e-3)
+        << "trial " << trial;
   }
 }
 
@@ -152,7 +156,8 @@ TEST(DlsIk, WithoutAPreferredPostureAConvergedStartIsReturnedUnchanged) {
 }
 
 TEST(DlsIk, PlanarWeightsSolveOnlyTheSelectedAxes) {
-  // A planar 3-link arm (0.4, 0.3, 0.2) with task (x, y, ω_z): reach (0.5, 0.3) with heading 0.4 rad.
+  // A planar 3-link arm (0.4, 0.3, 0.2) with task (x, y, ω_z): reach (0.5, 0.3) with heading 0.4
+  // rad.
   const SerialChain chain = PlanarChain({0.4, 0.3, 0.2});
   DlsIk::Params params;
   params.task_weights << 1, 1, 0, 0, 0, 1;
@@ -170,7 +175,8 @@ TEST(DlsIk, PlanarWeightsSolveOnlyTheSelectedAxes) {
 }
 
 TEST(DlsIk, AStartAtASingularityStillConverges) {
-  // Two-link arm stretched (q2 = 0): J loses rank; the adaptive damping keeps the first steps bounded.
+  // Two-link arm stretched (q2 = 0): J loses rank; the adaptive damping keeps the first steps
+  // bounded.
   const SerialChain chain = PlanarChain({0.5, 0.4});
   DlsIk::Params params;
   params.task_weights << 1, 1, 0, 0, 0, 0;
@@ -186,14 +192,17 @@ TEST(DlsIk, BadInputsGiveAStatusAndBadParamsThrow) {
   const SerialChain chain = PlanarChain({0.5, 0.4});
   const DlsIk ik(chain, DlsIk::Params{});
   EXPECT_EQ(ik.Solve(Transform{}, Eigen::Vector3d::Zero()).status, DlsIk::Status::kSizeMismatch);
-  EXPECT_EQ(ik.Solve(Transform{}, Eigen::Vector2d(std::nan(""), 0)).status, DlsIk::Status::kNonFiniteInput);
+  EXPECT_EQ(ik.Solve(Transform{}, Eigen::Vector2d(std::nan(""), 0)).status,
+            DlsIk::Status::kNonFiniteInput);
   DlsIk::Params params;
   params.q_pref_rad = Eigen::Vector3d::Zero();
-  EXPECT_THAT([&] { DlsIk bad(chain, params); },
-              ThrowsMessage<InputError>(HasSubstr("q_pref_rad has 3 entries, the chain has 2 joints")));
+  EXPECT_THAT(
+      [&] { DlsIk bad(chain, params); },
+      ThrowsMessage<InputError>(HasSubstr("q_pref_rad has 3 entries, the chain has 2 joints")));
   params = DlsIk::Params{};
   params.max_joint_step_rad = 0.0;
-  EXPECT_THAT([&] { DlsIk bad(chain, params); }, ThrowsMessage<InputError>(HasSubstr("max_joint_step_rad")));
+  EXPECT_THAT([&] { DlsIk bad(chain, params); },
+              ThrowsMessage<InputError>(HasSubstr("max_joint_step_rad")));
 }
 
 }  // namespace

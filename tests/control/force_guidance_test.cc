@@ -58,13 +58,14 @@ TEST(ForceGuidance, TheScaleOneMinusKappaShrinksTheStepAndIsClampedToZeroOne) {
   const Wrench push = MakeWrench({40.0, 0, 0}, {0, 0, 8.0});
   EXPECT_NEAR(law.Step(StartPose(), push, 0.25).delta_r_P.x(), 0.25 * 0.0375, 1e-15);
   EXPECT_NEAR(law.Step(StartPose(), push, 0.25).w_rad.z(), 0.25 * 0.1, 1e-15);
-  EXPECT_EQ(law.Step(StartPose(), push, 3.0).delta_r_P.x(), law.Step(StartPose(), push, 1.0).delta_r_P.x());
+  EXPECT_EQ(law.Step(StartPose(), push, 3.0).delta_r_P.x(),
+            law.Step(StartPose(), push, 1.0).delta_r_P.x());
   EXPECT_EQ(law.Step(StartPose(), push, -1.0).delta_r_P.x(), 0.0);
 }
 
 TEST(ForceGuidance, FullMomentRotatesAboutTheAxesOfThePlatformFrame) {
-  // omega_max / f_c = 0.4 / 4 = 0.1 rad about z of P: A_next = Rz(0.1) A (left product), which for a
-  // tilted tool differs from turning about the tool's own z axis (A Rz(0.1)).
+  // omega_max / f_c = 0.4 / 4 = 0.1 rad about z of P: A_next = Rz(0.1) A (left product), which for
+  // a tilted tool differs from turning about the tool's own z axis (A Rz(0.1)).
   const ForceGuidance law(ForceGuidance::Params{});
   const TcpPose start = StartPose();
   const auto result = law.Step(start, MakeWrench({0, 0, 0}, {0, 0, 8.0}));
@@ -99,8 +100,8 @@ TEST(ForceGuidance, PlanarMaskMovesOnlyXYAndRotationAboutZ) {
 
 TEST(ForceGuidance, ANonFiniteWrenchHoldsThePoseAndSaysSo) {
   const ForceGuidance law(ForceGuidance::Params{});
-  const auto result =
-      law.Step(StartPose(), MakeWrench({std::numeric_limits<double>::quiet_NaN(), 0, 0}, {0, 0, 0}));
+  const auto result = law.Step(
+      StartPose(), MakeWrench({std::numeric_limits<double>::quiet_NaN(), 0, 0}, {0, 0, 0}));
   EXPECT_EQ(result.status, ForceGuidance::Status::kNonFiniteInput);
   EXPECT_TRUE(result.next.r_P.isApprox(StartPose().r_P, 0.0));
 }
@@ -111,7 +112,8 @@ TEST(ForceGuidance, ValidateNamesTheOffendingField) {
   EXPECT_THAT([&] { ForceGuidance law(params); }, ThrowsMessage<InputError>(HasSubstr("F_max_N")));
   params = ForceGuidance::Params{};
   params.f_c_hz = -4.0;
-  EXPECT_THAT([&] { params.Validate(); }, ThrowsMessage<InputError>(HasSubstr("f_c_hz must be finite and > 0")));
+  EXPECT_THAT([&] { params.Validate(); },
+              ThrowsMessage<InputError>(HasSubstr("f_c_hz must be finite and > 0")));
 }
 
 }  // namespace

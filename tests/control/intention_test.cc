@@ -21,7 +21,8 @@ TEST(Intention, KappaIsExactlyOneHalfAtTheThreshold) {
 }
 
 TEST(Intention, KappaTendsToOneBelowAndToZeroAboveTheThreshold) {
-  // F_y M_z - ε = ∓1e6: kappa = 1/2 ± atan(1e6)/π = 1/2 ± (1/2 - 1/(π 1e6)), i.e. within 3.2e-7 of 1 or 0.
+  // F_y M_z - ε = ∓1e6: kappa = 1/2 ± atan(1e6)/π = 1/2 ± (1/2 - 1/(π 1e6)), i.e. within 3.2e-7 of
+  // 1 or 0.
   const Intention intention(Intention::Params{});
   EXPECT_NEAR(intention.Kappa(1000.0, -1000.0 + 0.05), 1.0, 4e-7);
   EXPECT_NEAR(intention.Kappa(1000.0, 1000.0), 0.0, 4e-7);
@@ -77,7 +78,8 @@ TEST(VirtualPreferredPoint, DoesNotMoveWhenKappaIsZero) {
 }
 
 TEST(VirtualPreferredPoint, IncrementsWithTheSignOfTheForce) {
-  // kappa = 1, |F_y| = F_max: ±h = ±0.025 m per period. kappa = 0.5, F_y = 20 N: 0.5 * 0.025 * e^-1.
+  // kappa = 1, |F_y| = F_max: ±h = ±0.025 m per period. kappa = 0.5, F_y = 20 N: 0.5 * 0.025 *
+  // e^-1.
   VirtualPreferredPoint vpp(VirtualPreferredPoint::Params{});
   EXPECT_NEAR(vpp.Step(1.0, 40.0).delta_r_pref_y_m, 0.025, 1e-15);
   EXPECT_NEAR(vpp.Step(1.0, -40.0).delta_r_pref_y_m, 0.0, 1e-15);

@@ -12,12 +12,13 @@ namespace clever::control {
 namespace {
 
 using ::testing::HasSubstr;
-using ::testing::ThrowsMessage;
 using testing::PlanarChain;
+using ::testing::ThrowsMessage;
 
-// Planar 2-link arm, l1 = 0.5 m, l2 = 0.4 m. At reach r: cos q2 = c(r) = (r² - l1² - l2²) / (2 l1 l2), and
-// the manipulability of the x-y task is w(r) = l1 l2 |sin q2| = l1 l2 sqrt(1 - c²): largest (l1 l2 = 0.2)
-// at q2 = ±90°, i.e. at r* = sqrt(l1² + l2²) = sqrt(0.41) ≈ 0.6403 m; zero outside [l1 - l2, l1 + l2].
+// Planar 2-link arm, l1 = 0.5 m, l2 = 0.4 m. At reach r: cos q2 = c(r) = (r² - l1² - l2²) / (2 l1
+// l2), and the manipulability of the x-y task is w(r) = l1 l2 |sin q2| = l1 l2 sqrt(1 - c²):
+// largest (l1 l2 = 0.2) at q2 = ±90°, i.e. at r* = sqrt(l1² + l2²) = sqrt(0.41) ≈ 0.6403 m; zero
+// outside [l1 - l2, l1 + l2].
 constexpr double kL1 = 0.5, kL2 = 0.4;
 
 double AnalyticManipulability(double r_m) {
@@ -74,7 +75,8 @@ TEST_F(PlanarTwoLinkMap, ManipulabilityMatchesL1L2SinQ2AtEveryReachableCell) {
     // The IK stops within 1e-5 m; away from the boundary (|c| < 0.99) dw/dr < 10, so 1e-3 is ample.
     const double c = (r * r - kL1 * kL1 - kL2 * kL2) / (2 * kL1 * kL2);
     if (std::abs(c) < 0.99) {
-      EXPECT_NEAR(cell.manipulability, AnalyticManipulability(r), 1e-3) << "(" << cell.x_m << ", " << cell.y_m << ")";
+      EXPECT_NEAR(cell.manipulability, AnalyticManipulability(r), 1e-3)
+          << "(" << cell.x_m << ", " << cell.y_m << ")";
     }
   }
 }
@@ -103,11 +105,15 @@ TEST_F(PlanarTwoLinkMap, ThePreferredPointCanBeKeptAheadOfTheWheelAxis) {
 TEST(ManipulabilityMap, ValidateNamesTheOffendingField) {
   ManipulabilityMap::Params params = PlanarMapParams();
   params.step_m = 0.0;
-  EXPECT_THAT([&] { params.Validate(); }, ThrowsMessage<InputError>(HasSubstr("step_m must be finite and > 0")));
+  EXPECT_THAT([&] { params.Validate(); },
+              ThrowsMessage<InputError>(HasSubstr("step_m must be finite and > 0")));
   params = PlanarMapParams();
   params.x_min_m = 2.0;
-  EXPECT_THAT([&] { ManipulabilityMap m(PlanarChain({kL1, kL2}), params); },
-              ThrowsMessage<InputError>(HasSubstr("x_min_m must be <= x_max_m")));
+  EXPECT_THAT(
+      [&] {
+        ManipulabilityMap m(PlanarChain({kL1, kL2}), params);
+      },
+      ThrowsMessage<InputError>(HasSubstr("x_min_m must be <= x_max_m")));
 }
 
 }  // namespace

@@ -34,10 +34,11 @@ TEST(PlatformController, DecouplingMatrixIsTheVelocityOfThePreferredPoint) {
   const Pose2 p{0.3, -0.2, 0.7};
   const Eigen::Vector2d r_pref(0.6, 0.2), u(0.2, -0.4);
   const double dt = 1e-6;
-  const Pose2 p_next{p.x_m + u.x() * std::cos(p.phi_rad) * dt, p.y_m + u.x() * std::sin(p.phi_rad) * dt,
-                     p.phi_rad + u.y() * dt};
+  const Pose2 p_next{p.x_m + u.x() * std::cos(p.phi_rad) * dt,
+                     p.y_m + u.x() * std::sin(p.phi_rad) * dt, p.phi_rad + u.y() * dt};
   const Eigen::Vector2d velocity = (PlatformController::PreferredPointInWorld(p_next, r_pref) -
-                                    PlatformController::PreferredPointInWorld(p, r_pref)) / dt;
+                                    PlatformController::PreferredPointInWorld(p, r_pref)) /
+                                   dt;
   EXPECT_TRUE(velocity.isApprox(PlatformController::DecouplingMatrix(p.phi_rad, r_pref) * u, 1e-5));
 }
 
@@ -122,12 +123,9 @@ TEST(PlatformController, ClosedLoopBringsThePreferredPointToAFixedToolFromManySt
   const PlatformController controller(params);
   const Eigen::Vector2d r_tool_W(1.0, 0.5);
   const std::vector<Start> starts = {
-      {"behind", {-1.0, 0.5, 0.0}},
-      {"ahead, must reverse", {1.5, 0.5, 0.0}},
-      {"sideways left", {0.4, -0.8, 0.0}},
-      {"sideways right", {0.4, 1.8, 0.0}},
-      {"facing away", {1.0, 0.5, kPi}},
-      {"sideways, facing along y", {1.0, -0.1, kPi / 2}},
+      {"behind", {-1.0, 0.5, 0.0}},        {"ahead, must reverse", {1.5, 0.5, 0.0}},
+      {"sideways left", {0.4, -0.8, 0.0}}, {"sideways right", {0.4, 1.8, 0.0}},
+      {"facing away", {1.0, 0.5, kPi}},    {"sideways, facing along y", {1.0, -0.1, kPi / 2}},
   };
   for (const Start& start : starts) {
     Pose2 p = start.p_W;
@@ -149,9 +147,10 @@ TEST(PlatformController, ClosedLoopBringsThePreferredPointToAFixedToolFromManySt
       p.y_m += command.v_lin_mps * std::sin(p.phi_rad) * dt;
       p.phi_rad += command.v_rot_radps * dt;
     }
-    const double error_m = (PlatformController::PreferredPointInWorld(p, params.r_pref_P) - r_tool_W).norm();
-    // The unsaturated loop contracts the error by about e^-0.25 per period; after 60 s it is far below
-    // the 1 mm asked here.
+    const double error_m =
+        (PlatformController::PreferredPointInWorld(p, params.r_pref_P) - r_tool_W).norm();
+    // The unsaturated loop contracts the error by about e^-0.25 per period; after 60 s it is far
+    // below the 1 mm asked here.
     EXPECT_LT(error_m, 1e-3) << start.name;
     EXPECT_LE(max_v_lin, params.v_lin_max_mps) << start.name;
     EXPECT_LE(max_v_rot, params.v_rot_max_radps) << start.name;

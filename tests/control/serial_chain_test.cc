@@ -14,10 +14,10 @@ namespace clever::control {
 namespace {
 
 using ::testing::HasSubstr;
-using ::testing::ThrowsMessage;
 using testing::PlanarChain;
 using testing::RandomChain;
 using testing::RandomConfiguration;
+using ::testing::ThrowsMessage;
 
 TEST(SerialChain, PlanarTwoLinkForwardKinematicsIsTheTextbookFormula) {
   // l1 = 0.5, l2 = 0.4, q = (0.3, 0.9): tip = (l1 c1 + l2 c12, l1 s1 + l2 s12), heading q1 + q2.
@@ -34,8 +34,9 @@ TEST(SerialChain, PlanarTwoLinkManipulabilityIsL1L2SinQ2) {
   // For the x-y rows: det J = l1 l2 sin q2.
   const SerialChain chain = PlanarChain({0.5, 0.4});
   for (double q2 = -3.0; q2 <= 3.0; q2 += 0.25) {
-    EXPECT_NEAR(chain.Manipulability(Eigen::Vector2d(0.4, q2), {true, true, false, false, false, false}),
-                0.5 * 0.4 * std::abs(std::sin(q2)), 1e-14)
+    EXPECT_NEAR(
+        chain.Manipulability(Eigen::Vector2d(0.4, q2), {true, true, false, false, false, false}),
+        0.5 * 0.4 * std::abs(std::sin(q2)), 1e-14)
         << "q2 = " << q2;
   }
   // Two columns cannot span six rows.
@@ -58,9 +59,10 @@ TEST(SerialChain, JacobianMatchesFiniteDifferencesOnARandomSevenJointChain) {
       // Angular velocity from R(q + h) R(q - h)^T ≈ Exp(2 h ω).
       const Eigen::Vector3d w_fd = RotationVector(Xp.R * Xm.R.transpose()) / (2 * h);
       // Central differences: truncation O(h²) ≈ 1e-12, rounding ≈ 1e-16 / 1e-6 = 1e-10; allow 1e-8.
-      EXPECT_NEAR((J.block<3, 1>(0, i) - v_fd).norm(), 0.0, 1e-8) << "trial " << trial << " joint " << i
-                                                                  << " q = " << q.transpose();
-      EXPECT_NEAR((J.block<3, 1>(3, i) - w_fd).norm(), 0.0, 1e-8) << "trial " << trial << " joint " << i;
+      EXPECT_NEAR((J.block<3, 1>(0, i) - v_fd).norm(), 0.0, 1e-8)
+          << "trial " << trial << " joint " << i << " q = " << q.transpose();
+      EXPECT_NEAR((J.block<3, 1>(3, i) - w_fd).norm(), 0.0, 1e-8)
+          << "trial " << trial << " joint " << i;
     }
   }
 }
@@ -70,7 +72,8 @@ TEST(SerialChain, TheTipNeverLeavesTheReachBound) {
   Rng rng(6, "reach");
   for (int i = 0; i < 200; ++i) {
     const Eigen::VectorXd q = RandomConfiguration(chain, rng);
-    EXPECT_LE((chain.ForwardKinematics(q).p - chain.FirstJointOrigin()).norm(), chain.ReachBound_m() + 1e-12);
+    EXPECT_LE((chain.ForwardKinematics(q).p - chain.FirstJointOrigin()).norm(),
+              chain.ReachBound_m() + 1e-12);
   }
 }
 
@@ -87,22 +90,29 @@ TEST(SerialChain, ConstructionRejectsBadJointsNamingThem) {
   RevoluteJoint good;
   RevoluteJoint zero_axis;
   zero_axis.axis_J = Eigen::Vector3d::Zero();
-  EXPECT_THAT([&] { SerialChain c({good, zero_axis}); },
-              ThrowsMessage<InputError>(HasSubstr("joints[1].axis_J must be a finite non-zero vector")));
+  EXPECT_THAT(
+      [&] {
+        SerialChain c({good, zero_axis});
+      },
+      ThrowsMessage<InputError>(HasSubstr("joints[1].axis_J must be a finite non-zero vector")));
   RevoluteJoint inverted = good;
   inverted.q_min_rad = 1.0;
   inverted.q_max_rad = -1.0;
-  EXPECT_THAT([&] { SerialChain c({inverted}); }, ThrowsMessage<InputError>(HasSubstr("joints[0].q_min_rad")));
+  EXPECT_THAT([&] { SerialChain c({inverted}); },
+              ThrowsMessage<InputError>(HasSubstr("joints[0].q_min_rad")));
   RevoluteJoint skewed = good;
   skewed.X_parent_joint.R(0, 1) = 0.5;
-  EXPECT_THAT([&] { SerialChain c({skewed}); }, ThrowsMessage<InputError>(HasSubstr("must be a rotation")));
-  EXPECT_THAT([&] { SerialChain c({}); }, ThrowsMessage<InputError>(HasSubstr("at least one joint")));
+  EXPECT_THAT([&] { SerialChain c({skewed}); },
+              ThrowsMessage<InputError>(HasSubstr("must be a rotation")));
+  EXPECT_THAT([&] { SerialChain c({}); },
+              ThrowsMessage<InputError>(HasSubstr("at least one joint")));
 }
 
 TEST(SerialChain, AWrongSizedConfigurationIsRejected) {
   const SerialChain chain = PlanarChain({0.5, 0.4});
-  EXPECT_THAT([&] { chain.ForwardKinematics(Eigen::Vector3d::Zero()); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("q has 3 entries, the chain has 2 joints")));
+  EXPECT_THAT(
+      [&] { chain.ForwardKinematics(Eigen::Vector3d::Zero()); },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("q has 3 entries, the chain has 2 joints")));
 }
 
 TEST(SerialChain, AxesAreNormalized) {

@@ -15,10 +15,12 @@ inline SerialChain RandomChain(std::uint64_t seed, int num_joints = 7, double li
   std::vector<RevoluteJoint> joints;
   for (int i = 0; i < num_joints; ++i) {
     RevoluteJoint joint;
-    joint.X_parent_joint.R = RotationXYZ(rng.Uniform(-kPi, kPi), rng.Uniform(-kPi, kPi), rng.Uniform(-kPi, kPi));
+    joint.X_parent_joint.R =
+        RotationXYZ(rng.Uniform(-kPi, kPi), rng.Uniform(-kPi, kPi), rng.Uniform(-kPi, kPi));
     Eigen::Vector3d offset(rng.Normal(0, 1), rng.Normal(0, 1), rng.Normal(0, 1));
     joint.X_parent_joint.p = (i == 0 ? 0.0 : rng.Uniform(0.1, 0.3)) * offset.normalized();
-    joint.axis_J = Eigen::Vector3d(rng.Normal(0, 1), rng.Normal(0, 1), rng.Normal(0, 1)).normalized();
+    joint.axis_J =
+        Eigen::Vector3d(rng.Normal(0, 1), rng.Normal(0, 1), rng.Normal(0, 1)).normalized();
     const double limit = limit_rad > 0 ? limit_rad : rng.Uniform(2.0, 3.0);
     joint.q_min_rad = -limit;
     joint.q_max_rad = limit;
@@ -47,7 +49,8 @@ inline SerialChain PlanarChain(const std::vector<double>& lengths_m) {
   return SerialChain(joints, tip);
 }
 
-inline Eigen::VectorXd RandomConfiguration(const SerialChain& chain, Rng& rng, double fraction = 1.0) {
+inline Eigen::VectorXd RandomConfiguration(const SerialChain& chain, Rng& rng,
+                                           double fraction = 1.0) {
   Eigen::VectorXd q(chain.num_joints());
   for (int i = 0; i < chain.num_joints(); ++i) {
     const auto& j = chain.joints()[i];

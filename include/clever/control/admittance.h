@@ -9,16 +9,18 @@
 namespace clever::control {
 
 /// Per axis of P: `M ẍ + D ẋ + K (x - x_ref) = scale * F_user`, for translation (x = TCP position)
-/// and rotation (x = rotation vector of `A_P A_ref_P^T`, per component). The wrench is held over one
-/// control period (zero-order hold) and the law is discretized exactly for it: the sampled response
-/// equals the continuous one at every step, for any f_c. Velocities are then limited per axis.
+/// and rotation (x = rotation vector of `A_P A_ref_P^T`, per component). The wrench is held over
+/// one control period (zero-order hold) and the law is discretized exactly for it: the sampled
+/// response equals the continuous one at every step, for any f_c. Velocities are then limited per
+/// axis.
 class Admittance {
  public:
   using Vector6d = Eigen::Matrix<double, 6, 1>;
 
-  /// Defaults match ForceGuidance at steady state: D = F_max / v_max = 40 / 0.15 ≈ 267 -> 250 N s/m, and
-  /// 8 / 0.4 = 20 N m s/rad; masses give time constants M/D of about one 4 Hz period (0.24 s, 0.25 s),
-  /// the feel of a heavy but free arm. No spring (K = 0) unless a reference should pull the tool back.
+  /// Defaults match ForceGuidance at steady state: D = F_max / v_max = 40 / 0.15 ≈ 267 -> 250 N
+  /// s/m, and 8 / 0.4 = 20 N m s/rad; masses give time constants M/D of about one 4 Hz period (0.24
+  /// s, 0.25 s), the feel of a heavy but free arm. No spring (K = 0) unless a reference should pull
+  /// the tool back.
   struct Params {
     double f_c_hz = 4.0;
     Eigen::Vector3d mass_kg = Eigen::Vector3d::Constant(60.0);
@@ -53,11 +55,12 @@ class Admittance {
   /// Validates `params` (throws InputError) and precomputes the exact discrete maps.
   explicit Admittance(const Params& params);
 
-  /// The spring's rest pose x_ref (only matters where the stiffness is non-zero). Default: identity at 0.
+  /// The spring's rest pose x_ref (only matters where the stiffness is non-zero). Default: identity
+  /// at 0.
   void SetReference(const TcpPose& reference_P) { reference_P_ = reference_P; }
 
-  /// One control period: from the measured TCP pose and the user wrench in P (moment about the TCP) to
-  /// the next TCP pose. `scale` in [0, 1] multiplies the wrench (the 1 - kappa of section 4.6).
+  /// One control period: from the measured TCP pose and the user wrench in P (moment about the TCP)
+  /// to the next TCP pose. `scale` in [0, 1] multiplies the wrench (the 1 - kappa of section 4.6).
   /// Rotations are applied about the axes of P (`A_next = Exp(Δθ_P) A_P`).
   Result Step(const TcpPose& current, const Wrench& user_P, double scale = 1.0);
 

@@ -1,7 +1,7 @@
 #pragma once
-/// The user's intention, equation 15 (section 4.5): the membership kappa of a (F_y, M_z) pair in the
-/// "move the posture" regions of Figure 7. Equation 16 (moving the virtual preferred point) is in
-/// virtual_preferred_point.h, included here for convenience.
+/// The user's intention, equation 15 (section 4.5): the membership kappa of a (F_y, M_z) pair in
+/// the "move the posture" regions of Figure 7. Equation 16 (moving the virtual preferred point) is
+/// in virtual_preferred_point.h, included here for convenience.
 #include "clever/control/virtual_preferred_point.h"
 
 namespace clever::control {
@@ -9,8 +9,8 @@ namespace clever::control {
 class Intention {
  public:
   struct Params {
-    double rho_per_N2m = 1.0;     ///< smoothness ρ (section 4.7: 1).
-    double epsilon_N2m = -50.0;   ///< threshold ε on F_y M_z (section 4.7: -50 N²m).
+    double rho_per_N2m = 1.0;    ///< smoothness ρ (section 4.7: 1).
+    double epsilon_N2m = -50.0;  ///< threshold ε on F_y M_z (section 4.7: -50 N²m).
     /// Throws InputError naming the field and its bound.
     void Validate() const;
   };

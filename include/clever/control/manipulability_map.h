@@ -19,10 +19,10 @@ class ManipulabilityMap {
     double y_min_m = -0.8;
     double y_max_m = 0.8;
     double step_m = 0.05;
-    double z_m = 0.8;                                      ///< tool height in P.
+    double z_m = 0.8;                                        ///< tool height in P.
     Eigen::Matrix3d A_tool_P = Eigen::Matrix3d::Identity();  ///< fixed tool orientation in P.
-    /// IK used per cell. Its task weights also pick the manipulability rows (weight > 0). A large per-call
-    /// step suits an offline map; each cell gets up to `ik_calls_per_cell` calls.
+    /// IK used per cell. Its task weights also pick the manipulability rows (weight > 0). A large
+    /// per-call step suits an offline map; each cell gets up to `ik_calls_per_cell` calls.
     DlsIk::Params ik = [] {
       DlsIk::Params p;
       p.max_joint_step_rad = kPi;
@@ -51,15 +51,16 @@ class ManipulabilityMap {
   /// Validates `params` against `chain` (throws InputError).
   ManipulabilityMap(const SerialChain& chain, const Params& params);
 
-  /// Solves IK for every cell (serpentine order, warm-started from the previous reachable neighbour,
-  /// falling back to `q_seed`) and records the manipulability. Throws std::invalid_argument when
-  /// q_seed has the wrong size.
+  /// Solves IK for every cell (serpentine order, warm-started from the previous reachable
+  /// neighbour, falling back to `q_seed`) and records the manipulability. Throws
+  /// std::invalid_argument when q_seed has the wrong size.
   Map Compute(const Eigen::VectorXd& q_seed) const;
 
-  /// The reachable cell of highest manipulability with x_m >= `x_min_m` (keep r_pref_x away from the
-  /// wheel axis, det Φ = r_pref_x); ties go to the first in index order. Empty when none qualifies.
-  static std::optional<Cell> ProposePreferredPoint(const Map& map,
-                                                   double x_min_m = -std::numeric_limits<double>::infinity());
+  /// The reachable cell of highest manipulability with x_m >= `x_min_m` (keep r_pref_x away from
+  /// the wheel axis, det Φ = r_pref_x); ties go to the first in index order. Empty when none
+  /// qualifies.
+  static std::optional<Cell> ProposePreferredPoint(
+      const Map& map, double x_min_m = -std::numeric_limits<double>::infinity());
 
   const Params& params() const { return params_; }
 

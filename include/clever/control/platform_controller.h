@@ -11,8 +11,8 @@ class PlatformController {
  public:
   struct Params {
     double g_P_per_s = 1.0;  ///< gain g_P of equation 14 (section 4.7: 1).
-    /// `P r_pref` (x, y). x must be away from the wheel axis: det Φ = r_pref_x. The default 0.6 m ahead of
-    /// the axis is a mid-reach point for an arm mounted at the front of the platform.
+    /// `P r_pref` (x, y). x must be away from the wheel axis: det Φ = r_pref_x. The default 0.6 m
+    /// ahead of the axis is a mid-reach point for an arm mounted at the front of the platform.
     Eigen::Vector2d r_pref_P = Eigen::Vector2d(0.6, 0.0);
     double min_abs_r_pref_x_m = 0.05;  ///< |r_pref_x| below this makes Φ ill-conditioned.
     double v_lin_max_mps = 0.3;        ///< forward speed limit of the platform.
@@ -28,9 +28,11 @@ class PlatformController {
   };
 
   struct Input {
-    Pose2 p_W;                                           ///< `W p(t)`, from odometry.
-    Eigen::Vector2d r_tool_W = Eigen::Vector2d::Zero();  ///< `W r(t + 1/f_c)` (x, y): the tool target.
-    Eigen::Vector2d r_dot_tool_W = Eigen::Vector2d::Zero();  ///< `W ṙ`, feed-forward (section 4.7: 0).
+    Pose2 p_W;  ///< `W p(t)`, from odometry.
+    Eigen::Vector2d r_tool_W =
+        Eigen::Vector2d::Zero();  ///< `W r(t + 1/f_c)` (x, y): the tool target.
+    Eigen::Vector2d r_dot_tool_W =
+        Eigen::Vector2d::Zero();  ///< `W ṙ`, feed-forward (section 4.7: 0).
     /// Offset added to `P r_pref`: (0, `P Δr_pref,y`) from equation 16 (VirtualPreferredPoint).
     Eigen::Vector2d delta_r_pref_P = Eigen::Vector2d::Zero();
   };
@@ -49,8 +51,8 @@ class PlatformController {
   /// `min(1, v_lin_max/|v_lin|, v_rot_max/|v_rot|)` so the direction of the command is kept.
   Result Step(const Input& input) const;
 
-  /// Φ of equations 10-11 for heading `phi_rad` and preferred point `r_pref_P`: maps (v_lin, v_rot) to the
-  /// W velocity of the preferred point. det Φ = r_pref_x.
+  /// Φ of equations 10-11 for heading `phi_rad` and preferred point `r_pref_P`: maps (v_lin, v_rot)
+  /// to the W velocity of the preferred point. det Φ = r_pref_x.
   static Eigen::Matrix2d DecouplingMatrix(double phi_rad, const Eigen::Vector2d& r_pref_P);
 
   /// Analytic Φ^-1 = (1 / r_pref_x) [Φ22, -Φ12; -Φ21, Φ11]. Precondition: r_pref_x != 0.

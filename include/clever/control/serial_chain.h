@@ -8,11 +8,12 @@
 
 namespace clever::control {
 
-/// One revolute joint. `X_parent_joint` places the joint frame J_i in the frame of the previous joint
-/// after its rotation (for joint 0: in the chain's base frame). The joint rotates about `axis_J`
-/// (a unit vector in J_i, through the origin of J_i) by q_i. From an MJCF body with a hinge at the body
-/// origin: X_parent_joint = (body_quat, body_pos), axis_J = jnt_axis; a non-zero jnt_pos must be folded
-/// in by the caller (X_parent_joint translated by jnt_pos, the next body's position reduced by it).
+/// One revolute joint. `X_parent_joint` places the joint frame J_i in the frame of the previous
+/// joint after its rotation (for joint 0: in the chain's base frame). The joint rotates about
+/// `axis_J` (a unit vector in J_i, through the origin of J_i) by q_i. From an MJCF body with a
+/// hinge at the body origin: X_parent_joint = (body_quat, body_pos), axis_J = jnt_axis; a non-zero
+/// jnt_pos must be folded in by the caller (X_parent_joint translated by jnt_pos, the next body's
+/// position reduced by it).
 struct RevoluteJoint {
   Transform X_parent_joint;
   Eigen::Vector3d axis_J = Eigen::Vector3d::UnitZ();
@@ -24,10 +25,11 @@ class SerialChain {
  public:
   using Jacobian6 = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
-  /// Validates (throws InputError naming the joint and the field): at least one joint, finite values,
-  /// rotations orthonormal, axes non-zero (normalized here), q_min < q_max.
-  /// `X_last_tip` places the tip (TCP) in the frame of the last joint after its rotation.
-  explicit SerialChain(std::vector<RevoluteJoint> joints, const Transform& X_last_tip = Transform{});
+  /// Validates (throws InputError naming the joint and the field): at least one joint, finite
+  /// values, rotations orthonormal, axes non-zero (normalized here), q_min < q_max. `X_last_tip`
+  /// places the tip (TCP) in the frame of the last joint after its rotation.
+  explicit SerialChain(std::vector<RevoluteJoint> joints,
+                       const Transform& X_last_tip = Transform{});
 
   int num_joints() const { return static_cast<int>(joints_.size()); }
   const std::vector<RevoluteJoint>& joints() const { return joints_; }
@@ -52,7 +54,8 @@ class SerialChain {
   /// True when every q_i lies in [q_min_i, q_max_i].
   bool WithinLimits(const Eigen::VectorXd& q) const;
 
-  /// An upper bound on the distance from the origin of joint 0 to the tip: the sum of the link lengths.
+  /// An upper bound on the distance from the origin of joint 0 to the tip: the sum of the link
+  /// lengths.
   double ReachBound_m() const { return reach_bound_m_; }
   /// The origin of joint 0 in the base frame (fixed: no joint moves it).
   const Eigen::Vector3d& FirstJointOrigin() const { return joints_.front().X_parent_joint.p; }

@@ -3,17 +3,20 @@
 
 namespace clever::control {
 
-/// Integrates the sideways offset `P Δr_pref,y` of the preferred point from the user's F_y, weighted by
-/// kappa (equation 15). The offset goes into PlatformController::Input::delta_r_pref_P.y().
+/// Integrates the sideways offset `P Δr_pref,y` of the preferred point from the user's F_y,
+/// weighted by kappa (equation 15). The offset goes into
+/// PlatformController::Input::delta_r_pref_P.y().
 class VirtualPreferredPoint {
  public:
   struct Params {
-    /// h: offset per control period at |F_y| >= F_max and kappa = 1. 0.025 m per period is 0.1 m/s at
-    /// 4 Hz, the pace of the slow shunting of section 4.7 (the paper determined h by experiment).
+    /// h: offset per control period at |F_y| >= F_max and kappa = 1. 0.025 m per period is 0.1 m/s
+    /// at 4 Hz, the pace of the slow shunting of section 4.7 (the paper determined h by
+    /// experiment).
     double h_m = 0.025;
-    double F_max_N = 40.0;  ///< saturation force of the dead band (as ForceGuidance::Params::F_max_N).
-    /// |offset| is clamped here: 1.0 m is about the arm's reach, beyond which the platform would turn
-    /// about a point the arm cannot hold the tool at.
+    double F_max_N =
+        40.0;  ///< saturation force of the dead band (as ForceGuidance::Params::F_max_N).
+    /// |offset| is clamped here: 1.0 m is about the arm's reach, beyond which the platform would
+    /// turn about a point the arm cannot hold the tool at.
     double offset_limit_m = 1.0;
     /// Throws InputError naming the field and its bound.
     void Validate() const;
