@@ -4,6 +4,8 @@ description: platform drives forward and turns while a hand pushes on the held a
 model: ../models/scenes/factory_hall.xml
 timestep_s: 0.001
 duration_s: 12
+initial:
+  base_yaw_rad: 3.14159  # facing away from the workstation table, into the open hall
 seed: 7
 sensors:
   ft:

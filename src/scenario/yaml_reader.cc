@@ -1,5 +1,9 @@
 #include "clever/scenario/yaml_reader.h"
 
+#include <charconv>
+
+#include "clever/scenario/yaml_writer.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -14,6 +18,13 @@ std::string FormatNumber(double x) {
   return s.str();
 }
 }  // namespace
+
+std::string ShortestDouble(double x) {
+  if (x == 0.0) x = 0.0;
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), x);
+  return std::string(buf, r.ptr);
+}
 
 std::string Bounds::Describe() const {
   const bool has_min = std::isfinite(min), has_max = std::isfinite(max);

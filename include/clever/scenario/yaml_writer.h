@@ -12,6 +12,9 @@
 
 namespace clever::scenario {
 
+/// The shortest text that reads back to the same double (0.03, not 0.029999999999999999).
+std::string ShortestDouble(double x);
+
 class YamlWriter {
  public:
   explicit YamlWriter(YAML::Emitter& out) : out_(out) {}
@@ -32,16 +35,19 @@ class YamlWriter {
   }
 
  private:
-  void Write(double v) { out_ << v; }
+  void Write(double v) { out_ << ShortestDouble(v); }
   void Write(int v) { out_ << v; }
   void Write(std::int64_t v) { out_ << v; }
   void Write(std::uint64_t v) { out_ << v; }
   void Write(bool v) { out_ << v; }
   void Write(const std::string& v) { out_ << YAML::DoubleQuoted << v; }
-  void Write(const Eigen::Vector3d& v) { out_ << YAML::Flow << YAML::BeginSeq << v[0] << v[1] << v[2] << YAML::EndSeq; }
+  void Write(const Eigen::Vector3d& v) {
+    out_ << YAML::Flow << YAML::BeginSeq << ShortestDouble(v[0]) << ShortestDouble(v[1]) << ShortestDouble(v[2])
+         << YAML::EndSeq;
+  }
   void Write(const std::vector<double>& v) {
     out_ << YAML::Flow << YAML::BeginSeq;
-    for (double x : v) out_ << x;
+    for (double x : v) out_ << ShortestDouble(x);
     out_ << YAML::EndSeq;
   }
   void Write(const std::vector<std::string>& v) {
@@ -102,9 +108,16 @@ class DocCollector {
   static void YamlWriterProxy(YAML::Emitter& e, const T& value) {
     if constexpr (IsNamedEnum<T>::value) {
       e << EnumToString(value);
+    } else if constexpr (std::is_same_v<T, double>) {
+      e << ShortestDouble(value);
     } else if constexpr (std::is_same_v<T, Eigen::Vector3d>) {
-      e << YAML::BeginSeq << value[0] << value[1] << value[2] << YAML::EndSeq;
-    } else if constexpr (std::is_same_v<T, std::vector<double>> || std::is_same_v<T, std::vector<std::string>>) {
+      e << YAML::BeginSeq << ShortestDouble(value[0]) << ShortestDouble(value[1]) << ShortestDouble(value[2])
+        << YAML::EndSeq;
+    } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+      e << YAML::BeginSeq;
+      for (const auto& x : value) e << ShortestDouble(x);
+      e << YAML::EndSeq;
+    } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
       e << YAML::BeginSeq;
       for (const auto& x : value) e << x;
       e << YAML::EndSeq;

@@ -1,0 +1,170 @@
+#include "clever/scenario/scenario_loader.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "clever/core/error.h"
+
+namespace clever::scenario {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+/// Writes a scenario next to a copy-free reference to the real hall model, so paths resolve.
+class ScenarioFile : public ::testing::Test {
+ protected:
+  std::string Write(const std::string& body) {
+    dir_ = fs::temp_directory_path() / ("clever_scn_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    const std::string path = (dir_ / "s.yaml").string();
+    std::ofstream(path) << "model: " << CLEVER_SOURCE_DIR << "/models/clever.xml\n" << body;
+    return path;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /// Loads and returns the error message; fails the test when loading succeeds.
+  std::string ErrorOf(const std::string& body, const std::vector<std::string>& sets = {}) {
+    try {
+      LoadScenario(Write(body), sets);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "expected an InputError";
+    return "";
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(ScenarioFile, DefaultsApplyWhenKeysAreMissing) {
+  const Scenario s = LoadScenario(Write("duration_s: 2\n"));
+  EXPECT_EQ(s.duration_s, 2.0);
+  EXPECT_EQ(s.control.f_c_hz, 4.0);  // the paper's control rate
+  EXPECT_EQ(s.control.shunting.epsilon_N2m, -50.0);
+  EXPECT_EQ(s.name, "s");  // from the file name
+}
+
+TEST_F(ScenarioFile, UnknownKeyNamesLineKeyAndSuggestsTheClosestKnownKey) {
+  // Line 1 is the model line the fixture writes; f_c_hzz is on line 4.
+  const std::string msg = ErrorOf("duration_s: 2\ncontrol:\n  f_c_hzz: 4\n");
+  EXPECT_THAT(msg, HasSubstr("s.yaml:4"));
+  EXPECT_THAT(msg, HasSubstr("control.f_c_hzz"));
+  EXPECT_THAT(msg, HasSubstr("did you mean 'f_c_hz'"));
+}
+
+TEST_F(ScenarioFile, WrongTypeSaysWhatWasExpected) {
+  const std::string msg = ErrorOf("duration_s: ten\n");
+  EXPECT_THAT(msg, HasSubstr("s.yaml:2"));
+  EXPECT_THAT(msg, HasSubstr("duration_s"));
+  EXPECT_THAT(msg, HasSubstr("expected a number, got 'ten'"));
+}
+
+TEST_F(ScenarioFile, OutOfRangeValueQuotesTheBounds) {
+  const std::string msg = ErrorOf("timestep_s: 0.5\n");
+  EXPECT_THAT(msg, HasSubstr("timestep_s"));
+  EXPECT_THAT(msg, HasSubstr("out of range"));
+  EXPECT_THAT(msg, HasSubstr("[0.0001, 0.01]"));
+}
+
+TEST_F(ScenarioFile, BadEnumValueListsTheChoicesAndSuggestsOne) {
+  const std::string msg = ErrorOf("control:\n  mode: shuntin\n");
+  EXPECT_THAT(msg, HasSubstr("control.mode"));
+  EXPECT_THAT(msg, HasSubstr("hold, guidance, shunting"));
+  EXPECT_THAT(msg, HasSubstr("did you mean 'shunting'"));
+}
+
+TEST_F(ScenarioFile, MalformedYamlGivesFileAndLine) {
+  const std::string msg = ErrorOf("duration_s: 2\ncontrol: [unclosed\n");
+  EXPECT_THAT(msg, HasSubstr("s.yaml:"));
+  EXPECT_THAT(msg, HasSubstr("malformed YAML"));
+}
+
+TEST_F(ScenarioFile, MissingFileIsReported) {
+  try {
+    LoadScenario("/nonexistent/dir/none.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/nonexistent/dir/none.yaml"));
+    EXPECT_THAT(e.what(), HasSubstr("cannot open"));
+  }
+}
+
+TEST_F(ScenarioFile, MissingModelFileNamesTheResolvedPath) {
+  const std::string path = Write("");
+  std::ofstream(path) << "model: nothere.xml\n";
+  try {
+    LoadScenario(path);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("key 'model'"));
+    EXPECT_THAT(e.what(), HasSubstr("nothere.xml"));
+  }
+}
+
+TEST_F(ScenarioFile, PreferredPointOnTheWheelAxisIsRefusedAsSingular) {
+  const std::string msg = ErrorOf("control:\n  platform:\n    r_pref_P_m: [0.0, 0.3]\n");
+  EXPECT_THAT(msg, HasSubstr("s.yaml:4"));
+  EXPECT_THAT(msg, HasSubstr("wheel axis"));
+}
+
+TEST_F(ScenarioFile, ShapeSpecificKeysAreUnknownForOtherShapes) {
+  const std::string msg =
+      ErrorOf("operator:\n  segments:\n    - {shape: constant, force_N: [1, 0, 0], frequency_hz: 2}\n");
+  EXPECT_THAT(msg, HasSubstr("operator.segments.0.frequency_hz"));
+  EXPECT_THAT(msg, HasSubstr("unknown key"));
+}
+
+TEST_F(ScenarioFile, SetOverridesAValueAndIsNamedInErrors) {
+  const Scenario s = LoadScenario(Write("duration_s: 2\n"), {"control.f_c_hz=20", "duration_s=3"});
+  EXPECT_EQ(s.control.f_c_hz, 20.0);
+  EXPECT_EQ(s.duration_s, 3.0);
+  const std::string msg = ErrorOf("duration_s: 2\n", {"control.f_c_hz=abc"});
+  EXPECT_THAT(msg, HasSubstr("--set control.f_c_hz=abc"));
+  EXPECT_THAT(msg, HasSubstr("expected a number"));
+}
+
+TEST_F(ScenarioFile, SetIntoAListByIndexAndOutOfRangeIndexIsAnError) {
+  const std::string body = "operator:\n  segments:\n    - {shape: constant, force_N: [1, 0, 0]}\n";
+  const Scenario s = LoadScenario(Write(body), {"operator.segments.0.start_s=2.5"});
+  EXPECT_EQ(s.operator_.segments[0].start_s, 2.5);
+  const std::string msg = ErrorOf(body, {"operator.segments.3.start_s=1"});
+  EXPECT_THAT(msg, HasSubstr("out of range"));
+}
+
+TEST_F(ScenarioFile, ResolvedYamlLoadsBackToTheSameScenario) {
+  const Scenario a = LoadScenario(Write("duration_s: 2.5\nseed: 42\ncontrol: {f_c_hz: 8}\n"));
+  const std::string resolved = ToResolvedYaml(a);
+  const std::string path = (dir_ / "resolved.yaml").string();
+  std::ofstream(path) << resolved;
+  const Scenario b = LoadScenario(path);
+  EXPECT_EQ(ToResolvedYaml(b), resolved);
+  EXPECT_EQ(b.duration_s, 2.5);
+  EXPECT_EQ(b.seed, 42u);
+}
+
+TEST(ScenarioSchema, DocumentsEveryTopLevelKeyWithItsDefault) {
+  const std::string md = ScenarioSchemaMarkdown();
+  for (const char* key : {"`timestep_s`", "`control.f_c_hz`", "`control.shunting.epsilon_N2m`",
+                          "`operator.segments[i].shape`", "`expect[i].metric`"}) {
+    EXPECT_THAT(md, HasSubstr(key));
+  }
+}
+
+TEST(ScenarioReadme, EmbedsTheCurrentSchema) {
+  // scenarios/README.md is regenerated with: tools/update-scenario-docs
+  std::ifstream in(std::string(CLEVER_SOURCE_DIR) + "/scenarios/README.md");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  EXPECT_THAT(buffer.str(), HasSubstr(ScenarioSchemaMarkdown()))
+      << "scenarios/README.md is out of date: run tools/update-scenario-docs";
+}
+
+}  // namespace
+}  // namespace clever::scenario
