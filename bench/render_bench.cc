@@ -1,7 +1,9 @@
 // Frames per second of the render pipeline against bare mjr_render + mjr_readPixels, at the same settings
 // and in the same run, for Draft and High quality, then with H.264 encoding through ffmpeg.
 //
-//   render_bench [--frames N] [--width W --height H] [--model PATH]
+//   render_bench [--frames N] [--width W --height H] [--model PATH] [--still DIR]
+//
+// --still DIR also writes the first Draft and High frames of each camera as PNGs there (to look at).
 //
 // Uses models/clever.xml (home keyframe) when it loads, else a small inline model. Plain main() with
 // steady_clock timing after 5 warm-up frames; bare and pipeline frames alternate (High uses a third of N).
@@ -20,6 +22,7 @@
 #include <vector>
 #include <algorithm>
 
+#include "clever/render/png_writer.h"
 #include "clever/render/scene_renderer.h"
 #include "clever/render/video_encoder.h"
 
@@ -29,6 +32,7 @@ using clever::render::Arrow;
 using clever::render::CameraMode;
 using clever::render::Marker;
 using clever::render::Overlay;
+using clever::render::PngWriter;
 using clever::render::Polyline;
 using clever::render::Quality;
 using clever::render::RenderSettings;
@@ -118,6 +122,7 @@ double Fps(int frames, Clock::time_point start) {
 
 int main(int argc, char** argv) {
   int frames = 60, width = 640, height = 480;
+  std::string still_dir;
   std::string model_path = std::string(CLEVER_SOURCE_DIR) + "/models/clever.xml";
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
@@ -125,8 +130,9 @@ int main(int argc, char** argv) {
     else if (a == "--width") width = std::atoi(argv[i + 1]);
     else if (a == "--height") height = std::atoi(argv[i + 1]);
     else if (a == "--model") model_path = argv[i + 1];
+    else if (a == "--still") still_dir = argv[i + 1];
     else {
-      std::fprintf(stderr, "usage: render_bench [--frames N] [--width W] [--height H] [--model PATH]\n");
+      std::fprintf(stderr, "usage: render_bench [--frames N] [--width W] [--height H] [--model PATH] [--still DIR]\n");
       return 2;
     }
   }
@@ -152,6 +158,16 @@ int main(int argc, char** argv) {
     s.camera = base >= 0 ? CameraMode::Follow("base") : CameraMode::Top("");
     SceneRenderer renderer(model.get(), s);
     for (int i = 0; i < 5; ++i) renderer.Render(data.get(), overlay, &rgb);
+    const char* name = q == Quality::kDraft ? "Draft" : "High ";
+    if (!still_dir.empty()) {
+      PngWriter stills(still_dir, width, height, std::string(q == Quality::kDraft ? "draft" : "high") + "_");
+      stills.Write(rgb);
+      RenderSettings top = s;
+      top.camera = CameraMode::Top(base >= 0 ? "base" : "");
+      SceneRenderer top_renderer(model.get(), top);
+      top_renderer.Render(data.get(), overlay, &rgb);
+      stills.Write(rgb);
+    }
 
     // Bare and pipeline frames alternate, so a machine shared with other work slows both alike.
     const int n = q == Quality::kHigh ? std::max(1, frames / 3) : frames;
@@ -186,7 +202,6 @@ int main(int argc, char** argv) {
     }
     std::filesystem::remove(video);
 
-    const char* name = q == Quality::kDraft ? "Draft" : "High ";
     std::printf("%s  %3d frames: bare mjr_render+readPixels %7.1f fps | pipeline (updateScene+overlay+render+read+flip) "
                 "%7.1f fps, ratio %.2f | + x264 encode %7.1f fps, ratio to bare %.2f\n",
                 name, n, bare, pipeline, pipeline / bare, encoded, encoded / bare);
