@@ -1,0 +1,251 @@
+// End-to-end tests of the `clever` executable: exit codes, outputs, determinism, golden trajectories and
+// the message of every bad-input class.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+CommandResult RunClever(const std::string& args) {
+  const std::string cmd = std::string(CLEVER_EXE) + " " + args + " 2>&1";
+  CommandResult r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const std::string kSource = CLEVER_SOURCE_DIR;
+const std::string kDemo = kSource + "/scenarios/demo_push.yaml";
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("clever_e2e_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Out(const std::string& name) const { return (dir_ / name).string(); }
+  std::string WriteScenario(const std::string& body) const {
+    const std::string path = Out("s.yaml");
+    std::ofstream(path) << body;
+    return path;
+  }
+  fs::path dir_;
+};
+
+TEST_F(Cli, RunWritesCompleteOutputsAndExitsZeroWhenExpectationsHold) {
+  const auto r = RunClever("run " + kDemo + " --set duration_s=3 --set expect=[] --out " + Out("run"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f : {"trajectory.csv", "summary.json", "scenario.resolved.yaml", "state.bin"}) {
+    EXPECT_TRUE(fs::exists(dir_ / "run" / f)) << f;
+  }
+  for (const auto& e : fs::directory_iterator(dir_ / "run")) {
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << "left behind: " << e.path();
+  }
+  const std::string summary = ReadFile(dir_ / "run" / "summary.json");
+  EXPECT_THAT(summary, HasSubstr("\"complete\": true"));
+  EXPECT_THAT(summary, HasSubstr("\"passed\": true"));
+  // 3 s at 4 Hz: the initial row plus 12 control ticks, plus the header.
+  const std::string traj = ReadFile(dir_ / "run" / "trajectory.csv");
+  EXPECT_EQ(std::count(traj.begin(), traj.end(), '\n'), 14);
+  EXPECT_EQ(traj.rfind("t,base_x,base_y,base_yaw,base_true_x", 0), 0u);
+}
+
+TEST_F(Cli, TheSameScenarioAndSeedGiveByteIdenticalTrajectories) {
+  ASSERT_EQ(RunClever("run " + kDemo + " --set duration_s=4 --out " + Out("a")).exit_code, 0);
+  ASSERT_EQ(RunClever("run " + kDemo + " --set duration_s=4 --out " + Out("b")).exit_code, 0);
+  const std::string a = ReadFile(dir_ / "a" / "trajectory.csv");
+  EXPECT_FALSE(a.empty());
+  EXPECT_EQ(a, ReadFile(dir_ / "b" / "trajectory.csv"));
+  // A different seed changes the noise, so the trajectory differs.
+  ASSERT_EQ(RunClever("run " + kDemo + " --set duration_s=4 --set seed=99 --out " + Out("c")).exit_code, 0);
+  EXPECT_NE(a, ReadFile(dir_ / "c" / "trajectory.csv"));
+}
+
+TEST_F(Cli, TheResolvedScenarioReproducesTheRun) {
+  ASSERT_EQ(RunClever("run " + kDemo + " --set duration_s=2 --set seed=5 --set expect=[] --out " + Out("a")).exit_code, 0);
+  // The resolved file's model path is relative to the original scenario; run it from there.
+  const std::string resolved = kSource + "/scenarios/.resolved_test_" + std::to_string(::getpid()) + ".yaml";
+  fs::copy_file(dir_ / "a" / "scenario.resolved.yaml", resolved);
+  const auto r = RunClever("run " + resolved + " --out " + Out("b"));
+  fs::remove(resolved);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(ReadFile(dir_ / "a" / "trajectory.csv"), ReadFile(dir_ / "b" / "trajectory.csv"));
+}
+
+TEST_F(Cli, AFailedExpectationExitsOneAndSaysWhich) {
+  const auto r = RunClever("run " + kDemo + " --set duration_s=2 --set expect.0.value=100 --out " + Out("run"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.output, HasSubstr("base_forward_displacement_m gt 100"));
+  EXPECT_THAT(r.output, HasSubstr("FAILED"));
+}
+
+TEST_F(Cli, AnUnknownMetricFailsTheExpectation) {
+  const auto r = RunClever("run " + kDemo + " --set duration_s=1 --set expect.0.metric=no_such --out " + Out("r"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.output, HasSubstr("no such metric"));
+}
+
+TEST_F(Cli, AnUnstableRunExitsOneNamesTimeAndCauseAndLeavesNoCompleteTrajectory) {
+  const auto r = RunClever("run " + kDemo + " --set stability.max_kinetic_energy_J=0.5 --out " + Out("run"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.output, HasSubstr("physics became unstable at t = "));
+  EXPECT_THAT(r.output, HasSubstr("energy blow-up"));
+  EXPECT_FALSE(fs::exists(dir_ / "run" / "trajectory.csv"));
+  EXPECT_TRUE(fs::exists(dir_ / "run" / "trajectory.partial.csv"));
+  EXPECT_THAT(ReadFile(dir_ / "run" / "summary.json"), HasSubstr("\"complete\": false"));
+}
+
+TEST_F(Cli, ValidateAcceptsTheShippedScenarios) {
+  for (const auto& e : fs::directory_iterator(kSource + "/scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    const auto r = RunClever("validate " + e.path().string());
+    EXPECT_EQ(r.exit_code, 0) << e.path() << "\n" << r.output;
+  }
+}
+
+TEST_F(Cli, MalformedYamlExitsTwoWithFileAndLine) {
+  const auto path = WriteScenario("duration_s: 2\ncontrol: {f_c_hz: 4\n");
+  const auto r = RunClever("run " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("s.yaml:"));
+  EXPECT_THAT(r.output, HasSubstr("malformed YAML"));
+}
+
+TEST_F(Cli, UnknownKeyExitsTwoWithDidYouMean) {
+  const auto path = WriteScenario("model: " + kSource + "/models/clever.xml\nduraton_s: 2\n");
+  const auto r = RunClever("validate " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("s.yaml:2"));
+  EXPECT_THAT(r.output, HasSubstr("did you mean 'duration_s'"));
+}
+
+TEST_F(Cli, OutOfRangeValueExitsTwo) {
+  const auto path = WriteScenario("model: " + kSource + "/models/clever.xml\ncontrol:\n  f_c_hz: 0\n");
+  const auto r = RunClever("run " + path + " --out " + Out("r"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("control.f_c_hz"));
+  EXPECT_THAT(r.output, HasSubstr("out of range"));
+  EXPECT_FALSE(fs::exists(dir_ / "r" / "summary.json")) << "bad input must not leave outputs";
+}
+
+TEST_F(Cli, MissingScenarioFileExitsTwo) {
+  const auto r = RunClever("run " + Out("nothere.yaml"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("nothere.yaml"));
+}
+
+TEST_F(Cli, BadMjcfExitsTwoWithMujocosMessage) {
+  std::ofstream(Out("bad.xml")) << "<mujoco><worldbody><geom type=\"sphere\" size=\"oops\"/></worldbody></mujoco>\n";
+  const auto path = WriteScenario("model: bad.xml\n");
+  const auto r = RunClever("run " + path + " --out " + Out("r"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("bad.xml"));
+  EXPECT_THAT(r.output, HasSubstr("bad MJCF"));
+}
+
+TEST_F(Cli, AModelWithoutTheRobotsNamesExitsTwoNamingTheMissingName) {
+  std::ofstream(Out("norobot.xml")) << "<mujoco><worldbody><geom type=\"plane\" size=\"1 1 .1\"/></worldbody></mujoco>\n";
+  const auto path = WriteScenario("model: norobot.xml\n");
+  const auto r = RunClever("validate " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("has no body named 'base'"));
+}
+
+TEST_F(Cli, MalformedSetExitsTwo) {
+  const auto r = RunClever("run " + kDemo + " --set duration_s");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("expected key.path=value"));
+}
+
+TEST_F(Cli, UnknownCommandLineOptionExitsTwo) {
+  const auto r = RunClever("run " + kDemo + " --no-such-flag");
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST_F(Cli, VersionPrintsTheVersionAndMujocos) {
+  const auto r = RunClever("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_THAT(r.output, HasSubstr("clever 0."));
+  EXPECT_THAT(r.output, HasSubstr("MuJoCo 2.2"));
+}
+
+TEST_F(Cli, EachCommandHasHelp) {
+  for (const char* c : {"run", "validate", "check", "schema"}) {
+    const auto r = RunClever(std::string(c) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << c;
+    EXPECT_THAT(r.output, HasSubstr("Usage")) << c;
+  }
+}
+
+TEST_F(Cli, CheckPassesAgainstTheShippedGoldenTrajectory) {
+  const auto r = RunClever("check " + kDemo + " --golden " + kSource + "/tests/golden/demo_push.csv --out " + Out("c"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("trajectory matches"));
+}
+
+TEST_F(Cli, CheckReportsTheFirstTimeAndColumnOfDivergence) {
+  // A golden file with one value changed at the fifth row (t = 1 s) in column base_true_x.
+  std::ifstream in(kSource + "/tests/golden/demo_push.csv");
+  std::ofstream out(Out("golden.csv"));
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    if (n == 5) {
+      std::stringstream ss(line);
+      std::string cell, rebuilt;
+      int col = 0;
+      while (std::getline(ss, cell, ',')) {
+        if (col == 4) cell = "123";
+        rebuilt += (col ? "," : "") + cell;
+        ++col;
+      }
+      line = rebuilt;
+    }
+    out << line << "\n";
+    ++n;
+  }
+  out.close();
+  const auto r = RunClever("check " + kDemo + " --golden " + Out("golden.csv") + " --out " + Out("c"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.output, HasSubstr("first divergence: t = 1 s, column base_true_x"));
+}
+
+TEST_F(Cli, CheckRejectsAToleranceForAnUnknownColumn) {
+  const auto r = RunClever("check " + kDemo + " --golden " + kSource + "/tests/golden/demo_push.csv --tol base_xx=1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("did you mean 'base_x'"));
+}
+
+}  // namespace
