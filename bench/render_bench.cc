@@ -1,14 +1,18 @@
-// Frames per second of the render pipeline against bare mjr_render + mjr_readPixels, at the same settings
-// and in the same run, for Draft and High quality, then with H.264 encoding through ffmpeg.
+// Frames per second of the render pipeline against bare mjr_render + mjr_readPixels, at the same
+// settings and in the same run, for Draft and High quality, then with H.264 encoding through
+// ffmpeg.
 //
 //   render_bench [--frames N] [--width W --height H] [--model PATH] [--still DIR]
 //
-// --still DIR also writes the first Draft and High frames of each camera as PNGs there (to look at).
+// --still DIR also writes the first Draft and High frames of each camera as PNGs there (to look
+// at).
 //
-// Uses models/clever.xml (home keyframe) when it loads, else a small inline model. Plain main() with
-// steady_clock timing after 5 warm-up frames; bare and pipeline frames alternate (High uses a third of N).
+// Uses models/clever.xml (home keyframe) when it loads, else a small inline model. Plain main()
+// with steady_clock timing after 5 warm-up frames; bare and pipeline frames alternate (High uses a
+// third of N).
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -20,7 +24,6 @@
 #include <string>
 #include <thread>
 #include <vector>
-#include <algorithm>
 
 #include "clever/render/png_writer.h"
 #include "clever/render/scene_renderer.h"
@@ -68,14 +71,17 @@ constexpr const char* kFallbackXml = R"(
 std::unique_ptr<mjModel, ModelDeleter> LoadModel(const std::string& path, std::string* used) {
   char error[1000] = "";
   if (!path.empty() && std::filesystem::exists(path)) {
-    std::unique_ptr<mjModel, ModelDeleter> m(mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
+    std::unique_ptr<mjModel, ModelDeleter> m(
+        mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
     if (m) {
       *used = path;
       return m;
     }
-    std::fprintf(stderr, "render_bench: %s did not load (%s); using the inline model\n", path.c_str(), error);
+    std::fprintf(stderr, "render_bench: %s did not load (%s); using the inline model\n",
+                 path.c_str(), error);
   }
-  const std::string tmp = (std::filesystem::temp_directory_path() / "clever_render_bench_model.xml").string();
+  const std::string tmp =
+      (std::filesystem::temp_directory_path() / "clever_render_bench_model.xml").string();
   std::ofstream(tmp) << kFallbackXml;
   std::unique_ptr<mjModel, ModelDeleter> m(mj_loadXML(tmp.c_str(), nullptr, error, sizeof(error)));
   std::filesystem::remove(tmp);
@@ -89,8 +95,9 @@ std::unique_ptr<mjModel, ModelDeleter> LoadModel(const std::string& path, std::s
 
 Overlay MakeOverlay(const mjData* d, int base) {
   Overlay o;
-  const Eigen::Vector3d p = base >= 0 ? Eigen::Vector3d(d->xpos[3 * base], d->xpos[3 * base + 1], 0.0)
-                                      : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d p = base >= 0
+                                ? Eigen::Vector3d(d->xpos[3 * base], d->xpos[3 * base + 1], 0.0)
+                                : Eigen::Vector3d::Zero();
   Arrow user;
   user.from_W = p + Eigen::Vector3d(0.8, 0.0, 1.0);
   user.vector_W = Eigen::Vector3d(0.0, 20.0, 0.0);
@@ -126,13 +133,20 @@ int main(int argc, char** argv) {
   std::string model_path = std::string(CLEVER_SOURCE_DIR) + "/models/clever.xml";
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
-    if (a == "--frames") frames = std::atoi(argv[i + 1]);
-    else if (a == "--width") width = std::atoi(argv[i + 1]);
-    else if (a == "--height") height = std::atoi(argv[i + 1]);
-    else if (a == "--model") model_path = argv[i + 1];
-    else if (a == "--still") still_dir = argv[i + 1];
+    if (a == "--frames")
+      frames = std::atoi(argv[i + 1]);
+    else if (a == "--width")
+      width = std::atoi(argv[i + 1]);
+    else if (a == "--height")
+      height = std::atoi(argv[i + 1]);
+    else if (a == "--model")
+      model_path = argv[i + 1];
+    else if (a == "--still")
+      still_dir = argv[i + 1];
     else {
-      std::fprintf(stderr, "usage: render_bench [--frames N] [--width W] [--height H] [--model PATH] [--still DIR]\n");
+      std::fprintf(stderr,
+                   "usage: render_bench [--frames N] [--width W] [--height H] [--model PATH] "
+                   "[--still DIR]\n");
       return 2;
     }
   }
@@ -160,7 +174,8 @@ int main(int argc, char** argv) {
     for (int i = 0; i < 5; ++i) renderer.Render(data.get(), overlay, &rgb);
     const char* name = q == Quality::kDraft ? "Draft" : "High ";
     if (!still_dir.empty()) {
-      PngWriter stills(still_dir, width, height, std::string(q == Quality::kDraft ? "draft" : "high") + "_");
+      PngWriter stills(still_dir, width, height,
+                       std::string(q == Quality::kDraft ? "draft" : "high") + "_");
       stills.Write(rgb);
       RenderSettings top = s;
       top.camera = CameraMode::Top(base >= 0 ? "base" : "");
@@ -184,7 +199,8 @@ int main(int argc, char** argv) {
     const double bare = n / std::chrono::duration<double>(bare_time).count();
     const double pipeline = n / std::chrono::duration<double>(pipeline_time).count();
 
-    const std::string video = (std::filesystem::temp_directory_path() / "clever_render_bench.mp4").string();
+    const std::string video =
+        (std::filesystem::temp_directory_path() / "clever_render_bench.mp4").string();
     double encoded = 0.0;
     {
       VideoSettings vs;
@@ -202,9 +218,11 @@ int main(int argc, char** argv) {
     }
     std::filesystem::remove(video);
 
-    std::printf("%s  %3d frames: bare mjr_render+readPixels %7.1f fps | pipeline (updateScene+overlay+render+read+flip) "
-                "%7.1f fps, ratio %.2f | + x264 encode %7.1f fps, ratio to bare %.2f\n",
-                name, n, bare, pipeline, pipeline / bare, encoded, encoded / bare);
+    std::printf(
+        "%s  %3d frames: bare mjr_render+readPixels %7.1f fps | pipeline "
+        "(updateScene+overlay+render+read+flip) "
+        "%7.1f fps, ratio %.2f | + x264 encode %7.1f fps, ratio to bare %.2f\n",
+        name, n, bare, pipeline, pipeline / bare, encoded, encoded / bare);
   }
   return 0;
 }

@@ -60,7 +60,8 @@ void PutU32(std::vector<std::uint8_t>* out, std::uint32_t v) {
   out->push_back(static_cast<std::uint8_t>(v));
 }
 
-void PutChunk(std::vector<std::uint8_t>* out, const char type[4], const std::vector<std::uint8_t>& data) {
+void PutChunk(std::vector<std::uint8_t>* out, const char type[4],
+              const std::vector<std::uint8_t>& data) {
   PutU32(out, static_cast<std::uint32_t>(data.size()));
   const std::size_t start = out->size();
   out->insert(out->end(), type, type + 4);
@@ -102,7 +103,8 @@ std::vector<std::uint8_t> EncodePng(int width, int height, const std::vector<std
   std::vector<std::uint8_t> ihdr;
   PutU32(&ihdr, static_cast<std::uint32_t>(width));
   PutU32(&ihdr, static_cast<std::uint32_t>(height));
-  ihdr.insert(ihdr.end(), {8, 2, 0, 0, 0});  // 8 bits, colour type 2 (RGB), deflate, no filter, no interlace
+  ihdr.insert(ihdr.end(),
+              {8, 2, 0, 0, 0});  // 8 bits, colour type 2 (RGB), deflate, no filter, no interlace
   PutChunk(&png, "IHDR", ihdr);
   PutChunk(&png, "IDAT", z);
   PutChunk(&png, "IEND", {});
@@ -114,12 +116,14 @@ std::vector<std::uint8_t> EncodePng(int width, int height, const std::vector<std
 PngWriter::PngWriter(std::string directory, int width, int height, std::string prefix)
     : directory_(std::move(directory)), width_(width), height_(height), prefix_(std::move(prefix)) {
   if (width <= 0 || height <= 0) {
-    throw InputError("PngWriter: size " + std::to_string(width) + "x" + std::to_string(height) + " is not positive");
+    throw InputError("PngWriter: size " + std::to_string(width) + "x" + std::to_string(height) +
+                     " is not positive");
   }
   std::error_code ec;
   std::filesystem::create_directories(directory_, ec);
   if (ec || !std::filesystem::is_directory(directory_)) {
-    throw InputError("PngWriter: cannot create the directory '" + directory_ + "': " + ec.message());
+    throw InputError("PngWriter: cannot create the directory '" + directory_ +
+                     "': " + ec.message());
   }
 }
 
@@ -134,7 +138,8 @@ std::string PngWriter::Write(const std::vector<std::uint8_t>& rgb_top_down) {
 
 void PngWriter::WriteFile(const std::string& path, int width, int height,
                           const std::vector<std::uint8_t>& rgb_top_down) {
-  const std::size_t expected = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3;
+  const std::size_t expected =
+      static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3;
   if (width <= 0 || height <= 0 || rgb_top_down.size() != expected) {
     throw InputError("PngWriter: " + std::to_string(rgb_top_down.size()) + " bytes do not make a " +
                      std::to_string(width) + "x" + std::to_string(height) + " RGB image");
@@ -153,7 +158,8 @@ void PngWriter::WriteFile(const std::string& path, int width, int height,
   if (std::rename(partial.c_str(), path.c_str()) != 0) {
     const int e = errno;
     std::remove(partial.c_str());
-    throw RunError("PngWriter: cannot rename '" + partial + "' to '" + path + "': " + std::strerror(e));
+    throw RunError("PngWriter: cannot rename '" + partial + "' to '" + path +
+                   "': " + std::strerror(e));
   }
 }
 

@@ -14,7 +14,8 @@ namespace {
 
 constexpr double kRadToDeg = 57.29577951308232;
 
-/// Distance of the Top camera above its target; the narrow frustum makes the view nearly orthographic.
+/// Distance of the Top camera above its target; the narrow frustum makes the view nearly
+/// orthographic.
 constexpr double kTopDistance_m = 40.0;
 
 struct ModelDeleter {
@@ -52,8 +53,8 @@ SceneRenderer::SceneRenderer(const mjModel* model, const RenderSettings& setting
     : model_(model), settings_(settings), gl_(settings.width, settings.height) {
   if (model == nullptr) throw InputError("SceneRenderer: the model is null");
   if (settings.max_overlay_geoms < 0) {
-    throw InputError("SceneRenderer: max_overlay_geoms is " + std::to_string(settings.max_overlay_geoms) +
-                     ", expected >= 0");
+    throw InputError("SceneRenderer: max_overlay_geoms is " +
+                     std::to_string(settings.max_overlay_geoms) + ", expected >= 0");
   }
   mjv_defaultScene(&scene_);
   mjr_defaultContext(&context_);
@@ -77,8 +78,9 @@ SceneRenderer::SceneRenderer(const mjModel* model, const RenderSettings& setting
     throw InputError("SceneRenderer: the follow camera needs a body name");
   }
 
-  // The off-screen buffer's size and multisampling come from the model's visual settings, so they are
-  // set on a throw-away copy of the model; nothing made by mjr_makeContext refers to the copy later.
+  // The off-screen buffer's size and multisampling come from the model's visual settings, so they
+  // are set on a throw-away copy of the model; nothing made by mjr_makeContext refers to the copy
+  // later.
   std::unique_ptr<mjModel, ModelDeleter> copy(mj_copyModel(nullptr, model));
   if (!copy) throw std::runtime_error("SceneRenderer: mj_copyModel failed");
   copy->vis.global.offwidth = std::max(copy->vis.global.offwidth, settings.width);
@@ -91,20 +93,25 @@ SceneRenderer::SceneRenderer(const mjModel* model, const RenderSettings& setting
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   if (context_.currentBuffer != mjFB_OFFSCREEN) {
     mjr_freeContext(&context_);
-    throw std::runtime_error("SceneRenderer: MuJoCo could not make its off-screen framebuffer current");
+    throw std::runtime_error(
+        "SceneRenderer: MuJoCo could not make its off-screen framebuffer current");
   }
   if (context_.offWidth < settings.width || context_.offHeight < settings.height) {
-    const std::string made = std::to_string(context_.offWidth) + "x" + std::to_string(context_.offHeight);
+    const std::string made =
+        std::to_string(context_.offWidth) + "x" + std::to_string(context_.offHeight);
     mjr_freeContext(&context_);
-    throw std::runtime_error("SceneRenderer: off-screen buffer is " + made + ", smaller than the requested " +
-                             std::to_string(settings.width) + "x" + std::to_string(settings.height));
+    throw std::runtime_error("SceneRenderer: off-screen buffer is " + made +
+                             ", smaller than the requested " + std::to_string(settings.width) +
+                             "x" + std::to_string(settings.height));
   }
 
-  mjv_makeScene(model, &scene_, model->ngeom + model->nsite + model->njnt + 200 + settings.max_overlay_geoms);
+  mjv_makeScene(model, &scene_,
+                model->ngeom + model->nsite + model->njnt + 200 + settings.max_overlay_geoms);
   const bool high = settings.quality == Quality::kHigh;
   scene_.flags[mjRND_SHADOW] = high ? 1 : 0;
   scene_.flags[mjRND_REFLECTION] = high ? 1 : 0;
-  rows_bottom_up_.resize(static_cast<std::size_t>(settings.width) * static_cast<std::size_t>(settings.height) * 3);
+  rows_bottom_up_.resize(static_cast<std::size_t>(settings.width) *
+                         static_cast<std::size_t>(settings.height) * 3);
 }
 
 SceneRenderer::~SceneRenderer() {
@@ -143,12 +150,16 @@ void SceneRenderer::UpdateCamera(const mjData* data) {
   }
 }
 
-void SceneRenderer::Render(const mjData* data, const Overlay& overlay, std::vector<std::uint8_t>* rgb_top_down) {
-  if (data == nullptr || rgb_top_down == nullptr) throw InputError("SceneRenderer::Render: null data or output");
+void SceneRenderer::Render(const mjData* data, const Overlay& overlay,
+                           std::vector<std::uint8_t>* rgb_top_down) {
+  if (data == nullptr || rgb_top_down == nullptr)
+    throw InputError("SceneRenderer::Render: null data or output");
   gl_.MakeCurrent();
   UpdateCamera(data);
-  // mjv_updateScene takes a non-const mjData only for scratch use of its stack; the state is not changed.
-  mjv_updateScene(model_, const_cast<mjData*>(data), &option_, &perturb_, &camera_, mjCAT_ALL, &scene_);
+  // mjv_updateScene takes a non-const mjData only for scratch use of its stack; the state is not
+  // changed.
+  mjv_updateScene(model_, const_cast<mjData*>(data), &option_, &perturb_, &camera_, mjCAT_ALL,
+                  &scene_);
   if (settings_.camera.kind == CameraMode::Kind::kTop) {
     for (mjvGLCamera& c : scene_.camera) {
       const double near = 0.5 * kTopDistance_m;
@@ -184,7 +195,8 @@ void SceneRenderer::Render(const mjData* data, const Overlay& overlay, std::vect
 void SceneRenderer::RenderLastSceneOnly(std::vector<std::uint8_t>* rgb_bottom_up) {
   gl_.MakeCurrent();
   const mjrRect viewport{0, 0, settings_.width, settings_.height};
-  rgb_bottom_up->resize(static_cast<std::size_t>(settings_.width) * static_cast<std::size_t>(settings_.height) * 3);
+  rgb_bottom_up->resize(static_cast<std::size_t>(settings_.width) *
+                        static_cast<std::size_t>(settings_.height) * 3);
   mjr_render(viewport, &scene_, &context_);
   mjr_readPixels(rgb_bottom_up->data(), nullptr, viewport, &context_);
 }
@@ -212,8 +224,8 @@ void SceneRenderer::AddOverlayGeoms(const Overlay& overlay) {
       if ((to - a.from_W).norm() < 1e-3) continue;
       mjvGeom* g = NextGeom();
       if (g == nullptr) continue;
-      mjv_makeConnector(g, mjGEOM_ARROW, overlay.arrow_width_m, a.from_W.x(), a.from_W.y(), a.from_W.z(), to.x(),
-                        to.y(), to.z());
+      mjv_makeConnector(g, mjGEOM_ARROW, overlay.arrow_width_m, a.from_W.x(), a.from_W.y(),
+                        a.from_W.z(), to.x(), to.y(), to.z());
       SetRgba(g, a.rgba);
       std::strncpy(g->label, a.label.c_str(), sizeof(g->label) - 1);
       g->label[sizeof(g->label) - 1] = '\0';
@@ -227,7 +239,8 @@ void SceneRenderer::AddOverlayGeoms(const Overlay& overlay) {
         if ((q - p).norm() < 1e-9) continue;
         mjvGeom* g = NextGeom();
         if (g == nullptr) continue;
-        mjv_makeConnector(g, mjGEOM_CAPSULE, 0.5 * line.width_m, p.x(), p.y(), p.z(), q.x(), q.y(), q.z());
+        mjv_makeConnector(g, mjGEOM_CAPSULE, 0.5 * line.width_m, p.x(), p.y(), p.z(), q.x(), q.y(),
+                          q.z());
         SetRgba(g, line.rgba);
       }
     }

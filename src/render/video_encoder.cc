@@ -40,26 +40,50 @@ std::string DescribeStatus(int wait_status) {
 VideoEncoder::VideoEncoder(std::string path, const VideoSettings& settings)
     : path_(std::move(path)), settings_(settings) {
   const std::string size = std::to_string(settings.width) + "x" + std::to_string(settings.height);
-  if (settings.width <= 0 || settings.height <= 0 || settings.width % 2 != 0 || settings.height % 2 != 0) {
+  if (settings.width <= 0 || settings.height <= 0 || settings.width % 2 != 0 ||
+      settings.height % 2 != 0) {
     throw InputError("VideoEncoder: frame size " + size +
                      " is not allowed; H.264 in yuv420p needs a positive, even width and height");
   }
-  if (settings.fps <= 0) throw InputError("VideoEncoder: fps is " + std::to_string(settings.fps) + ", expected > 0");
+  if (settings.fps <= 0)
+    throw InputError("VideoEncoder: fps is " + std::to_string(settings.fps) + ", expected > 0");
   if (path_.empty()) throw InputError("VideoEncoder: empty output path");
   partial_path_ = path_ + ".partial";
   log_path_ = path_ + ".ffmpeg.log";
 
-  std::vector<std::string> args = {settings.ffmpeg, "-hide_banner", "-nostats", "-loglevel", "error", "-y",
-                                   "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size,
-                                   "-r", std::to_string(settings.fps), "-i", "-",
-                                   "-c:v", "libx264", "-preset", settings.preset, "-pix_fmt", "yuv420p",
-                                   "-crf", std::to_string(settings.crf), "-f", "mp4", partial_path_};
+  std::vector<std::string> args = {settings.ffmpeg,
+                                   "-hide_banner",
+                                   "-nostats",
+                                   "-loglevel",
+                                   "error",
+                                   "-y",
+                                   "-f",
+                                   "rawvideo",
+                                   "-pix_fmt",
+                                   "rgb24",
+                                   "-s",
+                                   size,
+                                   "-r",
+                                   std::to_string(settings.fps),
+                                   "-i",
+                                   "-",
+                                   "-c:v",
+                                   "libx264",
+                                   "-preset",
+                                   settings.preset,
+                                   "-pix_fmt",
+                                   "yuv420p",
+                                   "-crf",
+                                   std::to_string(settings.crf),
+                                   "-f",
+                                   "mp4",
+                                   partial_path_};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
 
-  // A socket pair instead of a pipe: send(MSG_NOSIGNAL) reports a dead ffmpeg as EPIPE without SIGPIPE,
-  // so no process-wide signal handling is needed.
+  // A socket pair instead of a pipe: send(MSG_NOSIGNAL) reports a dead ffmpeg as EPIPE without
+  // SIGPIPE, so no process-wide signal handling is needed.
   int sv[2];
   if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) {
     throw std::runtime_error(std::string("VideoEncoder: socketpair: ") + std::strerror(errno));
@@ -106,10 +130,12 @@ VideoEncoder::VideoEncoder(std::string path, const VideoSettings& settings)
     n = read(exec_error[0], &child_errno, sizeof(child_errno));
   } while (n < 0 && errno == EINTR);
   close(exec_error[0]);
-  if (n == static_cast<ssize_t>(sizeof(child_errno))) {  // exec failed; a successful exec closes the pipe
+  if (n == static_cast<ssize_t>(
+               sizeof(child_errno))) {  // exec failed; a successful exec closes the pipe
     CloseAndWait();
     std::remove(log_path_.c_str());
-    throw std::runtime_error("VideoEncoder: cannot run '" + settings.ffmpeg + "': " + std::strerror(child_errno) +
+    throw std::runtime_error("VideoEncoder: cannot run '" + settings.ffmpeg +
+                             "': " + std::strerror(child_errno) +
                              (child_errno == ENOENT ? " (is ffmpeg installed and in PATH?)" : ""));
   }
 }
@@ -141,8 +167,8 @@ void VideoEncoder::ThrowFfmpegFailed(const std::string& what, int wait_status) {
   finished_ = true;  // nothing left to clean up but the files
   std::remove(partial_path_.c_str());
   std::remove(log_path_.c_str());
-  throw RunError("VideoEncoder: ffmpeg " + what + " writing '" + path_ + "' (" + DescribeStatus(wait_status) +
-                 ")" + (log.empty() ? std::string() : ": " + log));
+  throw RunError("VideoEncoder: ffmpeg " + what + " writing '" + path_ + "' (" +
+                 DescribeStatus(wait_status) + ")" + (log.empty() ? std::string() : ": " + log));
 }
 
 void VideoEncoder::AddFrame(const std::vector<std::uint8_t>& rgb_top_down) {
@@ -150,8 +176,9 @@ void VideoEncoder::AddFrame(const std::vector<std::uint8_t>& rgb_top_down) {
       static_cast<std::size_t>(settings_.width) * static_cast<std::size_t>(settings_.height) * 3;
   if (rgb_top_down.size() != expected) {
     throw InputError("VideoEncoder::AddFrame: frame has " + std::to_string(rgb_top_down.size()) +
-                     " bytes, expected " + std::to_string(expected) + " for " + std::to_string(settings_.width) +
-                     "x" + std::to_string(settings_.height) + " RGB");
+                     " bytes, expected " + std::to_string(expected) + " for " +
+                     std::to_string(settings_.width) + "x" + std::to_string(settings_.height) +
+                     " RGB");
   }
   if (finished_ || pipe_fd_ < 0) throw RunError("VideoEncoder::AddFrame after Finish()");
   const std::uint8_t* p = rgb_top_down.data();
@@ -177,7 +204,8 @@ void VideoEncoder::Finish() {
   if (std::rename(partial_path_.c_str(), path_.c_str()) != 0) {
     const int e = errno;
     std::remove(partial_path_.c_str());
-    throw RunError("VideoEncoder: cannot rename '" + partial_path_ + "' to '" + path_ + "': " + std::strerror(e));
+    throw RunError("VideoEncoder: cannot rename '" + partial_path_ + "' to '" + path_ +
+                   "': " + std::strerror(e));
   }
   std::remove(log_path_.c_str());
 }

@@ -81,7 +81,9 @@ StateFileWriter::StateFileWriter(std::string path, const mjModel* m)
     : path_(std::move(path)), partial_path_(path_ + ".partial"), model_(m) {
   if (m == nullptr) throw InputError("StateFileWriter: the model is null");
   out_.open(partial_path_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw InputError("StateFileWriter: cannot create '" + partial_path_ + "': " + std::strerror(errno));
+  if (!out_)
+    throw InputError("StateFileWriter: cannot create '" + partial_path_ +
+                     "': " + std::strerror(errno));
   Header h{};
   std::memcpy(h.magic, kMagic, sizeof(kMagic));
   h.version = kVersion;
@@ -107,7 +109,9 @@ void StateFileWriter::Append(const mjData* d) {
   if (finished_) throw RunError("StateFileWriter::Append after Finish() on '" + path_ + "'");
   const mjModel* m = model_;
   auto put = [this](const mjtNum* p, int n) {
-    if (n > 0) out_.write(reinterpret_cast<const char*>(p), static_cast<std::streamsize>(sizeof(mjtNum) * n));
+    if (n > 0)
+      out_.write(reinterpret_cast<const char*>(p),
+                 static_cast<std::streamsize>(sizeof(mjtNum) * n));
   };
   put(&d->time, 1);
   put(d->qpos, m->nq);
@@ -124,33 +128,38 @@ void StateFileWriter::Finish() {
   out_.close();
   if (!out_) throw RunError("StateFileWriter: closing '" + partial_path_ + "' failed");
   if (std::rename(partial_path_.c_str(), path_.c_str()) != 0) {
-    throw RunError("StateFileWriter: cannot rename '" + partial_path_ + "' to '" + path_ + "': " + std::strerror(errno));
+    throw RunError("StateFileWriter: cannot rename '" + partial_path_ + "' to '" + path_ +
+                   "': " + std::strerror(errno));
   }
   finished_ = true;
 }
 
-StateFileReader::StateFileReader(const std::string& path, const mjModel* m) : path_(path), model_(m) {
+StateFileReader::StateFileReader(const std::string& path, const mjModel* m)
+    : path_(path), model_(m) {
   if (m == nullptr) throw InputError("StateFileReader: the model is null");
   in_.open(path, std::ios::binary);
-  if (!in_) throw InputError(path, 0, "", "cannot open the state file: " + std::string(std::strerror(errno)));
+  if (!in_)
+    throw InputError(path, 0, "",
+                     "cannot open the state file: " + std::string(std::strerror(errno)));
   Header h{};
   in_.read(reinterpret_cast<char*>(&h), sizeof(h));
   if (!in_ || std::memcmp(h.magic, kMagic, sizeof(kMagic)) != 0) {
     throw InputError(path, 0, "", "not a clever state file (no CLVSTAT header)");
   }
-  if (h.byte_order != kByteOrderMark) throw InputError(path, 0, "", "state file written with another byte order");
+  if (h.byte_order != kByteOrderMark)
+    throw InputError(path, 0, "", "state file written with another byte order");
   if (h.version != kVersion || h.header_bytes != sizeof(Header)) {
     throw InputError(path, 0, "",
-                     "state file version " + std::to_string(h.version) + ", this build reads version " +
-                         std::to_string(kVersion));
+                     "state file version " + std::to_string(h.version) +
+                         ", this build reads version " + std::to_string(kVersion));
   }
   const std::uint64_t checksum = StateFileModelChecksum(m);
   if (h.nq != m->nq || h.nv != m->nv || h.na != m->na || h.nu != m->nu || h.nbody != m->nbody ||
       h.checksum != checksum) {
     std::ostringstream msg;
-    msg << "recorded with a different model: file has " << Sizes(h.nq, h.nv, h.na, h.nu, h.nbody) << " checksum "
-        << std::hex << h.checksum << ", the model has " << std::dec << Sizes(m->nq, m->nv, m->na, m->nu, m->nbody)
-        << " checksum " << std::hex << checksum;
+    msg << "recorded with a different model: file has " << Sizes(h.nq, h.nv, h.na, h.nu, h.nbody)
+        << " checksum " << std::hex << h.checksum << ", the model has " << std::dec
+        << Sizes(m->nq, m->nv, m->na, m->nu, m->nbody) << " checksum " << std::hex << checksum;
     throw InputError(path, 0, "", msg.str());
   }
   timestep_ = h.timestep;
@@ -159,8 +168,8 @@ StateFileReader::StateFileReader(const std::string& path, const mjModel* m) : pa
   const std::uintmax_t body = bytes - sizeof(Header);
   if (body % frame_bytes != 0) {
     throw InputError(path, 0, "",
-                     "state file is truncated: " + std::to_string(body) + " bytes of frames is not a multiple of " +
-                         std::to_string(frame_bytes));
+                     "state file is truncated: " + std::to_string(body) +
+                         " bytes of frames is not a multiple of " + std::to_string(frame_bytes));
   }
   frame_count_ = static_cast<long>(body / frame_bytes);
 }
@@ -168,14 +177,17 @@ StateFileReader::StateFileReader(const std::string& path, const mjModel* m) : pa
 void StateFileReader::ReadFrame(long index, mjData* d) {
   if (index < 0 || index >= frame_count_) {
     throw InputError(path_, 0, "",
-                     "frame " + std::to_string(index) + " is out of range 0.." + std::to_string(frame_count_ - 1));
+                     "frame " + std::to_string(index) + " is out of range 0.." +
+                         std::to_string(frame_count_ - 1));
   }
   const mjModel* m = model_;
   const std::uintmax_t frame_bytes = FrameDoubles(m) * sizeof(double);
   in_.clear();
-  in_.seekg(static_cast<std::streamoff>(sizeof(Header) + frame_bytes * static_cast<std::uintmax_t>(index)));
+  in_.seekg(static_cast<std::streamoff>(sizeof(Header) +
+                                        frame_bytes * static_cast<std::uintmax_t>(index)));
   auto get = [this](mjtNum* p, int n) {
-    if (n > 0) in_.read(reinterpret_cast<char*>(p), static_cast<std::streamsize>(sizeof(mjtNum) * n));
+    if (n > 0)
+      in_.read(reinterpret_cast<char*>(p), static_cast<std::streamsize>(sizeof(mjtNum) * n));
   };
   get(&d->time, 1);
   get(d->qpos, m->nq);

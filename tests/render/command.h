@@ -1,5 +1,6 @@
 #pragma once
-// Test helper: runs a shell command (fixed strings and temp paths only) and returns its standard output.
+// Test helper: runs a shell command (fixed strings and temp paths only) and returns its standard
+// output.
 #include <unistd.h>
 
 #include <cstdio>

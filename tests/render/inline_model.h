@@ -33,8 +33,8 @@ inline ModelPtr LoadModelFromString(const std::string& xml) {
   return model;
 }
 
-/// A red 0.4 m box (body "base") resting on a grey plane under a light, a camera "front" 2 m away looking
-/// at it horizontally, and an off-screen buffer of only 320x240.
+/// A red 0.4 m box (body "base") resting on a grey plane under a light, a camera "front" 2 m away
+/// looking at it horizontally, and an off-screen buffer of only 320x240.
 inline const char* kRedBoxXml = R"(
 <mujoco>
   <visual><global offwidth="320" offheight="240"/></visual>

@@ -1,7 +1,6 @@
 // tools/plot on a small synthetic run: the figures appear, and bad input exits with status 2.
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -18,16 +17,63 @@ namespace {
 namespace fs = std::filesystem;
 using testing::TempDir;
 
-const char* kColumns[] = {
-    "t",      "base_x",     "base_y",     "base_yaw",   "base_true_x", "base_true_y", "base_true_yaw", "tcp_x",
-    "tcp_y",  "tcp_z",      "tcp_yaw",    "tcp_goal_x", "tcp_goal_y",  "tcp_goal_z",  "pref_x",        "pref_y",
-    "q1",     "q2",         "q3",         "q4",         "q5",          "q6",          "q7",            "q1_goal",
-    "q2_goal", "q3_goal",   "q4_goal",    "q5_goal",    "q6_goal",     "q7_goal",     "ft_fx",         "ft_fy",
-    "ft_fz",  "ft_tx",      "ft_ty",      "ft_tz",      "user_fx",     "user_fy",     "user_fz",       "user_mx",
-    "user_my", "user_mz",   "op_fx",      "op_fy",      "op_fz",       "op_mx",       "op_my",         "op_mz",
-    "v_lin",  "v_rot",      "kappa",      "gripper_width", "tone_hz",  "mode"};
+const char* kColumns[] = {"t",
+                          "base_x",
+                          "base_y",
+                          "base_yaw",
+                          "base_true_x",
+                          "base_true_y",
+                          "base_true_yaw",
+                          "tcp_x",
+                          "tcp_y",
+                          "tcp_z",
+                          "tcp_yaw",
+                          "tcp_goal_x",
+                          "tcp_goal_y",
+                          "tcp_goal_z",
+                          "pref_x",
+                          "pref_y",
+                          "q1",
+                          "q2",
+                          "q3",
+                          "q4",
+                          "q5",
+                          "q6",
+                          "q7",
+                          "q1_goal",
+                          "q2_goal",
+                          "q3_goal",
+                          "q4_goal",
+                          "q5_goal",
+                          "q6_goal",
+                          "q7_goal",
+                          "ft_fx",
+                          "ft_fy",
+                          "ft_fz",
+                          "ft_tx",
+                          "ft_ty",
+                          "ft_tz",
+                          "user_fx",
+                          "user_fy",
+                          "user_fz",
+                          "user_mx",
+                          "user_my",
+                          "user_mz",
+                          "op_fx",
+                          "op_fy",
+                          "op_fz",
+                          "op_mx",
+                          "op_my",
+                          "op_mz",
+                          "v_lin",
+                          "v_rot",
+                          "kappa",
+                          "gripper_width",
+                          "tone_hz",
+                          "mode"};
 
-// A platform driving a quarter circle of radius 2 m in 10 s, the tool 0.85 m ahead of it, 0.1 m to the left.
+// A platform driving a quarter circle of radius 2 m in 10 s, the tool 0.85 m ahead of it, 0.1 m to
+// the left.
 void WriteRun(const std::string& dir, const std::string& skip_column = "") {
   fs::create_directories(dir);
   std::ofstream out(dir + "/trajectory.csv");
@@ -53,8 +99,10 @@ void WriteRun(const std::string& dir, const std::string& skip_column = "") {
       if (n == "tcp_x") v = x + 0.85 * std::cos(yaw) - 0.1 * std::sin(yaw);
       if (n == "tcp_y") v = y + 0.85 * std::sin(yaw) + 0.1 * std::cos(yaw);
       out << (first ? "" : ",");
-      if (n == "mode") out << "shunting";
-      else out << v;
+      if (n == "mode")
+        out << "shunting";
+      else
+        out << v;
       first = false;
     }
     out << "\n";
@@ -63,7 +111,8 @@ void WriteRun(const std::string& dir, const std::string& skip_column = "") {
 
 int RunPlot(const std::string& args) {
   // Run through its shebang: the script finds a python3 with matplotlib itself.
-  const std::string cmd = "'" + std::string(CLEVER_SOURCE_DIR) + "/tools/plot' " + args + " > /dev/null 2>&1";
+  const std::string cmd =
+      "'" + std::string(CLEVER_SOURCE_DIR) + "/tools/plot' " + args + " > /dev/null 2>&1";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -75,7 +124,8 @@ TEST(PlotTool, ARunGivesTheXyWrenchAndKappaFiguresInEachFormat) {
   const std::string run = dir.File("run");
   WriteRun(run);
   const std::string prefix = dir.File("out/fig");
-  ASSERT_EQ(RunPlot("'" + run + "' --out '" + prefix + "' --format png,svg --platform-offset 0.1"), 0);
+  ASSERT_EQ(RunPlot("'" + run + "' --out '" + prefix + "' --format png,svg --platform-offset 0.1"),
+            0);
   for (const char* name : {"xy", "wrench", "kappa"}) {
     EXPECT_TRUE(NonEmptyFile(prefix + "_" + name + ".png")) << name;
     EXPECT_TRUE(NonEmptyFile(prefix + "_" + name + ".svg")) << name;
@@ -95,8 +145,8 @@ TEST(PlotTool, TwoRunsCanBeComparedSideBySide) {
   WriteRun(dir.File("a"));
   WriteRun(dir.File("b"));
   const std::string prefix = dir.File("cmp");
-  ASSERT_EQ(RunPlot("--compare '" + dir.File("a") + "' '" + dir.File("b") + "' --labels classic,shunting --out '" +
-                    prefix + "'"),
+  ASSERT_EQ(RunPlot("--compare '" + dir.File("a") + "' '" + dir.File("b") +
+                    "' --labels classic,shunting --out '" + prefix + "'"),
             0);
   EXPECT_TRUE(NonEmptyFile(prefix + "_compare_xy.png"));
 }

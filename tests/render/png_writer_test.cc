@@ -21,7 +21,8 @@ using testing::TempDir;
 
 TEST(PngWriter, AStillDecodesBackToTheSamePixels) {
   TempDir dir("clever_png");
-  const int w = 300, h = 250;  // 301 * 3 * 250 bytes of scanlines: more than one 64 KiB stored block
+  const int w = 300,
+            h = 250;  // 301 * 3 * 250 bytes of scanlines: more than one 64 KiB stored block
   std::vector<std::uint8_t> rgb(static_cast<std::size_t>(w * h * 3));
   for (std::size_t k = 0; k < rgb.size(); ++k) rgb[k] = static_cast<std::uint8_t>((k * 7) % 251);
   PngWriter writer(dir.File("stills"), w, h);
@@ -32,9 +33,11 @@ TEST(PngWriter, AStillDecodesBackToTheSamePixels) {
 
   // ffmpeg checks the CRCs and decodes the zlib stream; the raw RGB must match byte for byte.
   const std::string raw = dir.File("back.rgb");
-  RunCommand("ffmpeg -v error -err_detect crccheck -i '" + path + "' -f rawvideo -pix_fmt rgb24 '" + raw + "'");
+  RunCommand("ffmpeg -v error -err_detect crccheck -i '" + path + "' -f rawvideo -pix_fmt rgb24 '" +
+             raw + "'");
   std::ifstream in(raw, std::ios::binary);
-  const std::vector<std::uint8_t> back((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<std::uint8_t> back((std::istreambuf_iterator<char>(in)),
+                                       std::istreambuf_iterator<char>());
   EXPECT_EQ(back, rgb);
 }
 

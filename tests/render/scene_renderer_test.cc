@@ -20,7 +20,9 @@ struct Pixel {
 };
 
 Pixel At(const std::vector<std::uint8_t>& rgb, int width, int x, int y) {
-  const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3;
+  const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                         static_cast<std::size_t>(x)) *
+                        3;
   return {rgb[i], rgb[i + 1], rgb[i + 2]};
 }
 
@@ -74,7 +76,8 @@ TEST_F(RedBoxScene, HighQualityAlsoShowsTheRedBox) {
   EXPECT_TRUE(IsRed(At(rgb, 160, 80, 60)));
 }
 
-TEST_F(RedBoxScene, ARenderLargerThanTheModelsOffscreenBufferGrowsTheBufferInsteadOfFillingACorner) {
+TEST_F(RedBoxScene,
+       ARenderLargerThanTheModelsOffscreenBufferGrowsTheBufferInsteadOfFillingACorner) {
   // The model asks for a 320x240 buffer; 640x480 would leave all but the lower-left corner black.
   SceneRenderer renderer(model_.get(), FrontCamera(640, 480));
   EXPECT_GE(renderer.buffer_width(), 640);
@@ -82,8 +85,8 @@ TEST_F(RedBoxScene, ARenderLargerThanTheModelsOffscreenBufferGrowsTheBufferInste
   EXPECT_EQ(model_->vis.global.offwidth, 320) << "the caller's model is left as it was";
   std::vector<std::uint8_t> rgb;
   renderer.Render(data_.get(), Overlay{}, &rgb);
-  // The box is in the centre and the bottom-right corner shows the grey floor, not the black of a buffer
-  // that was too small (that one would fill only the 320x240 at the bottom left).
+  // The box is in the centre and the bottom-right corner shows the grey floor, not the black of a
+  // buffer that was too small (that one would fill only the 320x240 at the bottom left).
   EXPECT_TRUE(IsRed(At(rgb, 640, 320, 240)));
   const Pixel bottom_right = At(rgb, 640, 635, 475);
   EXPECT_GT(bottom_right.r + bottom_right.g + bottom_right.b, 60);
@@ -101,15 +104,17 @@ TEST_F(RedBoxScene, AnArrowDrawnAcrossTheSkyShowsItsColourThere) {
   overlay.arrow_width_m = 0.05;
   std::vector<std::uint8_t> rgb;
   renderer.Render(data_.get(), overlay, &rgb);
-  // Pinhole projection: focal length in pixels = (120 / 2) / tan(45 deg / 2) = 144.9; z offset 0.55 m at
-  // depth 2 m maps to 144.9 * 0.55 / 2 = 40 px above the centre row 60, so row 20; x = -0.3 maps to column 58.
+  // Pinhole projection: focal length in pixels = (120 / 2) / tan(45 deg / 2) = 144.9; z offset 0.55
+  // m at depth 2 m maps to 144.9 * 0.55 / 2 = 40 px above the centre row 60, so row 20; x = -0.3
+  // maps to column 58.
   const Pixel p = At(rgb, 160, 58, 20);
   EXPECT_TRUE(p.g > 100 && p.g > 2 * p.r && p.g > 2 * p.b) << p.r << " " << p.g << " " << p.b;
 
   overlay.show_arrows = false;
   renderer.Render(data_.get(), overlay, &rgb);
   const Pixel q = At(rgb, 160, 58, 20);
-  EXPECT_FALSE(q.g > 100 && q.g > 2 * q.r && q.g > 2 * q.b) << "switched off, the arrow is not drawn";
+  EXPECT_FALSE(q.g > 100 && q.g > 2 * q.r && q.g > 2 * q.b)
+      << "switched off, the arrow is not drawn";
 }
 
 TEST_F(RedBoxScene, MarkersAndTrailsBeyondTheScenesRoomAreCountedNotWritten) {
@@ -133,7 +138,8 @@ TEST_F(RedBoxScene, TheTopCameraSeesTheBoxFromAbove) {
   std::vector<std::uint8_t> rgb;
   renderer.Render(data_.get(), Overlay{}, &rgb);
   EXPECT_TRUE(IsRed(At(rgb, 160, 80, 60)));
-  // Half extent 1 m over 60 rows: the 0.2 m half-width box covers 12 rows each side; 30 rows away is floor.
+  // Half extent 1 m over 60 rows: the 0.2 m half-width box covers 12 rows each side; 30 rows away
+  // is floor.
   EXPECT_FALSE(IsRed(At(rgb, 160, 80, 95)));
 }
 

@@ -19,7 +19,8 @@ using testing::TempDir;
 
 std::vector<std::uint8_t> Frame(int width, int height, int i) {
   std::vector<std::uint8_t> rgb(static_cast<std::size_t>(width * height * 3));
-  for (std::size_t k = 0; k < rgb.size(); ++k) rgb[k] = static_cast<std::uint8_t>((k / 3 + 4 * i) % 256);
+  for (std::size_t k = 0; k < rgb.size(); ++k)
+    rgb[k] = static_cast<std::uint8_t>((k / 3 + 4 * i) % 256);
   return rgb;
 }
 
@@ -41,8 +42,10 @@ TEST(VideoEncoder, TwoSecondsAtThirtyFramesPerSecondGiveSixtyFramesOfTheRightSiz
     EXPECT_EQ(video.frames_written(), 60);
   }
   const std::string stream = RunCommand(
-      "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames,width,height "
-      "-of csv=p=0 '" + path + "'");
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=nb_read_frames,width,height "
+      "-of csv=p=0 '" +
+      path + "'");
   EXPECT_EQ(stream, "64,48,60\n");
   const double duration_s = std::stod(
       RunCommand("ffprobe -v error -show_entries format=duration -of csv=p=0 '" + path + "'"));
@@ -101,7 +104,8 @@ TEST(VideoEncoder, AMissingFfmpegIsReportedByName) {
     VideoEncoder video(dir.File("x.mp4"), s);
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot run '/nonexistent/ffmpeg'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cannot run '/nonexistent/ffmpeg'"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -17,7 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A hinged, motor-driven arm carrying a free box: qpos 1 + 7, qvel 1 + 6, one actuator, three bodies.
+// A hinged, motor-driven arm carrying a free box: qpos 1 + 7, qvel 1 + 6, one actuator, three
+// bodies.
 constexpr const char* kArmXml = R"(
 <mujoco>
   <option timestep="0.002"/>
@@ -78,7 +79,8 @@ Recorded Record(const mjModel* m, const std::string& path, int steps) {
     d->ctrl[0] = 0.5 * std::sin(0.05 * i);
     d->xfrc_applied[6 * 2 + 1] = (i % 50 < 25) ? 2.0 : -2.0;  // body 2 (box), force along y
     mj_step(m, d.get());
-    mj_forward(m, d.get());  // positions for the state just reached (mj_step's are from before the update)
+    mj_forward(
+        m, d.get());  // positions for the state just reached (mj_step's are from before the update)
     writer.Append(d.get());
     r.time.push_back(d->time);
     r.qpos.emplace_back(d->qpos, d->qpos + m->nq);
@@ -101,8 +103,10 @@ TEST(StateFile, RecordedFramesReadBackBitForBit) {
   DataPtr d(mj_makeData(m.get()));
   for (long i = 0; reader.ReadNext(d.get()); ++i) {
     const auto k = static_cast<std::size_t>(i);
-    EXPECT_EQ(std::memcmp(d->qpos, rec.qpos[k].data(), sizeof(double) * rec.qpos[k].size()), 0) << "frame " << i;
-    EXPECT_EQ(std::memcmp(d->qvel, rec.qvel[k].data(), sizeof(double) * rec.qvel[k].size()), 0) << "frame " << i;
+    EXPECT_EQ(std::memcmp(d->qpos, rec.qpos[k].data(), sizeof(double) * rec.qpos[k].size()), 0)
+        << "frame " << i;
+    EXPECT_EQ(std::memcmp(d->qvel, rec.qvel[k].data(), sizeof(double) * rec.qvel[k].size()), 0)
+        << "frame " << i;
     EXPECT_EQ(d->ctrl[0], 0.5 * std::sin(0.05 * i));
     EXPECT_EQ(d->time, rec.time[k]);
   }
@@ -143,7 +147,8 @@ TEST(StateFile, ARecordingOfAnotherModelIsRefusedWithBothSizes) {
   ModelPtr m = LoadInline(dir, "arm.xml", "0.05 0.05 0.05");
   const std::string path = dir.File("run.state");
   Record(m.get(), path, 5);
-  ModelPtr bigger = LoadInline(dir, "bigger.xml", "0.05 0.05 0.05", "<body pos='1 1 1'><geom size='0.1'/></body>");
+  ModelPtr bigger = LoadInline(dir, "bigger.xml", "0.05 0.05 0.05",
+                               "<body pos='1 1 1'><geom size='0.1'/></body>");
   try {
     StateFileReader reader(path, bigger.get());
     FAIL() << "expected InputError";
@@ -170,7 +175,8 @@ TEST(StateFile, ATruncatedOrForeignFileIsRefused) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
   }
-  std::ofstream(dir.File("junk.state")) << "hello, this is not a state file at all; padding padding padding padding";
+  std::ofstream(dir.File("junk.state"))
+      << "hello, this is not a state file at all; padding padding padding padding";
   EXPECT_THROW(StateFileReader(dir.File("junk.state"), m.get()), InputError);
   EXPECT_THROW(StateFileReader(dir.File("missing.state"), m.get()), InputError);
 }

@@ -8,11 +8,12 @@ struct osmesa_context;  // OSMesaContext is `struct osmesa_context*`.
 namespace clever::render {
 
 /// Owns one OSMesa context and the RGBA buffer it draws into, and makes it current on construction.
-/// MuJoCo's renderer draws into its own off-screen framebuffer object inside this context, so the buffer
-/// here only needs to exist; its size is the size asked for. Not copyable, not movable.
+/// MuJoCo's renderer draws into its own off-screen framebuffer object inside this context, so the
+/// buffer here only needs to exist; its size is the size asked for. Not copyable, not movable.
 class OffscreenContext {
  public:
-  /// Throws clever::InputError when a size is outside [1, kMaxSize], std::runtime_error when OSMesa fails.
+  /// Throws clever::InputError when a size is outside [1, kMaxSize], std::runtime_error when OSMesa
+  /// fails.
   OffscreenContext(int width, int height);
   ~OffscreenContext();
   OffscreenContext(const OffscreenContext&) = delete;

@@ -39,7 +39,8 @@ struct Overlay {
   std::vector<Marker> markers;
   std::vector<std::string> text_lines;  ///< Top-left text panel, one entry a line.
 
-  double arrow_scale_m_per_unit = 0.01;  ///< Metres of arrow per unit of Arrow::vector_W (m/N for forces).
+  double arrow_scale_m_per_unit =
+      0.01;  ///< Metres of arrow per unit of Arrow::vector_W (m/N for forces).
   double arrow_width_m = 0.015;
 
   bool show_arrows = true;

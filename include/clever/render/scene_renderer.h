@@ -19,18 +19,21 @@ enum class Quality { kDraft, kHigh };
 struct CameraMode {
   enum class Kind { kNamed, kFollow, kTop };
   Kind kind = Kind::kFollow;
-  std::string name;  ///< kNamed: a <camera> of the model. kFollow, kTop: the body followed ("" in kTop: none).
-  double distance_m = 3.0;      ///< kFollow: from the look-at point.
-  double elevation_deg = -25.0; ///< kFollow: negative looks down.
-  double lookat_height_m = 0.5; ///< kFollow: look-at point above the body's origin.
-  double half_extent_m = 2.0;   ///< kTop: half of the world height seen (the width follows the aspect).
+  std::string name;  ///< kNamed: a <camera> of the model. kFollow, kTop: the body followed ("" in
+                     ///< kTop: none).
+  double distance_m = 3.0;       ///< kFollow: from the look-at point.
+  double elevation_deg = -25.0;  ///< kFollow: negative looks down.
+  double lookat_height_m = 0.5;  ///< kFollow: look-at point above the body's origin.
+  double half_extent_m =
+      2.0;  ///< kTop: half of the world height seen (the width follows the aspect).
 
   /// A camera defined in the model.
   static CameraMode Named(std::string camera_name);
   /// Behind and above the body, turning with its yaw.
   static CameraMode Follow(std::string body_name = "base");
-  /// Straight down from far away with a narrow field of view (almost orthographic); world x to the right,
-  /// world y up in the image. Centred on the body, or on the model's centre when body_name is "".
+  /// Straight down from far away with a narrow field of view (almost orthographic); world x to the
+  /// right, world y up in the image. Centred on the body, or on the model's centre when body_name
+  /// is "".
   static CameraMode Top(std::string body_name = "base");
 };
 
@@ -60,8 +63,8 @@ class SceneRenderer {
   /// overlay and writes width*height*3 bytes of RGB, top row first, into `rgb_top_down`.
   void Render(const mjData* data, const Overlay& overlay, std::vector<std::uint8_t>* rgb_top_down);
 
-  /// For benchmarks: mjr_render and mjr_readPixels of the scene the last Render() built, nothing else
-  /// (rows stay bottom-up).
+  /// For benchmarks: mjr_render and mjr_readPixels of the scene the last Render() built, nothing
+  /// else (rows stay bottom-up).
   void RenderLastSceneOnly(std::vector<std::uint8_t>* rgb_bottom_up);
 
   int width() const { return settings_.width; }

@@ -17,11 +17,12 @@ struct VideoSettings {
   std::string ffmpeg = "ffmpeg";  ///< Program name (looked up in PATH) or path.
 };
 
-/// Runs `ffmpeg -f rawvideo -pix_fmt rgb24 -s WxH -r FPS -i - -c:v libx264 -preset P -pix_fmt yuv420p
-/// -crf C -f mp4 PATH.partial` (exec'd directly, no shell) and streams frames to its standard input.
-/// Finish() waits for ffmpeg, checks its exit status and renames PATH.partial to PATH, so a file at PATH is
-/// always complete. Destroyed without Finish(), it stops ffmpeg and removes PATH.partial.
-/// ffmpeg's messages go to PATH.ffmpeg.log, quoted in the exception when ffmpeg fails, then removed.
+/// Runs `ffmpeg -f rawvideo -pix_fmt rgb24 -s WxH -r FPS -i - -c:v libx264 -preset P -pix_fmt
+/// yuv420p -crf C -f mp4 PATH.partial` (exec'd directly, no shell) and streams frames to its
+/// standard input. Finish() waits for ffmpeg, checks its exit status and renames PATH.partial to
+/// PATH, so a file at PATH is always complete. Destroyed without Finish(), it stops ffmpeg and
+/// removes PATH.partial. ffmpeg's messages go to PATH.ffmpeg.log, quoted in the exception when
+/// ffmpeg fails, then removed.
 class VideoEncoder {
  public:
   /// Throws clever::InputError for odd or non-positive sizes or fps, std::runtime_error when ffmpeg
@@ -31,12 +32,12 @@ class VideoEncoder {
   VideoEncoder(const VideoEncoder&) = delete;
   VideoEncoder& operator=(const VideoEncoder&) = delete;
 
-  /// Appends one frame of width*height*3 bytes, top row first. Throws clever::InputError for a wrong size,
-  /// clever::RunError when ffmpeg has stopped (its messages quoted).
+  /// Appends one frame of width*height*3 bytes, top row first. Throws clever::InputError for a
+  /// wrong size, clever::RunError when ffmpeg has stopped (its messages quoted).
   void AddFrame(const std::vector<std::uint8_t>& rgb_top_down);
 
-  /// Ends the stream, waits for ffmpeg and moves the file into place. Throws clever::RunError when ffmpeg
-  /// fails. Further calls do nothing.
+  /// Ends the stream, waits for ffmpeg and moves the file into place. Throws clever::RunError when
+  /// ffmpeg fails. Further calls do nothing.
   void Finish();
 
   int frames_written() const { return frames_; }

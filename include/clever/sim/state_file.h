@@ -4,9 +4,10 @@
 /// Layout (native little-endian, doubles bit-exact): a 64-byte header
 ///   magic "CLVSTAT\0", u32 version (1), u32 header bytes (64), u32 byte-order mark 0x01020304,
 ///   i32 nq, nv, na, nu, nbody, u64 model checksum, f64 timestep, 4 bytes padding
-/// then frames of (1 + nq + nv + na + nu + 6 nbody) doubles: time, qpos, qvel, act, ctrl, xfrc_applied.
-/// The checksum covers sizes and the kinematic tree (joint types, body tree, body poses and masses, geom
-/// types and sizes), so a recording is refused for a model it was not made with.
+/// then frames of (1 + nq + nv + na + nu + 6 nbody) doubles: time, qpos, qvel, act, ctrl,
+/// xfrc_applied. The checksum covers sizes and the kinematic tree (joint types, body tree, body
+/// poses and masses, geom types and sizes), so a recording is refused for a model it was not made
+/// with.
 #include <mujoco/mujoco.h>
 
 #include <cstdint>
@@ -18,8 +19,8 @@ namespace clever::sim {
 /// Fingerprint of the parts of a model a recording depends on (FNV-1a 64 over their bytes).
 std::uint64_t StateFileModelChecksum(const mjModel* m);
 
-/// Writes frames to `path + ".partial"`; Finish() renames it to `path`. Destroyed without Finish(), it
-/// removes the partial file, so a recording at `path` is always complete.
+/// Writes frames to `path + ".partial"`; Finish() renames it to `path`. Destroyed without Finish(),
+/// it removes the partial file, so a recording at `path` is always complete.
 class StateFileWriter {
  public:
   /// Throws clever::InputError when the file cannot be created.
@@ -28,7 +29,8 @@ class StateFileWriter {
   StateFileWriter(const StateFileWriter&) = delete;
   StateFileWriter& operator=(const StateFileWriter&) = delete;
 
-  /// Records d->time, qpos, qvel, act, ctrl and xfrc_applied. Throws clever::RunError on a write error.
+  /// Records d->time, qpos, qvel, act, ctrl and xfrc_applied. Throws clever::RunError on a write
+  /// error.
   void Append(const mjData* d);
   /// Flushes, closes and renames. Throws clever::RunError on failure. Further calls do nothing.
   void Finish();
@@ -48,8 +50,8 @@ class StateFileWriter {
 /// Reads a recording made by StateFileWriter for the same model.
 class StateFileReader {
  public:
-  /// Throws clever::InputError naming the file when it is missing, not a state file, truncated, or recorded
-  /// with a different model (the message lists the recorded and the model's sizes).
+  /// Throws clever::InputError naming the file when it is missing, not a state file, truncated, or
+  /// recorded with a different model (the message lists the recorded and the model's sizes).
   StateFileReader(const std::string& path, const mjModel* m);
   StateFileReader(const StateFileReader&) = delete;
   StateFileReader& operator=(const StateFileReader&) = delete;
