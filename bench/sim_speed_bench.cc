@@ -1,4 +1,5 @@
-// Speed and memory of the headless runner against bare MuJoCo on the same model, measured in one run:
+// Speed and memory of the headless runner against bare MuJoCo on the same model, measured in one
+// run:
 //   1. `mujoco-testspeed MODEL NSTEP 1` (the reference the issue names),
 //   2. a bare mj_step loop in this process,
 //   3. the full loop of a 60 s scenario (sensor models, bridges, operator, logging, state file).
@@ -81,11 +82,12 @@ int main(int argc, char** argv) {
     std::filesystem::remove_all(out);
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
-    std::printf("model: %s (timestep %.4g s, %ld steps per run, best of %d)\n", s.model_path.c_str(), s.timestep_s,
-                nstep, repeats);
+    std::printf("model: %s (timestep %.4g s, %ld steps per run, best of %d)\n",
+                s.model_path.c_str(), s.timestep_s, nstep, repeats);
     std::printf("mujoco-testspeed      : %10.0f steps/s\n", ts);
     std::printf("bare mj_step loop     : %10.0f steps/s\n", bare);
-    std::printf("clever full loop      : %10.0f steps/s  (real-time factor %.1fx)\n", full, full * s.timestep_s);
+    std::printf("clever full loop      : %10.0f steps/s  (real-time factor %.1fx)\n", full,
+                full * s.timestep_s);
     std::printf("ratio full/testspeed  : %10.3f\n", ts > 0 ? full / ts : 0.0);
     std::printf("ratio full/bare       : %10.3f\n", full / bare);
     std::printf("peak resident memory  : %10.1f MB\n", static_cast<double>(ru.ru_maxrss) / 1024.0);

@@ -32,14 +32,16 @@ CsvTable ReadCsv(const std::string& path) {
       double v = 0;
       const auto r = std::from_chars(p, comma, v);
       if (r.ec != std::errc() || r.ptr != comma) {
-        throw InputError(path, lineno, "", "column " + std::to_string(row.size() + 1) + " is not a number");
+        throw InputError(path, lineno, "",
+                         "column " + std::to_string(row.size() + 1) + " is not a number");
       }
       row.push_back(v);
       p = comma + 1;
     }
     if (row.size() != t.columns.size()) {
       throw InputError(path, lineno, "",
-                       "expected " + std::to_string(t.columns.size()) + " values, got " + std::to_string(row.size()));
+                       "expected " + std::to_string(t.columns.size()) + " values, got " +
+                           std::to_string(row.size()));
     }
     t.rows.push_back(std::move(row));
   }
@@ -51,13 +53,15 @@ double Tolerances::For(const std::string& column) const {
   return it == per_column.end() ? default_abs : it->second;
 }
 
-GoldenComparison CompareTrajectories(const CsvTable& golden, const CsvTable& run, const Tolerances& tol) {
+GoldenComparison CompareTrajectories(const CsvTable& golden, const CsvTable& run,
+                                     const Tolerances& tol) {
   GoldenComparison c;
   std::vector<std::pair<std::size_t, std::size_t>> pairs;  // golden index, run index
   for (std::size_t i = 0; i < golden.columns.size(); ++i) {
     const auto it = std::find(run.columns.begin(), run.columns.end(), golden.columns[i]);
     if (it == run.columns.end()) {
-      c.messages.push_back("column " + golden.columns[i] + " is in the golden file but not in the run");
+      c.messages.push_back("column " + golden.columns[i] +
+                           " is in the golden file but not in the run");
       c.equal_within_tolerance = false;
     } else {
       pairs.emplace_back(i, static_cast<std::size_t>(it - run.columns.begin()));
@@ -65,8 +69,8 @@ GoldenComparison CompareTrajectories(const CsvTable& golden, const CsvTable& run
   }
   const std::size_t t_col = 0;
   if (golden.rows.size() != run.rows.size()) {
-    c.messages.push_back("the golden file has " + std::to_string(golden.rows.size()) + " rows, the run " +
-                         std::to_string(run.rows.size()));
+    c.messages.push_back("the golden file has " + std::to_string(golden.rows.size()) +
+                         " rows, the run " + std::to_string(run.rows.size()));
     c.equal_within_tolerance = false;
   }
   const std::size_t n = std::min(golden.rows.size(), run.rows.size());
@@ -86,16 +90,17 @@ GoldenComparison CompareTrajectories(const CsvTable& golden, const CsvTable& run
       }
       if (!(d <= tol.For(name)) && c.first_divergence.empty()) {
         std::ostringstream s;
-        s << "t = " << golden.rows[r][t_col] << " s, column " << name << ": golden " << a << ", run " << b
-          << " (|diff| " << d << " > tol " << tol.For(name) << ")";
+        s << "t = " << golden.rows[r][t_col] << " s, column " << name << ": golden " << a
+          << ", run " << b << " (|diff| " << d << " > tol " << tol.For(name) << ")";
         c.first_divergence = s.str();
         c.equal_within_tolerance = false;
       }
     }
   }
   for (auto& [k, v] : changes) c.changes.push_back(v);
-  std::sort(c.changes.begin(), c.changes.end(),
-            [](const ColumnChange& x, const ColumnChange& y) { return x.max_abs_diff > y.max_abs_diff; });
+  std::sort(c.changes.begin(), c.changes.end(), [](const ColumnChange& x, const ColumnChange& y) {
+    return x.max_abs_diff > y.max_abs_diff;
+  });
   return c;
 }
 

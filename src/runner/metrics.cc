@@ -26,8 +26,8 @@ void MetricsAccumulator::OnPlatformCommand(const ControlOutput& out, bool limite
   max_abs_kappa_ = std::max(max_abs_kappa_, std::abs(out.kappa));
 }
 
-void MetricsAccumulator::OnStep(const sim::CleverSim& sim, const Pose2& odometry_W, bool ft_saturated,
-                                const Wrench& hand_W) {
+void MetricsAccumulator::OnStep(const sim::CleverSim& sim, const Pose2& odometry_W,
+                                bool ft_saturated, const Wrench& hand_W) {
   const Eigen::Vector3d tcp = sim.X_WTcp().p;
   tcp_path_m_ += (tcp - tcp_prev_W_).norm();
   tcp_prev_W_ = tcp;
@@ -35,8 +35,8 @@ void MetricsAccumulator::OnStep(const sim::CleverSim& sim, const Pose2& odometry
   const Eigen::Vector2d b(truth.x_m, truth.y_m);
   base_path_m_ += (b - base_prev_W_).norm();
   base_prev_W_ = b;
-  max_odometry_error_m_ =
-      std::max(max_odometry_error_m_, std::hypot(odometry_W.x_m - truth.x_m, odometry_W.y_m - truth.y_m));
+  max_odometry_error_m_ = std::max(
+      max_odometry_error_m_, std::hypot(odometry_W.x_m - truth.x_m, odometry_W.y_m - truth.y_m));
   max_op_force_N_ = std::max(max_op_force_N_, hand_W.force_N.norm());
   max_op_torque_Nm_ = std::max(max_op_torque_Nm_, hand_W.torque_Nm.norm());
   ft_saturated_steps_ += ft_saturated;
@@ -48,7 +48,8 @@ void MetricsAccumulator::OnControlPeriodEnd(const sim::CleverSim& sim, const Con
   max_tcp_goal_error_m_ = std::max(max_tcp_goal_error_m_, (sim.X_WTcp().p - out.tcp_goal_W).norm());
 }
 
-std::map<std::string, double> MetricsAccumulator::Finish(const sim::CleverSim& sim, const Pose2& odometry_W,
+std::map<std::string, double> MetricsAccumulator::Finish(const sim::CleverSim& sim,
+                                                         const Pose2& odometry_W,
                                                          const MobileManipulator& controller) {
   std::map<std::string, double> m;
   const Pose2 end = sim.BaseTruePose_W();
@@ -81,7 +82,8 @@ std::map<std::string, double> MetricsAccumulator::Finish(const sim::CleverSim& s
   m["gripper_width_final_m"] = 2.0 * sim.GripperOpening_m();
   m["payload_model_mass_kg"] = controller.payload().mass_kg;
   if (arm_position_clamps_ > 0) warnings_.push_back("arm goals were clamped to the joint limits");
-  if (arm_velocity_clamps_ > 0) warnings_.push_back("arm goals were clamped to the joint velocity limit");
+  if (arm_velocity_clamps_ > 0)
+    warnings_.push_back("arm goals were clamped to the joint velocity limit");
   if (ft_saturated_steps_ > 0) warnings_.push_back("the F/T sensor saturated");
   return m;
 }

@@ -11,11 +11,12 @@ MobileManipulator::MobileManipulator(const scenario::Scenario& s, const sim::Cle
                                      const sim::ArmVector& q_home)
     : s_(s), sim_(sim), q_home_(q_home) {
   if (s.control.mode != scenario::ControlMode::kHold) {
-    throw InputError(s.source_file, 0, "control.mode",
-                     "this build implements mode 'hold' only; guidance and shunting are not wired yet");
+    throw InputError(
+        s.source_file, 0, "control.mode",
+        "this build implements mode 'hold' only; guidance and shunting are not wired yet");
   }
-  // Ideal calibration: the payload model is the MJCF's mass properties of everything distal of the sensor,
-  // and the configured sensor bias. (The calibration skill replaces this with an estimate.)
+  // Ideal calibration: the payload model is the MJCF's mass properties of everything distal of the
+  // sensor, and the configured sensor bias. (The calibration skill replaces this with an estimate.)
   const sim::DistalMassTruth truth = sim.DistalMass();
   payload_.mass_kg = truth.mass_kg;
   payload_.com_S_m = truth.com_S_m;
@@ -31,14 +32,15 @@ ControlOutput MobileManipulator::Initial() const {
   out.tcp_goal_W = X_WT.p;
   const Pose2 p = sim_.BaseTruePose_W();
   const Transform X_WP = PlatformTransform(p);
-  const Eigen::Vector3d r_pref_P(s_.control.platform.r_pref_P_m[0], s_.control.platform.r_pref_P_m[1], 0.0);
+  const Eigen::Vector3d r_pref_P(s_.control.platform.r_pref_P_m[0],
+                                 s_.control.platform.r_pref_P_m[1], 0.0);
   out.pref_W = (X_WP * r_pref_P).head<2>();
   return out;
 }
 
 Wrench MobileManipulator::EstimateUserWrench_P(const ControlInput& in) const {
-  // The arm's kinematics relative to the platform (what joint encoders give), and the platform's heading
-  // from odometry: the controllers never see ground truth.
+  // The arm's kinematics relative to the platform (what joint encoders give), and the platform's
+  // heading from odometry: the controllers never see ground truth.
   const Transform X_WB = sim_.X_WBase();
   const Transform X_PS = X_WB.inverse() * sim_.X_WS();
   const Transform X_PT = X_WB.inverse() * sim_.X_WTcp();
@@ -77,7 +79,8 @@ ControlOutput MobileManipulator::Step(const ControlInput& in) {
   // The goal of a held arm is where the TCP is relative to the platform, seen through odometry.
   const Transform X_PT = X_WB.inverse() * sim_.X_WTcp();
   out.tcp_goal_W = X_WP * X_PT.p;
-  const Eigen::Vector3d r_pref_P(s_.control.platform.r_pref_P_m[0], s_.control.platform.r_pref_P_m[1], 0.0);
+  const Eigen::Vector3d r_pref_P(s_.control.platform.r_pref_P_m[0],
+                                 s_.control.platform.r_pref_P_m[1], 0.0);
   out.pref_W = (X_WP * r_pref_P).head<2>();
   last_ = out;
   return out;

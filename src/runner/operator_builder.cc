@@ -9,9 +9,12 @@ Wrench MakeWrench(const Eigen::Vector3d& f, const Eigen::Vector3d& t) { return W
 
 op::Frame ToFrame(scenario::OperatorFrame f) {
   switch (f) {
-    case scenario::OperatorFrame::kWorld: return op::Frame::kWorld;
-    case scenario::OperatorFrame::kPlatform: return op::Frame::kPlatform;
-    case scenario::OperatorFrame::kTool: return op::Frame::kTool;
+    case scenario::OperatorFrame::kWorld:
+      return op::Frame::kWorld;
+    case scenario::OperatorFrame::kPlatform:
+      return op::Frame::kPlatform;
+    case scenario::OperatorFrame::kTool:
+      return op::Frame::kTool;
   }
   return op::Frame::kWorld;
 }
@@ -35,7 +38,8 @@ std::unique_ptr<op::VirtualOperator> BuildOperator(const scenario::Scenario& s, 
         seg.shape = op::ConstantShape{MakeWrench(in.force_N, in.torque_Nm)};
         break;
       case scenario::OperatorShape::kRamp:
-        seg.shape = op::RampShape{MakeWrench(in.force_N, in.torque_Nm), MakeWrench(in.to_force_N, in.to_torque_Nm)};
+        seg.shape = op::RampShape{MakeWrench(in.force_N, in.torque_Nm),
+                                  MakeWrench(in.to_force_N, in.to_torque_Nm)};
         break;
       case scenario::OperatorShape::kSine: {
         op::SineShape sh;
@@ -76,7 +80,8 @@ std::unique_ptr<op::VirtualOperator> BuildOperator(const scenario::Scenario& s, 
     }
     p.timeline.segments.push_back(seg);
   }
-  // The operator's own checks (e.g. a zigzag longer than its segment) are bad input of the scenario file.
+  // The operator's own checks (e.g. a zigzag longer than its segment) are bad input of the scenario
+  // file.
   try {
     return std::make_unique<op::VirtualOperator>(p, s.seed);
   } catch (const InputError& e) {

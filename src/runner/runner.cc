@@ -5,14 +5,14 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "clever/core/error.h"
 #include "clever/runner/metrics.h"
+#include "clever/runner/mobile_manipulator.h"
 #include "clever/runner/operator_builder.h"
 #include "clever/runner/trajectory_log.h"
-#include "clever/runner/mobile_manipulator.h"
 #include "clever/scenario/scenario_fields.h"
 #include "clever/scenario/scenario_loader.h"
 #include "clever/sensors/ft_sensor_model.h"
@@ -31,15 +31,17 @@ using scenario::Scenario;
 
 namespace {
 
-std::int64_t ToTicks(double t_s, double dt_s) { return static_cast<std::int64_t>(std::llround(t_s / dt_s)); }
+std::int64_t ToTicks(double t_s, double dt_s) {
+  return static_cast<std::int64_t>(std::llround(t_s / dt_s));
+}
 
 double Yaw(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 
-
 }  // namespace
 
-std::vector<ExpectationResult> EvaluateExpectations(const std::vector<scenario::Expectation>& expect,
-                                                    const std::map<std::string, double>& metrics) {
+std::vector<ExpectationResult> EvaluateExpectations(
+    const std::vector<scenario::Expectation>& expect,
+    const std::map<std::string, double>& metrics) {
   std::vector<ExpectationResult> out;
   for (const auto& e : expect) {
     ExpectationResult r;
@@ -49,11 +51,21 @@ std::vector<ExpectationResult> EvaluateExpectations(const std::vector<scenario::
     if (r.found) {
       r.value = it->second;
       switch (e.op) {
-        case scenario::CompareOp::kLess: r.passed = r.value < e.value; break;
-        case scenario::CompareOp::kLessEqual: r.passed = r.value <= e.value; break;
-        case scenario::CompareOp::kGreater: r.passed = r.value > e.value; break;
-        case scenario::CompareOp::kGreaterEqual: r.passed = r.value >= e.value; break;
-        case scenario::CompareOp::kNear: r.passed = std::abs(r.value - e.value) <= e.tolerance; break;
+        case scenario::CompareOp::kLess:
+          r.passed = r.value < e.value;
+          break;
+        case scenario::CompareOp::kLessEqual:
+          r.passed = r.value <= e.value;
+          break;
+        case scenario::CompareOp::kGreater:
+          r.passed = r.value > e.value;
+          break;
+        case scenario::CompareOp::kGreaterEqual:
+          r.passed = r.value >= e.value;
+          break;
+        case scenario::CompareOp::kNear:
+          r.passed = std::abs(r.value - e.value) <= e.tolerance;
+          break;
       }
     }
     out.push_back(r);
@@ -70,13 +82,16 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
   const double dt = s.timestep_s;
   const std::int64_t control_ticks = ToTicks(1.0 / s.control.f_c_hz, dt);
   const std::int64_t total_ticks = ToTicks(s.duration_s, dt);
-  const std::int64_t log_ticks = s.logging.rate_hz > 0 ? std::max<std::int64_t>(1, ToTicks(1.0 / s.logging.rate_hz, dt))
-                                                       : control_ticks;
-  const std::int64_t state_ticks = std::max<std::int64_t>(1, ToTicks(1.0 / s.logging.state_rate_hz, dt));
+  const std::int64_t log_ticks =
+      s.logging.rate_hz > 0 ? std::max<std::int64_t>(1, ToTicks(1.0 / s.logging.rate_hz, dt))
+                            : control_ticks;
+  const std::int64_t state_ticks =
+      std::max<std::int64_t>(1, ToTicks(1.0 / s.logging.state_rate_hz, dt));
 
   sim::ArmVector q_init = sim.HomeArmQ();
   if (!s.initial.arm_q_rad.empty()) {
-    for (int i = 0; i < sim::kArmDof; ++i) q_init[i] = s.initial.arm_q_rad[static_cast<std::size_t>(i)];
+    for (int i = 0; i < sim::kArmDof; ++i)
+      q_init[i] = s.initial.arm_q_rad[static_cast<std::size_t>(i)];
   }
   const Pose2 base_init{s.initial.base_x_m, s.initial.base_y_m, s.initial.base_yaw_rad};
   sim.Reset(base_init, &q_init);
@@ -88,8 +103,9 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
   abp.q_max_rad = geo.q_max_rad;
   abp.qd_max_radps = s.arm_bridge.qd_max_radps;
   abp.limit_margin_rad = s.arm_bridge.limit_margin_rad;
-  abp.policy = s.arm_bridge.limit_policy == scenario::LimitPolicyChoice::kClamp ? sim::LimitPolicy::kClamp
-                                                                                 : sim::LimitPolicy::kRefuse;
+  abp.policy = s.arm_bridge.limit_policy == scenario::LimitPolicyChoice::kClamp
+                   ? sim::LimitPolicy::kClamp
+                   : sim::LimitPolicy::kRefuse;
   abp.tick_period_s = dt;
   sim::ArmBridge arm_bridge(abp, q_init);
 
@@ -145,16 +161,17 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
   if (options.write_outputs) {
     fs::create_directories(options.out_dir);
     // Outputs of an earlier run in the same directory must not pass for this run's.
-    for (const char* f : {"trajectory.csv", "trajectory.partial.csv", "summary.json", "scenario.resolved.yaml",
-                          "state.bin"}) {
+    for (const char* f : {"trajectory.csv", "trajectory.partial.csv", "summary.json",
+                          "scenario.resolved.yaml", "state.bin"}) {
       fs::remove(fs::path(options.out_dir) / f);
     }
     WriteFileAtomically((fs::path(options.out_dir) / "scenario.resolved.yaml").string(),
                         scenario::ToResolvedYaml(s));
-    traj = std::make_unique<TrajectoryWriter>((fs::path(options.out_dir) / "trajectory.csv").string());
+    traj =
+        std::make_unique<TrajectoryWriter>((fs::path(options.out_dir) / "trajectory.csv").string());
     if (s.logging.state_file) {
-      state_file = std::make_unique<sim::StateFileWriter>((fs::path(options.out_dir) / "state.bin").string(),
-                                                          sim.model());
+      state_file = std::make_unique<sim::StateFileWriter>(
+          (fs::path(options.out_dir) / "state.bin").string(), sim.model());
     }
   }
 
@@ -221,10 +238,18 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
     for (const auto& e : events) {
       if (e.tick != tick) continue;
       switch (e.event.action) {
-        case scenario::EventAction::kCloseGripper: sim.SetGripperOpening(0.0); break;
-        case scenario::EventAction::kOpenGripper: sim.SetGripperOpening(geo.gripper_max_opening_m); break;
-        case scenario::EventAction::kSetGripper: sim.SetGripperOpening(e.event.value); break;
-        case scenario::EventAction::kStop: stop_requested = true; break;
+        case scenario::EventAction::kCloseGripper:
+          sim.SetGripperOpening(0.0);
+          break;
+        case scenario::EventAction::kOpenGripper:
+          sim.SetGripperOpening(geo.gripper_max_opening_m);
+          break;
+        case scenario::EventAction::kSetGripper:
+          sim.SetGripperOpening(e.event.value);
+          break;
+        case scenario::EventAction::kStop:
+          stop_requested = true;
+          break;
       }
     }
     if (stop_requested) break;
@@ -295,7 +320,8 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
 
   if (options.write_outputs) {
     // A failed run's trajectory is kept under a name that cannot pass for a complete one.
-    traj->Finish(result.complete ? "" : (fs::path(options.out_dir) / "trajectory.partial.csv").string());
+    traj->Finish(result.complete ? ""
+                                 : (fs::path(options.out_dir) / "trajectory.partial.csv").string());
     if (state_file) state_file->Finish();
     nlohmann::ordered_json j;
     j["scenario"] = s.name;

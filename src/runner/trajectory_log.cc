@@ -9,15 +9,60 @@
 namespace clever::runner {
 
 const std::vector<std::string>& TrajectoryColumns() {
-  static const std::vector<std::string> columns = {
-      "t",        "base_x",   "base_y",   "base_yaw", "base_true_x", "base_true_y", "base_true_yaw",
-      "tcp_x",    "tcp_y",    "tcp_z",    "tcp_yaw",  "tcp_goal_x",  "tcp_goal_y",  "tcp_goal_z",
-      "pref_x",   "pref_y",   "q1",       "q2",       "q3",          "q4",          "q5",
-      "q6",       "q7",       "q1_goal",  "q2_goal",  "q3_goal",     "q4_goal",     "q5_goal",
-      "q6_goal",  "q7_goal",  "ft_fx",    "ft_fy",    "ft_fz",       "ft_tx",       "ft_ty",
-      "ft_tz",    "user_fx",  "user_fy",  "user_fz",  "user_mx",     "user_my",     "user_mz",
-      "op_fx",    "op_fy",    "op_fz",    "op_mx",    "op_my",       "op_mz",       "v_lin",
-      "v_rot",    "kappa",    "gripper_width", "tone_hz", "mode"};
+  static const std::vector<std::string> columns = {"t",
+                                                   "base_x",
+                                                   "base_y",
+                                                   "base_yaw",
+                                                   "base_true_x",
+                                                   "base_true_y",
+                                                   "base_true_yaw",
+                                                   "tcp_x",
+                                                   "tcp_y",
+                                                   "tcp_z",
+                                                   "tcp_yaw",
+                                                   "tcp_goal_x",
+                                                   "tcp_goal_y",
+                                                   "tcp_goal_z",
+                                                   "pref_x",
+                                                   "pref_y",
+                                                   "q1",
+                                                   "q2",
+                                                   "q3",
+                                                   "q4",
+                                                   "q5",
+                                                   "q6",
+                                                   "q7",
+                                                   "q1_goal",
+                                                   "q2_goal",
+                                                   "q3_goal",
+                                                   "q4_goal",
+                                                   "q5_goal",
+                                                   "q6_goal",
+                                                   "q7_goal",
+                                                   "ft_fx",
+                                                   "ft_fy",
+                                                   "ft_fz",
+                                                   "ft_tx",
+                                                   "ft_ty",
+                                                   "ft_tz",
+                                                   "user_fx",
+                                                   "user_fy",
+                                                   "user_fz",
+                                                   "user_mx",
+                                                   "user_my",
+                                                   "user_mz",
+                                                   "op_fx",
+                                                   "op_fy",
+                                                   "op_fz",
+                                                   "op_mx",
+                                                   "op_my",
+                                                   "op_mz",
+                                                   "v_lin",
+                                                   "v_rot",
+                                                   "kappa",
+                                                   "gripper_width",
+                                                   "tone_hz",
+                                                   "mode"};
   return columns;
 }
 
@@ -43,7 +88,8 @@ void AppendNumber(std::string& out, double x) {
   out.append(buf, r.ptr);
 }
 
-TrajectoryWriter::TrajectoryWriter(std::string path) : path_(std::move(path)), tmp_path_(path_ + ".tmp") {
+TrajectoryWriter::TrajectoryWriter(std::string path)
+    : path_(std::move(path)), tmp_path_(path_ + ".tmp") {
   out_.open(tmp_path_, std::ios::binary | std::ios::trunc);
   if (!out_) throw std::runtime_error("cannot write " + tmp_path_);
   std::string header;
@@ -73,7 +119,8 @@ void TrajectoryWriter::Finish(const std::string& final_path) {
   out_.close();
   if (!out_) throw std::runtime_error("error writing " + tmp_path_);
   const std::string dest = final_path.empty() ? path_ : final_path;
-  if (std::rename(tmp_path_.c_str(), dest.c_str()) != 0) throw std::runtime_error("cannot rename to " + dest);
+  if (std::rename(tmp_path_.c_str(), dest.c_str()) != 0)
+    throw std::runtime_error("cannot rename to " + dest);
   finished_ = true;
 }
 
@@ -86,7 +133,8 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
     out.close();
     if (!out) throw std::runtime_error("error writing " + tmp);
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename to " + path);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw std::runtime_error("cannot rename to " + path);
 }
 
 }  // namespace clever::runner

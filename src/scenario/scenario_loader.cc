@@ -19,7 +19,8 @@ YAML::Node NodeAt(const YAML::Node& root, const std::string& path) {
   std::size_t start = 0;
   while (start <= path.size()) {
     const std::size_t dot = path.find('.', start);
-    const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const std::string part =
+        path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
     YAML::Node next;
     if (cur.IsSequence()) {
       const std::size_t idx = std::stoul(part);
@@ -40,7 +41,8 @@ YAML::Node NodeAt(const YAML::Node& root, const std::string& path) {
 
 class CrossChecks {
  public:
-  CrossChecks(const YAML::Node& root, const SourceInfo& source) : root_(root), reader_(root, source, "") {}
+  CrossChecks(const YAML::Node& root, const SourceInfo& source)
+      : root_(root), reader_(root, source, "") {}
   void Require(bool ok, const std::string& path, const std::string& what) {
     if (!ok) reader_.Fail(NodeAt(root_, path), path, what);
   }
@@ -59,12 +61,13 @@ void CheckScenario(const Scenario& s, const YAML::Node& root, const SourceInfo& 
             "expected [x, y] of the preferred point in P");
   if (s.control.platform.r_pref_P_m.size() == 2) {
     c.Require(std::abs(s.control.platform.r_pref_P_m[0]) >= 0.05, "control.platform.r_pref_P_m",
-              "the preferred point lies on the wheel axis (|x| < 0.05 m): the decoupling matrix of equation 10 "
+              "the preferred point lies on the wheel axis (|x| < 0.05 m): the decoupling matrix of "
+              "equation 10 "
               "is singular there (det = x); put it ahead of the axis, e.g. [0.8, 0]");
   }
   c.Require(s.sensors.ft.lowpass_cutoff_hz < 0.5 / s.timestep_s, "sensors.ft.lowpass_cutoff_hz",
-            "must be below the Nyquist frequency of the physics rate (" + std::to_string(0.5 / s.timestep_s) +
-                " Hz)");
+            "must be below the Nyquist frequency of the physics rate (" +
+                std::to_string(0.5 / s.timestep_s) + " Hz)");
   const double control_ticks = 1.0 / (s.control.f_c_hz * s.timestep_s);
   c.Require(std::abs(control_ticks - std::round(control_ticks)) < 1e-6, "control.f_c_hz",
             "the control period must be a whole number of physics steps (1/(f_c * timestep) = " +
@@ -80,7 +83,8 @@ void CheckScenario(const Scenario& s, const YAML::Node& root, const SourceInfo& 
       }
     }
     if (seg.shape == OperatorShape::kLead) {
-      c.Require(!seg.waypoints.empty(), p + ".waypoints", "a lead needs at least one waypoint [x, y, z, yaw]");
+      c.Require(!seg.waypoints.empty(), p + ".waypoints",
+                "a lead needs at least one waypoint [x, y, z, yaw]");
       for (std::size_t k = 0; k < seg.waypoints.size(); ++k) {
         c.Require(seg.waypoints[k].size() == 4, p + ".waypoints",
                   "waypoint " + std::to_string(k) + " must be [x, y, z, yaw]");
@@ -88,7 +92,8 @@ void CheckScenario(const Scenario& s, const YAML::Node& root, const SourceInfo& 
     }
   }
   for (std::size_t i = 0; i < s.expect.size(); ++i) {
-    c.Require(!s.expect[i].metric.empty(), "expect." + std::to_string(i) + ".metric", "a metric name is required");
+    c.Require(!s.expect[i].metric.empty(), "expect." + std::to_string(i) + ".metric",
+              "a metric name is required");
   }
 }
 
@@ -110,7 +115,9 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   s.source_file = path;
   if (s.name.empty()) s.name = fs::path(path).stem().string();
   const fs::path model = fs::path(s.model);
-  s.model_path = model.is_absolute() ? model.string() : (fs::path(path).parent_path() / model).lexically_normal().string();
+  s.model_path = model.is_absolute()
+                     ? model.string()
+                     : (fs::path(path).parent_path() / model).lexically_normal().string();
   if (!fs::exists(s.model_path)) {
     reader.Fail(NodeAt(root, "model"), "model", "model file '" + s.model_path + "' does not exist");
   }
@@ -134,7 +141,8 @@ std::vector<FieldDoc> ScenarioSchema() {
 }
 
 std::string ScenarioSchemaMarkdown() {
-  std::string md = "| key | type | unit | default | bounds | meaning |\n|---|---|---|---|---|---|\n";
+  std::string md =
+      "| key | type | unit | default | bounds | meaning |\n|---|---|---|---|---|---|\n";
   for (const auto& r : ScenarioSchema()) {
     auto esc = [](std::string x) {
       std::string o;
@@ -142,8 +150,8 @@ std::string ScenarioSchemaMarkdown() {
       return o;
     };
     md += "| `" + r.path + "` | " + esc(r.type) + " | " + esc(r.unit) + " | " +
-          (r.default_value.empty() ? "" : "`" + esc(r.default_value) + "`") + " | " + esc(r.bounds) + " | " +
-          esc(r.doc) + " |\n";
+          (r.default_value.empty() ? "" : "`" + esc(r.default_value) + "`") + " | " +
+          esc(r.bounds) + " | " + esc(r.doc) + " |\n";
   }
   return md;
 }

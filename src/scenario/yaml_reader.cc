@@ -1,13 +1,12 @@
 #include "clever/scenario/yaml_reader.h"
 
-#include <charconv>
-
-#include "clever/scenario/yaml_writer.h"
-
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
+
+#include "clever/scenario/yaml_writer.h"
 
 namespace clever::scenario {
 
@@ -31,8 +30,8 @@ std::string Bounds::Describe() const {
   if (!has_min && !has_max) return "";
   if (has_min && !has_max) return std::string(min_open ? "> " : ">= ") + FormatNumber(min);
   if (!has_min && has_max) return std::string(max_open ? "< " : "<= ") + FormatNumber(max);
-  return std::string("in ") + (min_open ? "(" : "[") + FormatNumber(min) + ", " + FormatNumber(max) +
-         (max_open ? ")" : "]");
+  return std::string("in ") + (min_open ? "(" : "[") + FormatNumber(min) + ", " +
+         FormatNumber(max) + (max_open ? ")" : "]");
 }
 
 int EditDistance(const std::string& a, const std::string& b) {
@@ -67,7 +66,8 @@ std::string ClosestMatch(const std::string& word, const std::vector<std::string>
 YamlReader::YamlReader(const YAML::Node& node, const SourceInfo& source, std::string path)
     : node_(node), source_(source), path_(std::move(path)) {}
 
-void YamlReader::Fail(const YAML::Node& node, const std::string& key_path, const std::string& what) const {
+void YamlReader::Fail(const YAML::Node& node, const std::string& key_path,
+                      const std::string& what) const {
   // A value that came from --set is reported against the command line, not the file.
   for (const auto& [p, text] : source_.overrides) {
     if (key_path == p || key_path.rfind(p + ".", 0) == 0 || p.rfind(key_path + ".", 0) == 0) {
@@ -88,11 +88,13 @@ void YamlReader::CheckNoUnknownKeys() const {
     std::string allowed;
     for (const auto& k : known_) allowed += (allowed.empty() ? "" : ", ") + k;
     Fail(kv.first, path_.empty() ? key : path_ + "." + key,
-         "unknown key" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") + "; known keys here: " + allowed);
+         "unknown key" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+             "; known keys here: " + allowed);
   }
 }
 
-std::string YamlReader::Scalar(const YAML::Node& n, const std::string& p, const std::string& expected) const {
+std::string YamlReader::Scalar(const YAML::Node& n, const std::string& p,
+                               const std::string& expected) const {
   if (!n.IsScalar()) Fail(n, p, "expected " + expected);
   return n.Scalar();
 }
@@ -108,14 +110,18 @@ double YamlReader::Number(const YAML::Node& n, const std::string& p) const {
   }
 }
 
-void YamlReader::CheckBounds(const YAML::Node& n, const std::string& p, double x, const Bounds& b) const {
-  if (!b.Contains(x)) Fail(n, p, "value " + FormatNumber(x) + " is out of range: expected " + b.Describe());
+void YamlReader::CheckBounds(const YAML::Node& n, const std::string& p, double x,
+                             const Bounds& b) const {
+  if (!b.Contains(x))
+    Fail(n, p, "value " + FormatNumber(x) + " is out of range: expected " + b.Describe());
 }
 
 void YamlReader::CheckLength(const YAML::Node& n, const std::string& p, const Bounds& b) const {
   // For lists the bounds give the allowed number of items.
   if (!b.Contains(static_cast<double>(n.size()))) {
-    Fail(n, p, "expected a list of length " + b.Describe() + ", got " + std::to_string(n.size()) + " items");
+    Fail(n, p,
+         "expected a list of length " + b.Describe() + ", got " + std::to_string(n.size()) +
+             " items");
   }
 }
 
@@ -144,7 +150,8 @@ void YamlReader::Read(const YAML::Node& n, const std::string& p, std::int64_t& v
   CheckBounds(n, p, static_cast<double>(v), b);
 }
 
-void YamlReader::Read(const YAML::Node& n, const std::string& p, std::uint64_t& v, const Bounds& b) {
+void YamlReader::Read(const YAML::Node& n, const std::string& p, std::uint64_t& v,
+                      const Bounds& b) {
   const std::string s = Scalar(n, p, "a non-negative integer");
   if (!s.empty() && s[0] == '-') Fail(n, p, "expected a non-negative integer, got '" + s + "'");
   try {
@@ -168,7 +175,8 @@ void YamlReader::Read(const YAML::Node& n, const std::string& p, std::string& v,
   v = Scalar(n, p, "a string");
 }
 
-void YamlReader::Read(const YAML::Node& n, const std::string& p, Eigen::Vector3d& v, const Bounds& b) {
+void YamlReader::Read(const YAML::Node& n, const std::string& p, Eigen::Vector3d& v,
+                      const Bounds& b) {
   if (!n.IsSequence() || n.size() != 3) Fail(n, p, "expected a list of 3 numbers, like [0, 0, 0]");
   for (int i = 0; i < 3; ++i) {
     v[i] = Number(n[i], p);
@@ -176,7 +184,8 @@ void YamlReader::Read(const YAML::Node& n, const std::string& p, Eigen::Vector3d
   }
 }
 
-void YamlReader::Read(const YAML::Node& n, const std::string& p, std::vector<double>& v, const Bounds& b) {
+void YamlReader::Read(const YAML::Node& n, const std::string& p, std::vector<double>& v,
+                      const Bounds& b) {
   if (!n.IsSequence()) Fail(n, p, "expected a list of numbers, like [0.1, 0.2]");
   v.clear();
   for (std::size_t i = 0; i < n.size(); ++i) {
@@ -185,7 +194,8 @@ void YamlReader::Read(const YAML::Node& n, const std::string& p, std::vector<dou
   }
 }
 
-void YamlReader::Read(const YAML::Node& n, const std::string& p, std::vector<std::string>& v, const Bounds&) {
+void YamlReader::Read(const YAML::Node& n, const std::string& p, std::vector<std::string>& v,
+                      const Bounds&) {
   if (!n.IsSequence()) Fail(n, p, "expected a list of strings");
   v.clear();
   for (std::size_t i = 0; i < n.size(); ++i) v.push_back(Scalar(n[i], p, "a string"));
@@ -219,7 +229,8 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment, SourceInfo& 
   std::vector<std::string> parts;
   std::stringstream ss(path);
   for (std::string part; std::getline(ss, part, '.');) {
-    if (part.empty()) throw InputError("--set " + assignment, 0, path, "empty component in the key path");
+    if (part.empty())
+      throw InputError("--set " + assignment, 0, path, "empty component in the key path");
     parts.push_back(part);
   }
   if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
@@ -237,8 +248,8 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment, SourceInfo& 
       }
       if (idx >= cur.size()) {
         throw InputError("--set " + assignment, 0, path,
-                         "list index " + key + " is out of range (the list has " + std::to_string(cur.size()) +
-                             " items)");
+                         "list index " + key + " is out of range (the list has " +
+                             std::to_string(cur.size()) + " items)");
       }
       if (last) {
         cur[idx] = value;
@@ -248,7 +259,8 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment, SourceInfo& 
       }
     } else {
       if (!cur.IsMap() && !cur.IsNull()) {
-        throw InputError("--set " + assignment, 0, path, "cannot descend into a value that is not a map");
+        throw InputError("--set " + assignment, 0, path,
+                         "cannot descend into a value that is not a map");
       }
       if (last) {
         cur[key] = value;

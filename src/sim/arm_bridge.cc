@@ -7,7 +7,8 @@ namespace clever::sim {
 ArmBridge::ArmBridge(ArmBridgeParams params, const Vector7& q_start)
     : params_(std::move(params)), start_(q_start), goal_(q_start) {}
 
-ArmCommandResult ArmBridge::Command(const Vector7& q_goal, std::int64_t now_tick, std::int64_t interval_ticks) {
+ArmCommandResult ArmBridge::Command(const Vector7& q_goal, std::int64_t now_tick,
+                                    std::int64_t interval_ticks) {
   ArmCommandResult r;
   const Vector7 from = Setpoint(now_tick);
   Vector7 goal = q_goal;
@@ -18,7 +19,8 @@ ArmCommandResult ArmBridge::Command(const Vector7& q_goal, std::int64_t now_tick
     r.position_clamped = true;
     goal = clamped;
   }
-  const double interval_s = static_cast<double>(std::max<std::int64_t>(interval_ticks, 1)) * params_.tick_period_s;
+  const double interval_s =
+      static_cast<double>(std::max<std::int64_t>(interval_ticks, 1)) * params_.tick_period_s;
   // The largest joint step allowed within the interval.
   const Vector7 step = goal - from;
   const double max_step = params_.qd_max_radps * interval_s;
@@ -44,7 +46,8 @@ ArmCommandResult ArmBridge::Command(const Vector7& q_goal, std::int64_t now_tick
 ArmBridge::Vector7 ArmBridge::Setpoint(std::int64_t tick) const {
   if (tick >= end_tick_) return goal_;
   if (tick <= start_tick_) return start_;
-  const double s = static_cast<double>(tick - start_tick_) / static_cast<double>(end_tick_ - start_tick_);
+  const double s =
+      static_cast<double>(tick - start_tick_) / static_cast<double>(end_tick_ - start_tick_);
   return start_ + s * (goal_ - start_);
 }
 

@@ -26,7 +26,8 @@ CleverSim::CleverSim(const std::string& model_path, double timestep_s)
 
   base_body_ = RequireId(m, mjOBJ_BODY, "base", f);
   const int base_joint = RequireId(m, mjOBJ_JOINT, "base_free", f);
-  if (m->jnt_type[base_joint] != mjJNT_FREE) throw InputError(f, 0, "", "joint 'base_free' must be a free joint");
+  if (m->jnt_type[base_joint] != mjJNT_FREE)
+    throw InputError(f, 0, "", "joint 'base_free' must be a free joint");
   base_qpos_adr_ = m->jnt_qposadr[base_joint];
   base_dof_adr_ = m->jnt_dofadr[base_joint];
   gripper_body_ = RequireId(m, mjOBJ_BODY, "gripper", f);
@@ -59,7 +60,8 @@ CleverSim::CleverSim(const std::string& model_path, double timestep_s)
   geometry_.gripper_max_opening_m =
       m->jnt_limited[finger_left] ? m->jnt_range[2 * finger_left + 1] : 0.05;
 
-  // The track from the wheel positions in the platform frame at the model's reference configuration.
+  // The track from the wheel positions in the platform frame at the model's reference
+  // configuration.
   mj_kinematics(m, data_.get());
   const Transform X_WB = X_WBase();
   const Eigen::Vector3d pl = X_WB.inverse() * Eigen::Vector3d(data_->xpos + 3 * wl_body);
@@ -118,7 +120,9 @@ Wrench CleverSim::FtIdeal_S() const {
   return w;
 }
 
-Transform CleverSim::X_WS() const { return FromMj(data_->site_xpos + 3 * ft_site_, data_->site_xmat + 9 * ft_site_); }
+Transform CleverSim::X_WS() const {
+  return FromMj(data_->site_xpos + 3 * ft_site_, data_->site_xmat + 9 * ft_site_);
+}
 Transform CleverSim::X_WTcp() const {
   return FromMj(data_->site_xpos + 3 * tcp_site_, data_->site_xmat + 9 * tcp_site_);
 }
@@ -199,7 +203,8 @@ void CleverSim::SetWheelVelocities(double left_radps, double right_radps) {
 
 void CleverSim::SetGripperOpening(double per_finger_m) { data_->ctrl[gripper_act_] = per_finger_m; }
 
-void CleverSim::SetTcpWrench_W(const Eigen::Vector3d& force_W_N, const Eigen::Vector3d& moment_W_Nm) {
+void CleverSim::SetTcpWrench_W(const Eigen::Vector3d& force_W_N,
+                               const Eigen::Vector3d& moment_W_Nm) {
   tcp_force_W_ = force_W_N;
   tcp_moment_W_ = moment_W_Nm;
 }
@@ -207,9 +212,10 @@ void CleverSim::SetTcpWrench_W(const Eigen::Vector3d& force_W_N, const Eigen::Ve
 void CleverSim::Step() {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
-  // The arm's servos hold position like geared modules with gravity compensation: feed forward the bias
-  // forces (gravity, Coriolis) of the arm dofs, computed by the last step.
-  for (int i = 0; i < kArmDof; ++i) d->qfrc_applied[arm_dof_adr_[i]] = d->qfrc_bias[arm_dof_adr_[i]];
+  // The arm's servos hold position like geared modules with gravity compensation: feed forward the
+  // bias forces (gravity, Coriolis) of the arm dofs, computed by the last step.
+  for (int i = 0; i < kArmDof; ++i)
+    d->qfrc_applied[arm_dof_adr_[i]] = d->qfrc_bias[arm_dof_adr_[i]];
   // xfrc_applied acts at the body's centre of mass: move the hand's moment from the TCP there.
   const Eigen::Vector3d p_tcp(d->site_xpos + 3 * tcp_site_);
   const Eigen::Vector3d p_com(d->xipos + 3 * gripper_body_);

@@ -7,7 +7,8 @@
 namespace clever::sim {
 
 ModelPtr LoadModel(const std::string& path) {
-  if (!std::ifstream(path).good()) throw InputError(path, 0, "", "cannot open the model file (does it exist?)");
+  if (!std::ifstream(path).good())
+    throw InputError(path, 0, "", "cannot open the model file (does it exist?)");
   char error[1024] = "";
   mjModel* m = nullptr;
   if (path.size() > 4 && path.compare(path.size() - 4, 4, ".mjb") == 0) {
@@ -23,11 +24,13 @@ ModelPtr LoadModel(const std::string& path) {
   return ModelPtr(m);
 }
 
-int RequireId(const mjModel* m, mjtObj type, const std::string& name, const std::string& model_file) {
+int RequireId(const mjModel* m, mjtObj type, const std::string& name,
+              const std::string& model_file) {
   const int id = mj_name2id(m, type, name.c_str());
   if (id < 0) {
-    throw InputError(model_file, 0, "", std::string("the model has no ") + mju_type2Str(type) + " named '" + name +
-                                            "' (the robot's name contract is in models/README.md)");
+    throw InputError(model_file, 0, "",
+                     std::string("the model has no ") + mju_type2Str(type) + " named '" + name +
+                         "' (the robot's name contract is in models/README.md)");
   }
   return id;
 }

@@ -8,15 +8,24 @@ namespace clever::sim {
 namespace {
 const char* WarningName(int i) {
   switch (i) {
-    case mjWARN_INERTIA: return "(near) singular inertia matrix";
-    case mjWARN_CONTACTFULL: return "too many contacts in the contact list";
-    case mjWARN_CNSTRFULL: return "too many constraints";
-    case mjWARN_VGEOMFULL: return "too many visual geoms";
-    case mjWARN_BADQPOS: return "bad number in qpos";
-    case mjWARN_BADQVEL: return "bad number in qvel";
-    case mjWARN_BADQACC: return "bad number in qacc";
-    case mjWARN_BADCTRL: return "bad number in ctrl";
-    default: return "unknown warning";
+    case mjWARN_INERTIA:
+      return "(near) singular inertia matrix";
+    case mjWARN_CONTACTFULL:
+      return "too many contacts in the contact list";
+    case mjWARN_CNSTRFULL:
+      return "too many constraints";
+    case mjWARN_VGEOMFULL:
+      return "too many visual geoms";
+    case mjWARN_BADQPOS:
+      return "bad number in qpos";
+    case mjWARN_BADQVEL:
+      return "bad number in qvel";
+    case mjWARN_BADQACC:
+      return "bad number in qacc";
+    case mjWARN_BADCTRL:
+      return "bad number in ctrl";
+    default:
+      return "unknown warning";
   }
 }
 }  // namespace
@@ -59,9 +68,13 @@ const StabilityStatus& StabilityMonitor::Check(const mjData* d) {
     if (d->contact[c].dist < -params_.max_penetration_m) {
       std::ostringstream s;
       s << "exploding contact: penetration " << -d->contact[c].dist << " m between geoms "
-        << (mj_id2name(m_, mjOBJ_GEOM, d->contact[c].geom1) ? mj_id2name(m_, mjOBJ_GEOM, d->contact[c].geom1) : "?")
+        << (mj_id2name(m_, mjOBJ_GEOM, d->contact[c].geom1)
+                ? mj_id2name(m_, mjOBJ_GEOM, d->contact[c].geom1)
+                : "?")
         << " and "
-        << (mj_id2name(m_, mjOBJ_GEOM, d->contact[c].geom2) ? mj_id2name(m_, mjOBJ_GEOM, d->contact[c].geom2) : "?")
+        << (mj_id2name(m_, mjOBJ_GEOM, d->contact[c].geom2)
+                ? mj_id2name(m_, mjOBJ_GEOM, d->contact[c].geom2)
+                : "?")
         << " exceeds " << params_.max_penetration_m << " m";
       Fail(d, s.str());
       return status_;
@@ -73,7 +86,8 @@ const StabilityStatus& StabilityMonitor::Check(const mjData* d) {
     for (int i = 0; i < m_->nv; ++i) ke += 0.5 * d->qvel[i] * scratch_[i];
     if (!(ke <= params_.max_kinetic_energy_J)) {
       std::ostringstream s;
-      s << "energy blow-up: kinetic energy " << ke << " J exceeds " << params_.max_kinetic_energy_J << " J";
+      s << "energy blow-up: kinetic energy " << ke << " J exceeds " << params_.max_kinetic_energy_J
+        << " J";
       Fail(d, s.str());
     }
   }

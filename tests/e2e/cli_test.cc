@@ -1,5 +1,5 @@
-// End-to-end tests of the `clever` executable: exit codes, outputs, determinism, golden trajectories and
-// the message of every bad-input class.
+// End-to-end tests of the `clever` executable: exit codes, outputs, determinism, golden
+// trajectories and the message of every bad-input class.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -65,7 +65,8 @@ class Cli : public ::testing::Test {
 };
 
 TEST_F(Cli, RunWritesCompleteOutputsAndExitsZeroWhenExpectationsHold) {
-  const auto r = RunClever("run " + kDemo + " --set duration_s=3 --set expect=[] --out " + Out("run"));
+  const auto r =
+      RunClever("run " + kDemo + " --set duration_s=3 --set expect=[] --out " + Out("run"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* f : {"trajectory.csv", "summary.json", "scenario.resolved.yaml", "state.bin"}) {
     EXPECT_TRUE(fs::exists(dir_ / "run" / f)) << f;
@@ -89,14 +90,20 @@ TEST_F(Cli, TheSameScenarioAndSeedGiveByteIdenticalTrajectories) {
   EXPECT_FALSE(a.empty());
   EXPECT_EQ(a, ReadFile(dir_ / "b" / "trajectory.csv"));
   // A different seed changes the noise, so the trajectory differs.
-  ASSERT_EQ(RunClever("run " + kDemo + " --set duration_s=4 --set seed=99 --out " + Out("c")).exit_code, 0);
+  ASSERT_EQ(
+      RunClever("run " + kDemo + " --set duration_s=4 --set seed=99 --out " + Out("c")).exit_code,
+      0);
   EXPECT_NE(a, ReadFile(dir_ / "c" / "trajectory.csv"));
 }
 
 TEST_F(Cli, TheResolvedScenarioReproducesTheRun) {
-  ASSERT_EQ(RunClever("run " + kDemo + " --set duration_s=2 --set seed=5 --set expect=[] --out " + Out("a")).exit_code, 0);
+  ASSERT_EQ(RunClever("run " + kDemo + " --set duration_s=2 --set seed=5 --set expect=[] --out " +
+                      Out("a"))
+                .exit_code,
+            0);
   // The resolved file's model path is relative to the original scenario; run it from there.
-  const std::string resolved = kSource + "/scenarios/.resolved_test_" + std::to_string(::getpid()) + ".yaml";
+  const std::string resolved =
+      kSource + "/scenarios/.resolved_test_" + std::to_string(::getpid()) + ".yaml";
   fs::copy_file(dir_ / "a" / "scenario.resolved.yaml", resolved);
   const auto r = RunClever("run " + resolved + " --out " + Out("b"));
   fs::remove(resolved);
@@ -105,20 +112,23 @@ TEST_F(Cli, TheResolvedScenarioReproducesTheRun) {
 }
 
 TEST_F(Cli, AFailedExpectationExitsOneAndSaysWhich) {
-  const auto r = RunClever("run " + kDemo + " --set duration_s=2 --set expect.0.value=100 --out " + Out("run"));
+  const auto r = RunClever("run " + kDemo + " --set duration_s=2 --set expect.0.value=100 --out " +
+                           Out("run"));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_THAT(r.output, HasSubstr("base_forward_displacement_m gt 100"));
   EXPECT_THAT(r.output, HasSubstr("FAILED"));
 }
 
 TEST_F(Cli, AnUnknownMetricFailsTheExpectation) {
-  const auto r = RunClever("run " + kDemo + " --set duration_s=1 --set expect.0.metric=no_such --out " + Out("r"));
+  const auto r = RunClever("run " + kDemo +
+                           " --set duration_s=1 --set expect.0.metric=no_such --out " + Out("r"));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_THAT(r.output, HasSubstr("no such metric"));
 }
 
 TEST_F(Cli, AnUnstableRunExitsOneNamesTimeAndCauseAndLeavesNoCompleteTrajectory) {
-  const auto r = RunClever("run " + kDemo + " --set stability.max_kinetic_energy_J=0.5 --out " + Out("run"));
+  const auto r =
+      RunClever("run " + kDemo + " --set stability.max_kinetic_energy_J=0.5 --out " + Out("run"));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_THAT(r.output, HasSubstr("physics became unstable at t = "));
   EXPECT_THAT(r.output, HasSubstr("energy blow-up"));
@@ -152,7 +162,8 @@ TEST_F(Cli, UnknownKeyExitsTwoWithDidYouMean) {
 }
 
 TEST_F(Cli, OutOfRangeValueExitsTwo) {
-  const auto path = WriteScenario("model: " + kSource + "/models/clever.xml\ncontrol:\n  f_c_hz: 0\n");
+  const auto path =
+      WriteScenario("model: " + kSource + "/models/clever.xml\ncontrol:\n  f_c_hz: 0\n");
   const auto r = RunClever("run " + path + " --out " + Out("r"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("control.f_c_hz"));
@@ -167,7 +178,8 @@ TEST_F(Cli, MissingScenarioFileExitsTwo) {
 }
 
 TEST_F(Cli, BadMjcfExitsTwoWithMujocosMessage) {
-  std::ofstream(Out("bad.xml")) << "<mujoco><worldbody><geom type=\"sphere\" size=\"oops\"/></worldbody></mujoco>\n";
+  std::ofstream(Out("bad.xml"))
+      << "<mujoco><worldbody><geom type=\"sphere\" size=\"oops\"/></worldbody></mujoco>\n";
   const auto path = WriteScenario("model: bad.xml\n");
   const auto r = RunClever("run " + path + " --out " + Out("r"));
   EXPECT_EQ(r.exit_code, 2);
@@ -176,7 +188,8 @@ TEST_F(Cli, BadMjcfExitsTwoWithMujocosMessage) {
 }
 
 TEST_F(Cli, AModelWithoutTheRobotsNamesExitsTwoNamingTheMissingName) {
-  std::ofstream(Out("norobot.xml")) << "<mujoco><worldbody><geom type=\"plane\" size=\"1 1 .1\"/></worldbody></mujoco>\n";
+  std::ofstream(Out("norobot.xml"))
+      << "<mujoco><worldbody><geom type=\"plane\" size=\"1 1 .1\"/></worldbody></mujoco>\n";
   const auto path = WriteScenario("model: norobot.xml\n");
   const auto r = RunClever("validate " + path);
   EXPECT_EQ(r.exit_code, 2);
@@ -210,7 +223,8 @@ TEST_F(Cli, EachCommandHasHelp) {
 }
 
 TEST_F(Cli, CheckPassesAgainstTheShippedGoldenTrajectory) {
-  const auto r = RunClever("check " + kDemo + " --golden " + kSource + "/tests/golden/demo_push.csv --out " + Out("c"));
+  const auto r = RunClever("check " + kDemo + " --golden " + kSource +
+                           "/tests/golden/demo_push.csv --out " + Out("c"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("trajectory matches"));
 }
@@ -237,13 +251,15 @@ TEST_F(Cli, CheckReportsTheFirstTimeAndColumnOfDivergence) {
     ++n;
   }
   out.close();
-  const auto r = RunClever("check " + kDemo + " --golden " + Out("golden.csv") + " --out " + Out("c"));
+  const auto r =
+      RunClever("check " + kDemo + " --golden " + Out("golden.csv") + " --out " + Out("c"));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_THAT(r.output, HasSubstr("first divergence: t = 1 s, column base_true_x"));
 }
 
 TEST_F(Cli, CheckRejectsAToleranceForAnUnknownColumn) {
-  const auto r = RunClever("check " + kDemo + " --golden " + kSource + "/tests/golden/demo_push.csv --tol base_xx=1");
+  const auto r = RunClever("check " + kDemo + " --golden " + kSource +
+                           "/tests/golden/demo_push.csv --tol base_xx=1");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("did you mean 'base_x'"));
 }

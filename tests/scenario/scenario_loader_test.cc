@@ -2,11 +2,11 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "clever/core/error.h"
 
@@ -20,8 +20,9 @@ using ::testing::HasSubstr;
 class ScenarioFile : public ::testing::Test {
  protected:
   std::string Write(const std::string& body) {
-    dir_ = fs::temp_directory_path() / ("clever_scn_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("clever_scn_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
     const std::string path = (dir_ / "s.yaml").string();
     std::ofstream(path) << "model: " << CLEVER_SOURCE_DIR << "/models/clever.xml\n" << body;
@@ -115,8 +116,8 @@ TEST_F(ScenarioFile, PreferredPointOnTheWheelAxisIsRefusedAsSingular) {
 }
 
 TEST_F(ScenarioFile, ShapeSpecificKeysAreUnknownForOtherShapes) {
-  const std::string msg =
-      ErrorOf("operator:\n  segments:\n    - {shape: constant, force_N: [1, 0, 0], frequency_hz: 2}\n");
+  const std::string msg = ErrorOf(
+      "operator:\n  segments:\n    - {shape: constant, force_N: [1, 0, 0], frequency_hz: 2}\n");
   EXPECT_THAT(msg, HasSubstr("operator.segments.0.frequency_hz"));
   EXPECT_THAT(msg, HasSubstr("unknown key"));
 }

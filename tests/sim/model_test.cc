@@ -1,10 +1,9 @@
-// MuJoCo-in-the-loop checks of the MJCF models in models/: they load cleanly, carry the names the adapter
-// relies on, have plausible masses and reach, simulate stably, hold a 10 kg box, give a gravity-consistent
-// F/T reading and a stiff arm. Any MuJoCo warning fails the test.
-
-#include <mujoco/mujoco.h>
+// MuJoCo-in-the-loop checks of the MJCF models in models/: they load cleanly, carry the names the
+// adapter relies on, have plausible masses and reach, simulate stably, hold a 10 kg box, give a
+// gravity-consistent F/T reading and a stiff arm. Any MuJoCo warning fails the test.
 
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
 #include <array>
 #include <cmath>
@@ -31,7 +30,9 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 constexpr double kGravity = 9.81;
 constexpr int kArmDofs = 7;
 
-std::string ModelPath(const std::string& rel) { return std::string(CLEVER_SOURCE_DIR) + "/models/" + rel; }
+std::string ModelPath(const std::string& rel) {
+  return std::string(CLEVER_SOURCE_DIR) + "/models/" + rel;
+}
 
 // Warnings MuJoCo reports through mju_user_warning while a test runs.
 std::vector<std::string>& Warnings() {
@@ -60,8 +61,8 @@ class ModelTest : public ::testing::Test {
     return m;
   }
 
-  // Writes an inline scene next to a copy of the robot file (MuJoCo 2.2 resolves includes relative to the
-  // main file's directory and does not accept absolute include paths) and loads it.
+  // Writes an inline scene next to a copy of the robot file (MuJoCo 2.2 resolves includes relative
+  // to the main file's directory and does not accept absolute include paths) and loads it.
   static ModelPtr LoadInline(const std::string& name, const std::string& xml) {
     namespace fs = std::filesystem;
     const fs::path dir = fs::temp_directory_path() / ("clever_model_test_" + name);
@@ -74,7 +75,8 @@ class ModelTest : public ::testing::Test {
   }
 
   static void ExpectNoDataWarnings(const mjData* d) {
-    for (int i = 0; i < mjNWARNING; ++i) EXPECT_EQ(d->warning[i].number, 0) << "warning index " << i;
+    for (int i = 0; i < mjNWARNING; ++i)
+      EXPECT_EQ(d->warning[i].number, 0) << "warning index " << i;
   }
 
  private:
@@ -94,8 +96,8 @@ std::array<int, kArmDofs> ArmDofs(const mjModel* m) {
   return dofs;
 }
 
-// Gravity (and Coriolis) feed-forward on the arm, as the adapter does: call after mj_forward/mj_step so that
-// qfrc_bias is current, before the next mj_step.
+// Gravity (and Coriolis) feed-forward on the arm, as the adapter does: call after
+// mj_forward/mj_step so that qfrc_bias is current, before the next mj_step.
 void ArmFeedForward(const mjModel* m, mjData* d) {
   for (int dof : ArmDofs(m)) d->qfrc_applied[dof] = d->qfrc_bias[dof];
 }
@@ -117,7 +119,8 @@ std::array<double, 3> InBodyFrame(const mjData* d, int b, const double* p) {
 }
 
 double Distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                   (a[2] - b[2]) * (a[2] - b[2]));
 }
 
 // Determinant of a small dense matrix by Gaussian elimination with partial pivoting.
@@ -126,10 +129,13 @@ double Determinant(std::vector<double> a, int n) {
   for (int c = 0; c < n; ++c) {
     int piv = c;
     for (int r = c + 1; r < n; ++r) {
-      if (std::fabs(a[static_cast<size_t>(r * n + c)]) > std::fabs(a[static_cast<size_t>(piv * n + c)])) piv = r;
+      if (std::fabs(a[static_cast<size_t>(r * n + c)]) >
+          std::fabs(a[static_cast<size_t>(piv * n + c)]))
+        piv = r;
     }
     if (piv != c) {
-      for (int k = 0; k < n; ++k) std::swap(a[static_cast<size_t>(c * n + k)], a[static_cast<size_t>(piv * n + k)]);
+      for (int k = 0; k < n; ++k)
+        std::swap(a[static_cast<size_t>(c * n + k)], a[static_cast<size_t>(piv * n + k)]);
       det = -det;
     }
     const double p = a[static_cast<size_t>(c * n + c)];
@@ -137,7 +143,8 @@ double Determinant(std::vector<double> a, int n) {
     det *= p;
     for (int r = c + 1; r < n; ++r) {
       const double f = a[static_cast<size_t>(r * n + c)] / p;
-      for (int k = c; k < n; ++k) a[static_cast<size_t>(r * n + k)] -= f * a[static_cast<size_t>(c * n + k)];
+      for (int k = c; k < n; ++k)
+        a[static_cast<size_t>(r * n + k)] -= f * a[static_cast<size_t>(c * n + k)];
     }
   }
   return det;
@@ -155,47 +162,56 @@ TEST_F(ModelTest, ModelsLoadWithoutErrorsOrWarnings) {
     mj_resetDataKeyframe(m.get(), d.get(), home);
     mj_forward(m.get(), d.get());
     ExpectNoDataWarnings(d.get());
-    std::cout << "[model] " << rel << ": nq " << m->nq << " nv " << m->nv << " nu " << m->nu << " nbody "
-              << m->nbody << " ngeom " << m->ngeom << " ncon at home " << d->ncon << "\n";
+    std::cout << "[model] " << rel << ": nq " << m->nq << " nv " << m->nv << " nu " << m->nu
+              << " nbody " << m->nbody << " ngeom " << m->ngeom << " ncon at home " << d->ncon
+              << "\n";
   }
 }
 
 TEST_F(ModelTest, EveryContractNameExists) {
   const std::vector<std::pair<mjtObj, std::vector<const char*>>> contract = {
       {mjOBJ_BODY,
-       {"base", "wheel_left", "wheel_right", "arm_link1", "arm_link2", "arm_link3", "arm_link4", "arm_link5",
-        "arm_link6", "arm_link7", "gripper", "finger_left", "finger_right", "pan_link", "tilt_link"}},
+       {"base", "wheel_left", "wheel_right", "arm_link1", "arm_link2", "arm_link3", "arm_link4",
+        "arm_link5", "arm_link6", "arm_link7", "gripper", "finger_left", "finger_right", "pan_link",
+        "tilt_link"}},
       {mjOBJ_JOINT,
-       {"base_free", "wheel_left_joint", "wheel_right_joint", "arm_j1", "arm_j2", "arm_j3", "arm_j4", "arm_j5",
-        "arm_j6", "arm_j7", "finger_left_joint", "finger_right_joint", "pan", "tilt"}},
-      {mjOBJ_GEOM, {"wheel_left_geom", "wheel_right_geom", "finger_left_geom", "finger_right_geom"}},
+       {"base_free", "wheel_left_joint", "wheel_right_joint", "arm_j1", "arm_j2", "arm_j3",
+        "arm_j4", "arm_j5", "arm_j6", "arm_j7", "finger_left_joint", "finger_right_joint", "pan",
+        "tilt"}},
+      {mjOBJ_GEOM,
+       {"wheel_left_geom", "wheel_right_geom", "finger_left_geom", "finger_right_geom"}},
       {mjOBJ_SITE,
        {"base_ref", "ft_site", "tcp", "laser", "scanner3d", "finger_left_pad", "finger_right_pad"}},
       {mjOBJ_CAMERA, {"cam_left", "cam_right"}},
       {mjOBJ_ACTUATOR,
-       {"wheel_left_vel", "wheel_right_vel", "arm_a1", "arm_a2", "arm_a3", "arm_a4", "arm_a5", "arm_a6", "arm_a7",
-        "gripper_act", "pan_act", "tilt_act"}},
+       {"wheel_left_vel", "wheel_right_vel", "arm_a1", "arm_a2", "arm_a3", "arm_a4", "arm_a5",
+        "arm_a6", "arm_a7", "gripper_act", "pan_act", "tilt_act"}},
       {mjOBJ_SENSOR,
-       {"wheel_left_pos", "wheel_right_pos", "ft_force", "ft_torque", "finger_left_force", "finger_right_force"}},
+       {"wheel_left_pos", "wheel_right_pos", "ft_force", "ft_torque", "finger_left_force",
+        "finger_right_force"}},
       {mjOBJ_KEY, {"home"}},
   };
   for (const char* rel : kModels) {
     ModelPtr m = Load(ModelPath(rel));
     ASSERT_NE(m, nullptr);
     for (const auto& [type, names] : contract) {
-      for (const char* name : names) EXPECT_GE(Id(m.get(), type, name), 0) << rel << ": missing " << name;
+      for (const char* name : names)
+        EXPECT_GE(Id(m.get(), type, name), 0) << rel << ": missing " << name;
     }
     // Types and structure the adapter assumes.
     EXPECT_EQ(m->jnt_type[Id(m.get(), mjOBJ_JOINT, "base_free")], mjJNT_FREE);
-    EXPECT_EQ(m->jnt_qposadr[Id(m.get(), mjOBJ_JOINT, "base_free")], 0) << "base_free must be the first joint";
+    EXPECT_EQ(m->jnt_qposadr[Id(m.get(), mjOBJ_JOINT, "base_free")], 0)
+        << "base_free must be the first joint";
     EXPECT_EQ(m->geom_type[Id(m.get(), mjOBJ_GEOM, "wheel_left_geom")], mjGEOM_CYLINDER);
     EXPECT_EQ(m->jnt_type[Id(m.get(), mjOBJ_JOINT, "finger_left_joint")], mjJNT_SLIDE);
-    EXPECT_EQ(m->body_parentid[Id(m.get(), mjOBJ_BODY, "gripper")], Id(m.get(), mjOBJ_BODY, "arm_link7"));
+    EXPECT_EQ(m->body_parentid[Id(m.get(), mjOBJ_BODY, "gripper")],
+              Id(m.get(), mjOBJ_BODY, "arm_link7"));
     // Every robot geom is in group 2 (laser rays skip it), every other geom is not.
     const int base = Id(m.get(), mjOBJ_BODY, "base");
     for (int g = 0; g < m->ngeom; ++g) {
       const bool robot = m->body_rootid[m->geom_bodyid[g]] == base;
-      EXPECT_EQ(m->geom_group[g] == 2, robot) << rel << ": geom " << g << " " << mj_id2name(m.get(), mjOBJ_GEOM, g);
+      EXPECT_EQ(m->geom_group[g] == 2, robot)
+          << rel << ": geom " << g << " " << mj_id2name(m.get(), mjOBJ_GEOM, g);
     }
   }
   ModelPtr hall = Load(ModelPath("scenes/factory_hall.xml"));
@@ -203,8 +219,10 @@ TEST_F(ModelTest, EveryContractNameExists) {
   for (const char* name : {"table", "cup_1", "cup_2", "cup_3", "workpiece", "container"}) {
     EXPECT_GE(Id(hall.get(), mjOBJ_BODY, name), 0) << name;
   }
-  for (const char* name : {"table_top", "floor"}) EXPECT_GE(Id(hall.get(), mjOBJ_GEOM, name), 0) << name;
-  for (const char* name : {"top", "overview"}) EXPECT_GE(Id(hall.get(), mjOBJ_CAMERA, name), 0) << name;
+  for (const char* name : {"table_top", "floor"})
+    EXPECT_GE(Id(hall.get(), mjOBJ_GEOM, name), 0) << name;
+  for (const char* name : {"top", "overview"})
+    EXPECT_GE(Id(hall.get(), mjOBJ_CAMERA, name), 0) << name;
 }
 
 TEST_F(ModelTest, MassesReachAndHomePostureArePlausible) {
@@ -217,14 +235,16 @@ TEST_F(ModelTest, MassesReachAndHomePostureArePlausible) {
   const double total = mm->body_subtreemass[base];
   const double arm = mm->body_subtreemass[link1];
   const double platform = total - arm;
-  std::printf("[model] robot %.2f kg = platform %.2f kg + arm %.2f kg (of which gripper subtree %.3f kg)\n", total,
-              platform, arm, mm->body_subtreemass[gripper]);
+  std::printf(
+      "[model] robot %.2f kg = platform %.2f kg + arm %.2f kg (of which gripper subtree %.3f kg)\n",
+      total, platform, arm, mm->body_subtreemass[gripper]);
   EXPECT_GE(platform, 100.0);
   EXPECT_LE(platform, 200.0);
   EXPECT_GE(mm->body_subtreemass[gripper], 1.0);
   EXPECT_LE(mm->body_subtreemass[gripper], 1.5);
   // Module masses decrease towards the wrist.
-  for (int i = 1; i < kArmDofs; ++i) EXPECT_GE(mm->body_mass[link1 + i - 1], mm->body_mass[link1 + i]) << i;
+  for (int i = 1; i < kArmDofs; ++i)
+    EXPECT_GE(mm->body_mass[link1 + i - 1], mm->body_mass[link1 + i]) << i;
 
   DataPtr d(mj_makeData(mm));
   const int tcp = Id(mm, mjOBJ_SITE, "tcp");
@@ -265,7 +285,8 @@ TEST_F(ModelTest, MassesReachAndHomePostureArePlausible) {
   std::vector<double> J(6 * kArmDofs);
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < kArmDofs; ++c) {
-      J[static_cast<size_t>(r * kArmDofs + c)] = jacp[static_cast<size_t>(r * mm->nv + dofs[static_cast<size_t>(c)])];
+      J[static_cast<size_t>(r * kArmDofs + c)] =
+          jacp[static_cast<size_t>(r * mm->nv + dofs[static_cast<size_t>(c)])];
       J[static_cast<size_t>((r + 3) * kArmDofs + c)] =
           jacr[static_cast<size_t>(r * mm->nv + dofs[static_cast<size_t>(c)])];
     }
@@ -295,11 +316,12 @@ TEST_F(ModelTest, HomeStandsStillWithoutJump) {
       mj_step(m.get(), d.get());
       max_speed = std::max(max_speed, mju_norm(d->qvel, m->nv));
     }
-    std::printf("[model] %s: settling from home: max |qvel| %.4f, base z %.5f -> %.5f m\n", rel, max_speed, qpos0[2],
-                d->qpos[2]);
+    std::printf("[model] %s: settling from home: max |qvel| %.4f, base z %.5f -> %.5f m\n", rel,
+                max_speed, qpos0[2], d->qpos[2]);
     EXPECT_NEAR(d->qpos[2], qpos0[2], 5e-4) << rel << ": base sinks or jumps";
     EXPECT_LT(max_speed, 0.1) << rel;
-    for (int i = 0; i < m->nq; ++i) EXPECT_NEAR(d->qpos[i], qpos0[static_cast<size_t>(i)], 5e-3) << rel << " qpos " << i;
+    for (int i = 0; i < m->nq; ++i)
+      EXPECT_NEAR(d->qpos[i], qpos0[static_cast<size_t>(i)], 5e-3) << rel << " qpos " << i;
     // The keyframe's position-servo goals equal its joint positions (the robot is at rest at home).
     const int key = Id(m.get(), mjOBJ_KEY, "home");
     for (int a = 0; a < m->nu; ++a) {
@@ -328,7 +350,8 @@ TEST_F(ModelTest, LaserRaysSkipTheRobotAndHitTheHall) {
     const double* R = d->site_xmat + 9 * s;
     // Straight ahead and 30 degrees to each side in the site's x-y plane.
     for (double a : {-0.5236, 0.0, 0.5236}) {
-      const double dir[3] = {std::cos(a) * R[0] + std::sin(a) * R[1], std::cos(a) * R[3] + std::sin(a) * R[4],
+      const double dir[3] = {std::cos(a) * R[0] + std::sin(a) * R[1],
+                             std::cos(a) * R[3] + std::sin(a) * R[4],
                              std::cos(a) * R[6] + std::sin(a) * R[7]};
       int geom = -1;
       const double dist = mj_ray(m.get(), d.get(), d->site_xpos + 3 * s, dir, groups, 1, -1, &geom);
@@ -354,11 +377,13 @@ TEST_F(ModelTest, DrivesSixtySecondsWhileArmMovesStably) {
   const int a1 = Id(mm, mjOBJ_ACTUATOR, "arm_a1");
   const double* ctrl_home = mm->key_ctrl + home * mm->nu;
 
-  // Wheel speed schedule (rad/s; 10 rad/s = 1 m/s): forward, turn in place, backward, arc, full speed, stop.
+  // Wheel speed schedule (rad/s; 10 rad/s = 1 m/s): forward, turn in place, backward, arc, full
+  // speed, stop.
   struct Phase {
     double t_end, left, right;
   };
-  const Phase phases[] = {{10, 5, 5}, {20, -3, 3}, {30, -5, -5}, {40, 8, 4}, {50, 12, 12}, {60, 0, 0}};
+  const Phase phases[] = {{10, 5, 5}, {20, -3, 3},  {30, -5, -5},
+                          {40, 8, 4}, {50, 12, 12}, {60, 0, 0}};
   const int steps = static_cast<int>(std::lround(60.0 / mm->opt.timestep));
   double min_up = 1, max_speed = 0, max_qvel = 0, max_tilt_deg = 0;
   double x_after_forward = 0;
@@ -381,8 +406,10 @@ TEST_F(ModelTest, DrivesSixtySecondsWhileArmMovesStably) {
     if (k == 9999) x_after_forward = d->qpos[0];
   }
   max_tilt_deg = std::acos(std::min(1.0, min_up)) * 180 / M_PI;
-  std::printf("[model] 60 s drive: max tilt %.3f deg, max platform speed %.3f m/s, max |qvel| %.2f, x after 10 s %.3f m\n",
-              max_tilt_deg, max_speed, max_qvel, x_after_forward);
+  std::printf(
+      "[model] 60 s drive: max tilt %.3f deg, max platform speed %.3f m/s, max |qvel| %.2f, x "
+      "after 10 s %.3f m\n",
+      max_tilt_deg, max_speed, max_qvel, x_after_forward);
   EXPECT_LT(max_tilt_deg, 3.0);
   EXPECT_LT(max_speed, 1.4);
   EXPECT_LT(max_qvel, 20.0);
@@ -390,7 +417,8 @@ TEST_F(ModelTest, DrivesSixtySecondsWhileArmMovesStably) {
   ExpectNoDataWarnings(d.get());
 }
 
-// A 10 kg steel block (80 x 80 x 200 mm, long side vertical) placed between the open fingers at home.
+// A 10 kg steel block (80 x 80 x 200 mm, long side vertical) placed between the open fingers at
+// home.
 std::string BoxScene(double box_x, double box_z) {
   std::ostringstream s;
   s << R"(<mujoco model="grip_test"><option timestep="0.001"/>
@@ -427,7 +455,7 @@ TEST_F(ModelTest, GripperHoldsTenKilogramBoxWhileArmMoves) {
   for (int i = 0; i < mm->nu; ++i) d->ctrl[i] = ref->key_ctrl[home_ref * ref->nu + i];
   const int fl = mm->jnt_qposadr[Id(mm, mjOBJ_JOINT, "finger_left_joint")];
   const int fr = mm->jnt_qposadr[Id(mm, mjOBJ_JOINT, "finger_right_joint")];
-  d->qpos[fl] = d->qpos[fr] = 0.0405;  // 0.5 mm clear of the 80 mm block
+  d->qpos[fl] = d->qpos[fr] = 0.0405;                    // 0.5 mm clear of the 80 mm block
   d->ctrl[Id(mm, mjOBJ_ACTUATOR, "gripper_act")] = 0.0;  // close
   mj_forward(mm, d.get());
 
@@ -437,8 +465,8 @@ TEST_F(ModelTest, GripperHoldsTenKilogramBoxWhileArmMoves) {
   const auto start = InBodyFrame(d.get(), gripper, d->xpos + 3 * box);
   const double touch_l = d->sensordata[mm->sensor_adr[Id(mm, mjOBJ_SENSOR, "finger_left_force")]];
   const double touch_r = d->sensordata[mm->sensor_adr[Id(mm, mjOBJ_SENSOR, "finger_right_force")]];
-  std::printf("[model] grip on 10 kg box: finger forces %.1f N / %.1f N, finger opening %.4f m\n", touch_l, touch_r,
-              d->qpos[fl]);
+  std::printf("[model] grip on 10 kg box: finger forces %.1f N / %.1f N, finger opening %.4f m\n",
+              touch_l, touch_r, d->qpos[fl]);
   EXPECT_GT(touch_l, 100.0);
   EXPECT_GT(touch_r, 100.0);
   EXPECT_NEAR(d->qpos[fl], 0.04, 2e-3);
@@ -455,7 +483,8 @@ TEST_F(ModelTest, GripperHoldsTenKilogramBoxWhileArmMoves) {
     d->ctrl[a1 + 6] = c0[static_cast<size_t>(a1 + 6)] + 0.3 * s;
     ArmFeedForward(mm, d.get());
     mj_step(mm, d.get());
-    max_slip = std::max(max_slip, Distance(InBodyFrame(d.get(), gripper, d->xpos + 3 * box), start));
+    max_slip =
+        std::max(max_slip, Distance(InBodyFrame(d.get(), gripper, d->xpos + 3 * box), start));
   }
   std::printf("[model] box slip in the gripper over 5 s of arm motion: %.2f mm\n", 1e3 * max_slip);
   EXPECT_LT(max_slip, 3e-3);
@@ -479,8 +508,10 @@ TEST_F(ModelTest, ForceSensorReadsGripperWeightAtRest) {
   const double* f = d->sensordata + m->sensor_adr[Id(m.get(), mjOBJ_SENSOR, "ft_force")];
   const double* t = d->sensordata + m->sensor_adr[Id(m.get(), mjOBJ_SENSOR, "ft_torque")];
   const double expected = mass * kGravity;
-  std::printf("[model] ft_force at home %.4f %.4f %.4f N (|f| %.4f, m g %.4f); ft_torque %.4f %.4f %.4f Nm\n", f[0],
-              f[1], f[2], mju_norm3(f), expected, t[0], t[1], t[2]);
+  std::printf(
+      "[model] ft_force at home %.4f %.4f %.4f N (|f| %.4f, m g %.4f); ft_torque %.4f %.4f %.4f "
+      "Nm\n",
+      f[0], f[1], f[2], mju_norm3(f), expected, t[0], t[1], t[2]);
   EXPECT_NEAR(mju_norm3(f), expected, 0.01 * expected);
   EXPECT_NEAR(f[2], expected, 0.01 * expected) << "site z is up at home: the weight reads +z";
   ExpectNoDataWarnings(d.get());
@@ -497,7 +528,8 @@ TEST_F(ModelTest, FiftyNewtonsAtTcpDeflectLessThanTwoMillimetres) {
   for (const auto& dir : dirs) {
     DataPtr d = SettledAtHome(mm, 1.0);
     const auto before_P = InBodyFrame(d.get(), base, d->site_xpos + 3 * tcp);
-    std::array<double, 3> before_W{d->site_xpos[3 * tcp], d->site_xpos[3 * tcp + 1], d->site_xpos[3 * tcp + 2]};
+    std::array<double, 3> before_W{d->site_xpos[3 * tcp], d->site_xpos[3 * tcp + 1],
+                                   d->site_xpos[3 * tcp + 2]};
     for (int k = 0; k < 1500; ++k) {
       // 50 N at the TCP: force at the body's com plus the moment (p_tcp - xipos) x F.
       double F[3] = {50 * dir[0], 50 * dir[1], 50 * dir[2]}, arm[3], M[3];
@@ -509,12 +541,14 @@ TEST_F(ModelTest, FiftyNewtonsAtTcpDeflectLessThanTwoMillimetres) {
       mj_step(mm, d.get());
     }
     const auto after_P = InBodyFrame(d.get(), base, d->site_xpos + 3 * tcp);
-    std::array<double, 3> after_W{d->site_xpos[3 * tcp], d->site_xpos[3 * tcp + 1], d->site_xpos[3 * tcp + 2]};
+    std::array<double, 3> after_W{d->site_xpos[3 * tcp], d->site_xpos[3 * tcp + 1],
+                                  d->site_xpos[3 * tcp + 2]};
     const double defl_P = Distance(after_P, before_P);
-    std::printf("[model] 50 N along (%+.0f %+.0f %+.0f): TCP deflection in P %.3f mm, in W %.3f mm\n", dir[0], dir[1],
-                dir[2], 1e3 * defl_P, 1e3 * Distance(after_W, before_W));
-    // The arm's stiffness: measured relative to P. In W the platform also rolls on its velocity-servoed
-    // wheels (ctrl 0 gives no position hold) and rocks on its soft contacts.
+    std::printf(
+        "[model] 50 N along (%+.0f %+.0f %+.0f): TCP deflection in P %.3f mm, in W %.3f mm\n",
+        dir[0], dir[1], dir[2], 1e3 * defl_P, 1e3 * Distance(after_W, before_W));
+    // The arm's stiffness: measured relative to P. In W the platform also rolls on its
+    // velocity-servoed wheels (ctrl 0 gives no position hold) and rocks on its soft contacts.
     EXPECT_LT(defl_P, 2e-3);
     ExpectNoDataWarnings(d.get());
   }

@@ -1,10 +1,11 @@
 // The `clever` command line: a thin shell over clever::scenario and clever::runner.
 // Exit codes: 0 all expectations held; 1 the run failed or an expectation failed; 2 bad input.
+#include <mujoco/mujoco.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <mujoco/mujoco.h>
 #include <sstream>
 
 #include "clever/build_info.h"
@@ -24,15 +25,18 @@ constexpr int kExitOk = 0;
 constexpr int kExitFailed = 1;
 constexpr int kExitBadInput = 2;
 
-void PrintResult(const scenario::Scenario& s, const runner::RunResult& r, const std::string& out_dir) {
-  std::cout << "scenario " << s.name << ": " << (r.complete ? "complete" : "FAILED") << ", " << r.steps
-            << " steps, " << r.sim_time_s << " s simulated in " << r.wall_time_s << " s ("
-            << (r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0) << "x real time)\n";
+void PrintResult(const scenario::Scenario& s, const runner::RunResult& r,
+                 const std::string& out_dir) {
+  std::cout << "scenario " << s.name << ": " << (r.complete ? "complete" : "FAILED") << ", "
+            << r.steps << " steps, " << r.sim_time_s << " s simulated in " << r.wall_time_s
+            << " s (" << (r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0)
+            << "x real time)\n";
   if (!r.complete) std::cout << "  failure: " << r.failure << "\n";
   for (const auto& e : r.expectations) {
-    std::cout << "  expect " << e.expectation.metric << " " << scenario::EnumToString(e.expectation.op) << " "
-              << e.expectation.value;
-    if (e.expectation.op == scenario::CompareOp::kNear) std::cout << " +- " << e.expectation.tolerance;
+    std::cout << "  expect " << e.expectation.metric << " "
+              << scenario::EnumToString(e.expectation.op) << " " << e.expectation.value;
+    if (e.expectation.op == scenario::CompareOp::kNear)
+      std::cout << " +- " << e.expectation.tolerance;
     if (e.found) {
       std::cout << ": " << e.value << (e.passed ? "  ok" : "  FAILED") << "\n";
     } else {
@@ -44,7 +48,9 @@ void PrintResult(const scenario::Scenario& s, const runner::RunResult& r, const 
   std::cout << (r.passed ? "PASSED" : "FAILED") << "\n";
 }
 
-std::string DefaultOutDir(const scenario::Scenario& s) { return (fs::path("runs") / s.name).string(); }
+std::string DefaultOutDir(const scenario::Scenario& s) {
+  return (fs::path("runs") / s.name).string();
+}
 
 runner::Tolerances ParseTolerances(const std::vector<std::string>& specs) {
   runner::Tolerances tol;
@@ -67,7 +73,8 @@ runner::Tolerances ParseTolerances(const std::vector<std::string>& specs) {
       if (std::find(columns.begin(), columns.end(), col) == columns.end()) {
         const std::string hint = scenario::ClosestMatch(col, columns);
         throw InputError("--tol " + spec, 0, "",
-                         "no trajectory column '" + col + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+                         "no trajectory column '" + col + "'" +
+                             (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
       }
       tol.per_column[col] = v;
     }
@@ -78,7 +85,9 @@ runner::Tolerances ParseTolerances(const std::vector<std::string>& specs) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"clever: simulation testbed for tactile human-robot interaction with the mobile manipulator Clever"};
+  CLI::App app{
+      "clever: simulation testbed for tactile human-robot interaction with the mobile manipulator "
+      "Clever"};
   app.require_subcommand(0, 1);
   bool show_version = false;
   app.add_flag("--version", show_version, "print the version and exit");
@@ -94,27 +103,34 @@ int main(int argc, char** argv) {
   run->add_flag("--quiet", run_quiet, "print only failures");
 
   // validate
-  auto* validate = app.add_subcommand("validate", "check a scenario file and its model without running it");
+  auto* validate =
+      app.add_subcommand("validate", "check a scenario file and its model without running it");
   std::string val_file;
   std::vector<std::string> val_sets;
   validate->add_option("FILE", val_file, "scenario YAML file")->required();
   validate->add_option("--set", val_sets, "override a scenario key: key.path=value (repeatable)");
 
   // check
-  auto* check = app.add_subcommand("check", "rerun a scenario and compare its trajectory with a golden file");
+  auto* check =
+      app.add_subcommand("check", "rerun a scenario and compare its trajectory with a golden file");
   std::string chk_file, chk_golden, chk_out;
   std::vector<std::string> chk_tols, chk_sets;
   bool chk_update = false;
   check->add_option("FILE", chk_file, "scenario YAML file")->required();
   check->add_option("--golden", chk_golden, "golden trajectory CSV")->required();
-  check->add_option("--tol", chk_tols,
-                    "absolute tolerance: NUMBER for all columns, or COLUMN=NUMBER (repeatable); default 1e-6");
+  check->add_option(
+      "--tol", chk_tols,
+      "absolute tolerance: NUMBER for all columns, or COLUMN=NUMBER (repeatable); default 1e-6");
   check->add_option("--set", chk_sets, "override a scenario key: key.path=value (repeatable)");
-  check->add_option("--out", chk_out, "output directory of the rerun (default runs/<scenario>-check/)");
-  check->add_flag("--update", chk_update, "write the rerun's trajectory as the new golden file, after showing what changed");
+  check->add_option("--out", chk_out,
+                    "output directory of the rerun (default runs/<scenario>-check/)");
+  check->add_flag(
+      "--update", chk_update,
+      "write the rerun's trajectory as the new golden file, after showing what changed");
 
   // schema
-  auto* schema = app.add_subcommand("schema", "print every scenario key with type, unit, default and bounds (Markdown)");
+  auto* schema = app.add_subcommand(
+      "schema", "print every scenario key with type, unit, default and bounds (Markdown)");
 
   try {
     app.parse(argc, argv);
@@ -149,7 +165,8 @@ int main(int argc, char** argv) {
       runner::RunOptions opt;
       opt.write_outputs = false;
       scenario::Scenario probe = s;
-      probe.duration_s = s.timestep_s;  // one step: builds every component without running the scenario
+      probe.duration_s =
+          s.timestep_s;  // one step: builds every component without running the scenario
       probe.expect.clear();
       runner::Run(probe, opt);
       std::cout << val_file << ": ok (scenario " << s.name << ", model " << s.model_path << ")\n";
@@ -157,8 +174,8 @@ int main(int argc, char** argv) {
     }
     if (*check) {
       const runner::Tolerances tol = ParseTolerances(chk_tols);
-      const runner::CsvTable golden = chk_update && !fs::exists(chk_golden) ? runner::CsvTable{}
-                                                                             : runner::ReadCsv(chk_golden);
+      const runner::CsvTable golden =
+          chk_update && !fs::exists(chk_golden) ? runner::CsvTable{} : runner::ReadCsv(chk_golden);
       const scenario::Scenario s = scenario::LoadScenario(chk_file, chk_sets);
       const std::string out = chk_out.empty() ? DefaultOutDir(s) + "-check" : chk_out;
       runner::RunOptions opt;
@@ -174,23 +191,27 @@ int main(int argc, char** argv) {
       for (const auto& m : c.messages) std::cout << "  " << m << "\n";
       if (chk_update) {
         std::cout << "changes against the old golden file (largest |diff| per column):\n";
-        if (c.changes.empty() && c.messages.empty()) std::cout << "  none: the trajectories are identical\n";
+        if (c.changes.empty() && c.messages.empty())
+          std::cout << "  none: the trajectories are identical\n";
         for (const auto& ch : c.changes) {
-          std::cout << "  " << ch.column << ": " << ch.max_abs_diff << " at t = " << ch.at_t << " s\n";
+          std::cout << "  " << ch.column << ": " << ch.max_abs_diff << " at t = " << ch.at_t
+                    << " s\n";
         }
-        fs::create_directories(fs::path(chk_golden).parent_path().empty() ? fs::path(".")
-                                                                           : fs::path(chk_golden).parent_path());
+        fs::create_directories(fs::path(chk_golden).parent_path().empty()
+                                   ? fs::path(".")
+                                   : fs::path(chk_golden).parent_path());
         fs::copy_file(traj, chk_golden, fs::copy_options::overwrite_existing);
         std::cout << "golden file " << chk_golden << " updated\n";
         return kExitOk;
       }
       if (c.equal_within_tolerance) {
-        std::cout << s.name << ": trajectory matches " << chk_golden << " (" << run_table.rows.size()
-                  << " rows)\nPASSED\n";
+        std::cout << s.name << ": trajectory matches " << chk_golden << " ("
+                  << run_table.rows.size() << " rows)\nPASSED\n";
         return kExitOk;
       }
       std::cout << s.name << ": trajectory diverges from " << chk_golden << "\n";
-      if (!c.first_divergence.empty()) std::cout << "  first divergence: " << c.first_divergence << "\n";
+      if (!c.first_divergence.empty())
+        std::cout << "  first divergence: " << c.first_divergence << "\n";
       std::cout << "FAILED\n";
       return kExitFailed;
     }

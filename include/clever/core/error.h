@@ -1,5 +1,6 @@
 #pragma once
-/// Errors of the loading and configuring regime. Inside the step loop, status values are used instead.
+/// Errors of the loading and configuring regime. Inside the step loop, status values are used
+/// instead.
 #include <stdexcept>
 #include <string>
 
@@ -22,7 +23,8 @@ class InputError : public std::runtime_error {
   std::string key_;
 };
 
-/// A run that cannot go on (NaN, MuJoCo warning, energy blow-up, unreachable state): CLI exit code 1.
+/// A run that cannot go on (NaN, MuJoCo warning, energy blow-up, unreachable state): CLI exit
+/// code 1.
 class RunError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

@@ -1,8 +1,8 @@
 #pragma once
 /// The only source of randomness: every stream is seeded from the scenario seed and a stream name,
 /// so adding a noise source never changes the numbers another one draws.
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <string>
 

@@ -1,7 +1,7 @@
 #pragma once
 /// Plain value types shared by every layer. Frames follow ../shared/PAPER_NOTES.md:
-/// W world (z up), P platform (origin midway between the drive wheels on the floor, x forward, z up),
-/// S force/torque sensor site, TCP tool centre point.
+/// W world (z up), P platform (origin midway between the drive wheels on the floor, x forward, z
+/// up), S force/torque sensor site, TCP tool centre point.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>
@@ -15,7 +15,8 @@ struct Pose2 {
   double phi_rad = 0.0;
 };
 
-/// A force and a moment. The frame and the reference point are named by the variable, e.g. `F_user_P`.
+/// A force and a moment. The frame and the reference point are named by the variable, e.g.
+/// `F_user_P`.
 struct Wrench {
   Eigen::Vector3d force_N = Eigen::Vector3d::Zero();
   Eigen::Vector3d torque_Nm = Eigen::Vector3d::Zero();

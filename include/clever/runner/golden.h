@@ -1,5 +1,6 @@
 #pragma once
-/// Golden trajectories: compare a run's trajectory.csv with a stored one within per-column tolerances.
+/// Golden trajectories: compare a run's trajectory.csv with a stored one within per-column
+/// tolerances.
 #include <map>
 #include <string>
 #include <vector>
@@ -11,7 +12,8 @@ struct CsvTable {
   std::vector<std::vector<double>> rows;
 };
 
-/// Reads a numeric CSV with a header line. Throws clever::InputError (file, line) on malformed content.
+/// Reads a numeric CSV with a header line. Throws clever::InputError (file, line) on malformed
+/// content.
 CsvTable ReadCsv(const std::string& path);
 
 struct Tolerances {
@@ -28,11 +30,13 @@ struct ColumnChange {
 
 struct GoldenComparison {
   bool equal_within_tolerance = true;
-  std::string first_divergence;  ///< "t = 3.25 s, column base_x: golden 1.2, run 1.3 (|diff| 0.1 > tol 1e-06)"
+  std::string first_divergence;  ///< "t = 3.25 s, column base_x: golden 1.2, run 1.3 (|diff| 0.1 >
+                                 ///< tol 1e-06)"
   std::vector<ColumnChange> changes;  ///< every column that differs at all, largest first
   std::vector<std::string> messages;  ///< structural differences (row count, missing columns)
 };
 
-GoldenComparison CompareTrajectories(const CsvTable& golden, const CsvTable& run, const Tolerances& tol);
+GoldenComparison CompareTrajectories(const CsvTable& golden, const CsvTable& run,
+                                     const Tolerances& tol);
 
 }  // namespace clever::runner

@@ -1,5 +1,6 @@
 #pragma once
-/// Summary metrics of a run, accumulated during the loop. Every metric is documented in scenarios/README.md.
+/// Summary metrics of a run, accumulated during the loop. Every metric is documented in
+/// scenarios/README.md.
 #include <map>
 #include <string>
 #include <vector>
@@ -11,10 +12,12 @@ namespace clever::runner {
 
 class MetricsAccumulator {
  public:
-  MetricsAccumulator(const scenario::Scenario& s, const sim::CleverSim& sim, const Pose2& base_start_W);
+  MetricsAccumulator(const scenario::Scenario& s, const sim::CleverSim& sim,
+                     const Pose2& base_start_W);
   void OnArmCommand(const sim::ArmCommandResult& r);
   void OnPlatformCommand(const ControlOutput& out, bool limited);
-  void OnStep(const sim::CleverSim& sim, const Pose2& odometry_W, bool ft_saturated, const Wrench& hand_W);
+  void OnStep(const sim::CleverSim& sim, const Pose2& odometry_W, bool ft_saturated,
+              const Wrench& hand_W);
   void OnControlPeriodEnd(const sim::CleverSim& sim, const ControlOutput& out);
   std::map<std::string, double> Finish(const sim::CleverSim& sim, const Pose2& odometry_W,
                                        const MobileManipulator& controller);

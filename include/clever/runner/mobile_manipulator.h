@@ -1,8 +1,8 @@
 #pragma once
-/// The controllers of one run, scheduled at f_c by the runner: in `hold` the arm holds its posture (plus the
-/// scenario's arm_script) and the platform follows platform_script; the user wrench is estimated from the
-/// F/T reading with the payload model. Guidance and shunting modes compose the control laws of
-/// clever::control on top of the same inputs.
+/// The controllers of one run, scheduled at f_c by the runner: in `hold` the arm holds its posture
+/// (plus the scenario's arm_script) and the platform follows platform_script; the user wrench is
+/// estimated from the F/T reading with the payload model. Guidance and shunting modes compose the
+/// control laws of clever::control on top of the same inputs.
 #include <Eigen/Core>
 #include <cstdint>
 
@@ -16,7 +16,7 @@ namespace clever::runner {
 struct ControlInput {
   std::int64_t tick = 0;
   double t_s = 0.0;
-  Pose2 p_W;  ///< odometry
+  Pose2 p_W;    ///< odometry
   Wrench ft_S;  ///< the sensor model's reading
   sim::ArmVector q = sim::ArmVector::Zero();
   sim::ArmVector q_goal_prev = sim::ArmVector::Zero();
@@ -36,7 +36,8 @@ struct ControlOutput {
 class MobileManipulator {
  public:
   /// `sim` provides the arm's forward kinematics (as joint encoders would); it is not stepped here.
-  MobileManipulator(const scenario::Scenario& s, const sim::CleverSim& sim, const sim::ArmVector& q_home);
+  MobileManipulator(const scenario::Scenario& s, const sim::CleverSim& sim,
+                    const sim::ArmVector& q_home);
   ControlOutput Initial() const;
   ControlOutput Step(const ControlInput& in);
   const calibration::PayloadParams& payload() const { return payload_; }

@@ -1,7 +1,7 @@
 #pragma once
-/// One scenario run: the explicit loop of the testbed. Per physics tick: run the controllers that are due
-/// (integer tick counts, never float time), write actuators and the operator's wrench, mj_step, check
-/// stability, update the sensor models, log.
+/// One scenario run: the explicit loop of the testbed. Per physics tick: run the controllers that
+/// are due (integer tick counts, never float time), write actuators and the operator's wrench,
+/// mj_step, check stability, update the sensor models, log.
 #include <map>
 #include <string>
 #include <vector>
@@ -39,7 +39,7 @@ struct RunOptions {
 RunResult Run(const scenario::Scenario& s, const RunOptions& options);
 
 /// Compares metrics with the scenario's expectations.
-std::vector<ExpectationResult> EvaluateExpectations(const std::vector<scenario::Expectation>& expect,
-                                                    const std::map<std::string, double>& metrics);
+std::vector<ExpectationResult> EvaluateExpectations(
+    const std::vector<scenario::Expectation>& expect, const std::map<std::string, double>& metrics);
 
 }  // namespace clever::runner

@@ -1,6 +1,7 @@
 #pragma once
-/// trajectory.csv: one row per logged tick, with the documented columns in a fixed order. Numbers are written
-/// in the shortest form that reads back to the same double, so equal runs give byte-identical files.
+/// trajectory.csv: one row per logged tick, with the documented columns in a fixed order. Numbers
+/// are written in the shortest form that reads back to the same double, so equal runs give
+/// byte-identical files.
 #include <array>
 #include <fstream>
 #include <string>
@@ -27,7 +28,8 @@ class TrajectoryRow {
 /// Column index by name; throws std::out_of_range for an unknown name (a programming error).
 int Column(const std::string& name);
 
-/// Writes to `path`.tmp and renames to `path` on Finish(); removes the temporary file when destroyed unfinished.
+/// Writes to `path`.tmp and renames to `path` on Finish(); removes the temporary file when
+/// destroyed unfinished.
 class TrajectoryWriter {
  public:
   explicit TrajectoryWriter(std::string path);
@@ -36,7 +38,8 @@ class TrajectoryWriter {
   TrajectoryWriter& operator=(const TrajectoryWriter&) = delete;
 
   void Write(const TrajectoryRow& row);
-  /// Closes and renames to the final name (or `final_path` if given, e.g. for a failed run's partial file).
+  /// Closes and renames to the final name (or `final_path` if given, e.g. for a failed run's
+  /// partial file).
   void Finish(const std::string& final_path = "");
 
  private:

@@ -1,13 +1,14 @@
 #pragma once
-/// One visit list per configuration struct, used by every visitor: the strict YAML reader, the resolved-YAML
-/// writer and the documentation generator. A struct opts in with a free function
+/// One visit list per configuration struct, used by every visitor: the strict YAML reader, the
+/// resolved-YAML writer and the documentation generator. A struct opts in with a free function
 ///
 ///   template <class V> void VisitFields(V& v, MyParams& p) {
-///     v.Field("f_c_hz", p.f_c_hz, "Hz", "control rate of the arm and platform bridges", Range(0.5, 1000));
+///     v.Field("f_c_hz", p.f_c_hz, "Hz", "control rate of the arm and platform bridges", Range(0.5,
+///     1000));
 ///   }
 ///
-/// found by argument-dependent lookup. Bounds are checked by the reader, so an out-of-range value is reported
-/// with its file and line like any other bad input.
+/// found by argument-dependent lookup. Bounds are checked by the reader, so an out-of-range value
+/// is reported with its file and line like any other bad input.
 #include <Eigen/Core>
 #include <cstdint>
 #include <limits>
@@ -36,7 +37,8 @@ inline Bounds NonNegative() { return {0.0, std::numeric_limits<double>::infinity
 inline Bounds Unbounded() { return {}; }
 
 /// Names of an enum's values for YAML, specialised next to each enum:
-///   template <> struct EnumNames<Mode> { static const std::vector<std::pair<Mode, const char*>>& Get(); };
+///   template <> struct EnumNames<Mode> { static const std::vector<std::pair<Mode, const char*>>&
+///   Get(); };
 template <class E>
 struct EnumNames;
 

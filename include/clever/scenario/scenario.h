@@ -1,7 +1,7 @@
 #pragma once
-/// A scenario: everything one run needs, as plain structs with defaults. The YAML keys, units, defaults and
-/// bounds are the visit lists in scenario_fields.h; `clever schema` prints them and scenarios/README.md is
-/// generated from them.
+/// A scenario: everything one run needs, as plain structs with defaults. The YAML keys, units,
+/// defaults and bounds are the visit lists in scenario_fields.h; `clever schema` prints them and
+/// scenarios/README.md is generated from them.
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
@@ -12,9 +12,10 @@
 namespace clever::scenario {
 
 enum class ControlMode {
-  kHold,       ///< the arm holds its posture; the platform follows `platform_script`
-  kGuidance,   ///< force-guided motion (equations 1-3) with compensation and the platform controller
-  kShunting,   ///< guidance plus intention detection and the virtual preferred point (equations 15-16)
+  kHold,      ///< the arm holds its posture; the platform follows `platform_script`
+  kGuidance,  ///< force-guided motion (equations 1-3) with compensation and the platform controller
+  kShunting,  ///< guidance plus intention detection and the virtual preferred point (equations
+              ///< 15-16)
 };
 
 enum class GuidanceLaw { kPaper, kAdmittance };
@@ -74,7 +75,8 @@ struct Event {
   double value = 0.0;  ///< opening per finger for set_gripper, m
 };
 
-/// One operator segment (the scripted worker's hand); fields beyond the common ones apply to its shape.
+/// One operator segment (the scripted worker's hand); fields beyond the common ones apply to its
+/// shape.
 struct OperatorSegment {
   double start_s = 0.0;
   double duration_s = 1.0;
@@ -163,7 +165,7 @@ struct SensorSettings {
 };
 
 struct LoggingSettings {
-  double rate_hz = 0.0;  ///< 0: one row per control tick
+  double rate_hz = 0.0;    ///< 0: one row per control tick
   bool state_file = true;  ///< record the full state for `clever render`
   double state_rate_hz = 30.0;
 };
@@ -183,7 +185,7 @@ struct Expectation {
 };
 
 struct Scenario {
-  std::string name;          ///< default: the file name without .yaml
+  std::string name;  ///< default: the file name without .yaml
   std::string description;
   std::string model = "../models/scenes/factory_hall.xml";  ///< relative to the scenario file
   double timestep_s = 0.001;
@@ -203,8 +205,8 @@ struct Scenario {
   std::vector<Expectation> expect;
 
   // Filled by the loader, not read from YAML:
-  std::string source_file;      ///< the scenario file
-  std::string model_path;       ///< `model` resolved against the scenario's directory
+  std::string source_file;  ///< the scenario file
+  std::string model_path;   ///< `model` resolved against the scenario's directory
 };
 
 }  // namespace clever::scenario

@@ -10,15 +10,17 @@ template <>
 struct EnumNames<ControlMode> {
   static const std::vector<std::pair<ControlMode, const char*>>& Get() {
     static const std::vector<std::pair<ControlMode, const char*>> names = {
-        {ControlMode::kHold, "hold"}, {ControlMode::kGuidance, "guidance"}, {ControlMode::kShunting, "shunting"}};
+        {ControlMode::kHold, "hold"},
+        {ControlMode::kGuidance, "guidance"},
+        {ControlMode::kShunting, "shunting"}};
     return names;
   }
 };
 template <>
 struct EnumNames<GuidanceLaw> {
   static const std::vector<std::pair<GuidanceLaw, const char*>>& Get() {
-    static const std::vector<std::pair<GuidanceLaw, const char*>> names = {{GuidanceLaw::kPaper, "paper"},
-                                                                            {GuidanceLaw::kAdmittance, "admittance"}};
+    static const std::vector<std::pair<GuidanceLaw, const char*>> names = {
+        {GuidanceLaw::kPaper, "paper"}, {GuidanceLaw::kAdmittance, "admittance"}};
     return names;
   }
 };
@@ -45,7 +47,9 @@ template <>
 struct EnumNames<OperatorFrame> {
   static const std::vector<std::pair<OperatorFrame, const char*>>& Get() {
     static const std::vector<std::pair<OperatorFrame, const char*>> names = {
-        {OperatorFrame::kWorld, "world"}, {OperatorFrame::kPlatform, "platform"}, {OperatorFrame::kTool, "tool"}};
+        {OperatorFrame::kWorld, "world"},
+        {OperatorFrame::kPlatform, "platform"},
+        {OperatorFrame::kTool, "tool"}};
     return names;
   }
 };
@@ -53,8 +57,11 @@ template <>
 struct EnumNames<OperatorShape> {
   static const std::vector<std::pair<OperatorShape, const char*>>& Get() {
     static const std::vector<std::pair<OperatorShape, const char*>> names = {
-        {OperatorShape::kConstant, "constant"}, {OperatorShape::kRamp, "ramp"}, {OperatorShape::kSine, "sine"},
-        {OperatorShape::kZigzag, "zigzag"},     {OperatorShape::kLead, "lead"}};
+        {OperatorShape::kConstant, "constant"},
+        {OperatorShape::kRamp, "ramp"},
+        {OperatorShape::kSine, "sine"},
+        {OperatorShape::kZigzag, "zigzag"},
+        {OperatorShape::kLead, "lead"}};
     return names;
   }
 };
@@ -62,8 +69,11 @@ template <>
 struct EnumNames<CompareOp> {
   static const std::vector<std::pair<CompareOp, const char*>>& Get() {
     static const std::vector<std::pair<CompareOp, const char*>> names = {
-        {CompareOp::kLess, "lt"}, {CompareOp::kLessEqual, "le"}, {CompareOp::kGreater, "gt"},
-        {CompareOp::kGreaterEqual, "ge"}, {CompareOp::kNear, "near"}};
+        {CompareOp::kLess, "lt"},
+        {CompareOp::kLessEqual, "le"},
+        {CompareOp::kGreater, "gt"},
+        {CompareOp::kGreaterEqual, "ge"},
+        {CompareOp::kNear, "near"}};
     return names;
   }
 };
@@ -73,27 +83,34 @@ void VisitFields(V& v, InitialState& s) {
   v.Field("base_x_m", s.base_x_m, "m", "platform reference point x in W");
   v.Field("base_y_m", s.base_y_m, "m", "platform reference point y in W");
   v.Field("base_yaw_rad", s.base_yaw_rad, "rad", "platform heading in W", Range(-10, 10));
-  v.Field("arm_q_rad", s.arm_q_rad, "rad", "7 arm joint angles; empty: the model's home keyframe", Range(-7, 7));
-  v.Field("gripper_opening_m", s.gripper_opening_m, "m", "opening per finger at the start", Range(0, 0.1));
+  v.Field("arm_q_rad", s.arm_q_rad, "rad", "7 arm joint angles; empty: the model's home keyframe",
+          Range(-7, 7));
+  v.Field("gripper_opening_m", s.gripper_opening_m, "m", "opening per finger at the start",
+          Range(0, 0.1));
 }
 
 template <class V>
 void VisitFields(V& v, sensors::FtSensorModel::Params& s) {
   v.Field("bias_force_N", s.bias_force_N, "N", "sensor force bias, in S", Range(-1000, 1000));
   v.Field("bias_torque_Nm", s.bias_torque_Nm, "N m", "sensor torque bias, in S", Range(-100, 100));
-  v.Field("noise_force_N", s.noise_force_N, "N", "Gaussian noise std per force axis", Range(0, 100));
-  v.Field("noise_torque_Nm", s.noise_torque_Nm, "N m", "Gaussian noise std per torque axis", Range(0, 10));
+  v.Field("noise_force_N", s.noise_force_N, "N", "Gaussian noise std per force axis",
+          Range(0, 100));
+  v.Field("noise_torque_Nm", s.noise_torque_Nm, "N m", "Gaussian noise std per torque axis",
+          Range(0, 10));
   v.Field("range_force_N", s.range_force_N, "N", "saturation per force axis", Positive());
   v.Field("range_torque_Nm", s.range_torque_Nm, "N m", "saturation per torque axis", Positive());
-  v.Field("lowpass_cutoff_hz", s.lowpass_cutoff_hz, "Hz", "Butterworth low-pass cut-off; 0 = off", Range(0, 400));
+  v.Field("lowpass_cutoff_hz", s.lowpass_cutoff_hz, "Hz", "Butterworth low-pass cut-off; 0 = off",
+          Range(0, 400));
   v.Field("lowpass_order", s.lowpass_order, "", "Butterworth order", Range(1, 2));
 }
 
 template <class V>
 void VisitFields(V& v, OdometrySettings& s) {
-  v.Field("left_scale", s.left_scale, "", "true/nominal left wheel radius (slip, wear)", Range(0.5, 1.5));
+  v.Field("left_scale", s.left_scale, "", "true/nominal left wheel radius (slip, wear)",
+          Range(0.5, 1.5));
   v.Field("right_scale", s.right_scale, "", "true/nominal right wheel radius", Range(0.5, 1.5));
-  v.Field("encoder_resolution_rad", s.encoder_resolution_rad, "rad", "encoder quantum; 0 = ideal", Range(0, 0.1));
+  v.Field("encoder_resolution_rad", s.encoder_resolution_rad, "rad", "encoder quantum; 0 = ideal",
+          Range(0, 0.1));
 }
 
 template <class V>
@@ -105,16 +122,20 @@ void VisitFields(V& v, SensorSettings& s) {
 template <class V>
 void VisitFields(V& v, ArmBridgeSettings& s) {
   v.Field("qd_max_radps", s.qd_max_radps, "rad/s", "joint velocity limit", Range(0.01, 10));
-  v.Field("limit_margin_rad", s.limit_margin_rad, "rad", "goals are kept this far inside joint limits", Range(0, 0.5));
+  v.Field("limit_margin_rad", s.limit_margin_rad, "rad",
+          "goals are kept this far inside joint limits", Range(0, 0.5));
   v.Field("limit_policy", s.limit_policy, "", "clamp or refuse a goal beyond the limits");
 }
 
 template <class V>
 void VisitFields(V& v, PlatformSettings& s) {
   v.Field("max_v_lin_mps", s.max_v_lin_mps, "m/s", "platform speed limit", Range(0.01, 3));
-  v.Field("max_v_rot_radps", s.max_v_rot_radps, "rad/s", "platform turn rate limit", Range(0.01, 5));
-  v.Field("max_a_lin_mps2", s.max_a_lin_mps2, "m/s^2", "platform acceleration limit", Range(0.01, 10));
-  v.Field("max_a_rot_radps2", s.max_a_rot_radps2, "rad/s^2", "platform angular acceleration limit", Range(0.01, 20));
+  v.Field("max_v_rot_radps", s.max_v_rot_radps, "rad/s", "platform turn rate limit",
+          Range(0.01, 5));
+  v.Field("max_a_lin_mps2", s.max_a_lin_mps2, "m/s^2", "platform acceleration limit",
+          Range(0.01, 10));
+  v.Field("max_a_rot_radps2", s.max_a_rot_radps2, "rad/s^2", "platform angular acceleration limit",
+          Range(0.01, 20));
 }
 
 template <class V>
@@ -130,7 +151,8 @@ void VisitFields(V& v, ArmMotionSegment& s) {
   v.Field("start_s", s.start_s, "s", "start time", NonNegative());
   v.Field("duration_s", s.duration_s, "s", "duration", Positive());
   v.Field("joint", s.joint, "", "arm joint number", Range(1, 7));
-  v.Field("amplitude_rad", s.amplitude_rad, "rad", "sine amplitude of the goal offset", Range(0, 1.5));
+  v.Field("amplitude_rad", s.amplitude_rad, "rad", "sine amplitude of the goal offset",
+          Range(0, 1.5));
   v.Field("period_s", s.period_s, "s", "sine period", Range(0.5, 1000));
 }
 
@@ -149,8 +171,9 @@ void VisitFields(V& v, OperatorSegment& s) {
   v.Field("shape", s.shape, "", "constant, ramp, sine, zigzag or lead");
   const bool all = v.documenting();
   if (all || s.shape == OperatorShape::kConstant || s.shape == OperatorShape::kRamp ||
-             s.shape == OperatorShape::kSine) {
-    v.Field("force_N", s.force_N, "N", "force (constant), start force (ramp) or offset (sine)", Range(-500, 500));
+      s.shape == OperatorShape::kSine) {
+    v.Field("force_N", s.force_N, "N", "force (constant), start force (ramp) or offset (sine)",
+            Range(-500, 500));
     v.Field("torque_Nm", s.torque_Nm, "N m", "moment about the TCP, as force_N", Range(-100, 100));
   }
   if (all || s.shape == OperatorShape::kRamp) {
@@ -158,30 +181,40 @@ void VisitFields(V& v, OperatorSegment& s) {
     v.Field("to_torque_Nm", s.to_torque_Nm, "N m", "ramp: final moment", Range(-100, 100));
   }
   if (all || s.shape == OperatorShape::kSine) {
-    v.Field("amplitude_force_N", s.amplitude_force_N, "N", "sine: force amplitude", Range(-500, 500));
-    v.Field("amplitude_torque_Nm", s.amplitude_torque_Nm, "N m", "sine: moment amplitude", Range(-100, 100));
+    v.Field("amplitude_force_N", s.amplitude_force_N, "N", "sine: force amplitude",
+            Range(-500, 500));
+    v.Field("amplitude_torque_Nm", s.amplitude_torque_Nm, "N m", "sine: moment amplitude",
+            Range(-100, 100));
     v.Field("frequency_hz", s.frequency_hz, "Hz", "sine: frequency", Range(0, 50));
     v.Field("phase_rad", s.phase_rad, "rad", "sine: phase", Range(-10, 10));
   }
   if (all || s.shape == OperatorShape::kZigzag) {
-    v.Field("symbols", s.symbols, "N, N m", "zigzag: list of [fx, fy, fz, mx, my, mz] held in turn");
-    v.Field("symbol_duration_s", s.symbol_duration_s, "s", "zigzag: hold time of a symbol", Positive());
+    v.Field("symbols", s.symbols, "N, N m",
+            "zigzag: list of [fx, fy, fz, mx, my, mz] held in turn");
+    v.Field("symbol_duration_s", s.symbol_duration_s, "s", "zigzag: hold time of a symbol",
+            Positive());
     v.Field("rise_s", s.rise_s, "s", "zigzag: smooth rise and fall of a symbol", NonNegative());
     v.Field("pause_s", s.pause_s, "s", "zigzag: pause between symbols", NonNegative());
     v.Field("repeats", s.repeats, "", "zigzag: repetitions of the symbol list", Range(1, 1000));
   }
   if (all || s.shape == OperatorShape::kLead) {
-    v.Field("waypoints", s.waypoints, "m, rad", "lead: TCP targets [x, y, z, yaw] in W, visited in order");
+    v.Field("waypoints", s.waypoints, "m, rad",
+            "lead: TCP targets [x, y, z, yaw] in W, visited in order");
     v.Field("stiffness_N_per_m", s.stiffness_N_per_m, "N/m", "lead: hand spring", Positive());
     v.Field("damping_Ns_per_m", s.damping_Ns_per_m, "N s/m", "lead: hand damper", NonNegative());
-    v.Field("rot_stiffness_Nm_per_rad", s.rot_stiffness_Nm_per_rad, "N m/rad", "lead: yaw spring", NonNegative());
-    v.Field("rot_damping_Nms_per_rad", s.rot_damping_Nms_per_rad, "N m s/rad", "lead: yaw damper", NonNegative());
-    v.Field("force_limit_N", s.force_limit_N, "N", "lead: largest force the hand applies", Positive());
+    v.Field("rot_stiffness_Nm_per_rad", s.rot_stiffness_Nm_per_rad, "N m/rad", "lead: yaw spring",
+            NonNegative());
+    v.Field("rot_damping_Nms_per_rad", s.rot_damping_Nms_per_rad, "N m s/rad", "lead: yaw damper",
+            NonNegative());
+    v.Field("force_limit_N", s.force_limit_N, "N", "lead: largest force the hand applies",
+            Positive());
     v.Field("torque_limit_Nm", s.torque_limit_Nm, "N m", "lead: largest moment", Positive());
-    v.Field("reaction_delay_s", s.reaction_delay_s, "s", "lead: the hand reacts to what it saw this long ago",
-            Range(0, 2));
-    v.Field("position_tolerance_m", s.position_tolerance_m, "m", "lead: a waypoint is reached within", Positive());
-    v.Field("yaw_tolerance_rad", s.yaw_tolerance_rad, "rad", "lead: and within this yaw", Positive());
+    v.Field("reaction_delay_s", s.reaction_delay_s, "s",
+            "lead: the hand reacts to what it saw this long ago", Range(0, 2));
+    v.Field("position_tolerance_m", s.position_tolerance_m, "m",
+            "lead: a waypoint is reached within", Positive());
+    v.Field("yaw_tolerance_rad", s.yaw_tolerance_rad, "rad", "lead: and within this yaw",
+            Positive());
   }
 }
 
@@ -195,7 +228,8 @@ void VisitFields(V& v, TremorSettings& s) {
 template <class V>
 void VisitFields(V& v, OperatorSettings& s) {
   v.Field("tremor", s.tremor, "", "seeded hand tremor added to every segment");
-  v.Field("segments", s.segments, "", "wrench segments applied at the TCP; overlapping segments add");
+  v.Field("segments", s.segments, "",
+          "wrench segments applied at the TCP; overlapping segments add");
 }
 
 template <class V>
@@ -207,32 +241,41 @@ void VisitFields(V& v, GuidanceSettings& s) {
   v.Field("M_max_Nm", s.M_max_Nm, "N m", "moment of full rotation speed", Range(0.1, 100));
   v.Field("planar", s.planar, "", "arm restricted to the platform's x-y plane (x, y, yaw)");
   v.Field("mass_kg", s.mass_kg, "kg", "admittance: virtual mass", Positive());
-  v.Field("damping_Ns_per_m", s.damping_Ns_per_m, "N s/m", "admittance: virtual damping", Positive());
-  v.Field("inertia_kgm2", s.inertia_kgm2, "kg m^2", "admittance: virtual inertia", Positive());
-  v.Field("rot_damping_Nms_per_rad", s.rot_damping_Nms_per_rad, "N m s/rad", "admittance: rotational damping",
+  v.Field("damping_Ns_per_m", s.damping_Ns_per_m, "N s/m", "admittance: virtual damping",
           Positive());
+  v.Field("inertia_kgm2", s.inertia_kgm2, "kg m^2", "admittance: virtual inertia", Positive());
+  v.Field("rot_damping_Nms_per_rad", s.rot_damping_Nms_per_rad, "N m s/rad",
+          "admittance: rotational damping", Positive());
 }
 
 template <class V>
 void VisitFields(V& v, PlatformControlSettings& s) {
   v.Field("enabled", s.enabled, "", "false: platform braked, only the arm moves");
-  v.Field("g_P_per_s", s.g_P_per_s, "1/s", "platform controller gain g_P (equation 14)", Range(0.01, 20));
-  v.Field("r_pref_P_m", s.r_pref_P_m, "m", "preferred TCP point (x, y) in P (equation 9)", Range(-3, 3));
+  v.Field("g_P_per_s", s.g_P_per_s, "1/s", "platform controller gain g_P (equation 14)",
+          Range(0.01, 20));
+  v.Field("r_pref_P_m", s.r_pref_P_m, "m", "preferred TCP point (x, y) in P (equation 9)",
+          Range(-3, 3));
   v.Field("v_lin_max_mps", s.v_lin_max_mps, "m/s", "controller speed limit", Range(0.01, 3));
-  v.Field("v_rot_max_radps", s.v_rot_max_radps, "rad/s", "controller turn rate limit", Range(0.01, 5));
+  v.Field("v_rot_max_radps", s.v_rot_max_radps, "rad/s", "controller turn rate limit",
+          Range(0.01, 5));
 }
 
 template <class V>
 void VisitFields(V& v, ShuntingSettings& s) {
-  v.Field("rho_per_N2m", s.rho_per_N2m, "1/(N^2 m)", "smoothness rho of kappa (equation 15)", Positive());
-  v.Field("epsilon_N2m", s.epsilon_N2m, "N^2 m", "threshold epsilon of kappa", Range(-10000, 10000));
-  v.Field("h_m", s.h_m, "m", "gain h of the preferred point offset per period (equation 16)", Range(0, 1));
-  v.Field("offset_limit_m", s.offset_limit_m, "m", "largest sideways offset of the preferred point", Positive());
+  v.Field("rho_per_N2m", s.rho_per_N2m, "1/(N^2 m)", "smoothness rho of kappa (equation 15)",
+          Positive());
+  v.Field("epsilon_N2m", s.epsilon_N2m, "N^2 m", "threshold epsilon of kappa",
+          Range(-10000, 10000));
+  v.Field("h_m", s.h_m, "m", "gain h of the preferred point offset per period (equation 16)",
+          Range(0, 1));
+  v.Field("offset_limit_m", s.offset_limit_m, "m", "largest sideways offset of the preferred point",
+          Positive());
 }
 
 template <class V>
 void VisitFields(V& v, ControlSettings& s) {
-  v.Field("f_c_hz", s.f_c_hz, "Hz", "control rate of arm and platform bridges (the paper's 4 Hz)", Range(0.5, 500));
+  v.Field("f_c_hz", s.f_c_hz, "Hz", "control rate of arm and platform bridges (the paper's 4 Hz)",
+          Range(0.5, 500));
   v.Field("mode", s.mode, "", "hold, guidance or shunting");
   v.Field("guidance", s.guidance, "", "force-guided motion of the TCP (section 4.1)");
   v.Field("platform", s.platform, "", "closed-loop platform controller (section 4.4)");
@@ -241,15 +284,18 @@ void VisitFields(V& v, ControlSettings& s) {
 
 template <class V>
 void VisitFields(V& v, LoggingSettings& s) {
-  v.Field("rate_hz", s.rate_hz, "Hz", "trajectory rows per second; 0 = one per control tick", Range(0, 1000));
+  v.Field("rate_hz", s.rate_hz, "Hz", "trajectory rows per second; 0 = one per control tick",
+          Range(0, 1000));
   v.Field("state_file", s.state_file, "", "record the full state for `clever render`");
   v.Field("state_rate_hz", s.state_rate_hz, "Hz", "state frames per second", Range(1, 1000));
 }
 
 template <class V>
 void VisitFields(V& v, StabilitySettings& s) {
-  v.Field("max_kinetic_energy_J", s.max_kinetic_energy_J, "J", "fail the run above this kinetic energy", Positive());
-  v.Field("max_penetration_m", s.max_penetration_m, "m", "fail the run on a deeper contact", Positive());
+  v.Field("max_kinetic_energy_J", s.max_kinetic_energy_J, "J",
+          "fail the run above this kinetic energy", Positive());
+  v.Field("max_penetration_m", s.max_penetration_m, "m", "fail the run on a deeper contact",
+          Positive());
 }
 
 template <class V>

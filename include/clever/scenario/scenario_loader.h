@@ -1,5 +1,6 @@
 #pragma once
-/// Loading a scenario file strictly: every bad input is a clever::InputError naming the file, line and key.
+/// Loading a scenario file strictly: every bad input is a clever::InputError naming the file, line
+/// and key.
 #include <string>
 #include <vector>
 
@@ -8,8 +9,8 @@
 
 namespace clever::scenario {
 
-/// Reads `path`, applies the `--set key.path=value` overrides, checks every key, type, bound and the
-/// cross-field rules, and resolves the model path. The model itself is loaded by the runner.
+/// Reads `path`, applies the `--set key.path=value` overrides, checks every key, type, bound and
+/// the cross-field rules, and resolves the model path. The model itself is loaded by the runner.
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
 
 /// The effective scenario as YAML, after defaults and overrides (scenario.resolved.yaml).

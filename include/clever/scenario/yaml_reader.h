@@ -1,7 +1,7 @@
 #pragma once
-/// Strict YAML → struct reader: unknown keys, wrong types and out-of-range values are errors that name the file,
-/// the line, the key path and what was expected (with a "did you mean" for typos). Missing keys keep the struct's
-/// default, which is documented by the same visit list.
+/// Strict YAML → struct reader: unknown keys, wrong types and out-of-range values are errors that
+/// name the file, the line, the key path and what was expected (with a "did you mean" for typos).
+/// Missing keys keep the struct's default, which is documented by the same visit list.
 #include <yaml-cpp/yaml.h>
 
 #include <map>
@@ -24,7 +24,8 @@ struct SourceInfo {
 
 class YamlReader {
  public:
-  /// `node` must be a map (or null, meaning "all defaults"); `path` is the key path of `node` ("" at the root).
+  /// `node` must be a map (or null, meaning "all defaults"); `path` is the key path of `node` (""
+  /// at the root).
   YamlReader(const YAML::Node& node, const SourceInfo& source, std::string path);
 
   /// Reads one field if present; checks its type and bounds.
@@ -39,14 +40,16 @@ class YamlReader {
     Read(child, Join(key), value, bounds);
   }
 
-  /// The reader visits every field a struct can have only when documenting; reading visits what applies.
+  /// The reader visits every field a struct can have only when documenting; reading visits what
+  /// applies.
   bool documenting() const { return false; }
 
   /// Fails on keys of this map that no Field() asked for.
   void CheckNoUnknownKeys() const;
 
   /// Throws an InputError located at `node` (or at this map) for key path `key_path`.
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& key_path, const std::string& what) const;
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& key_path,
+                         const std::string& what) const;
 
   const SourceInfo& source() const { return source_; }
 
@@ -61,7 +64,8 @@ class YamlReader {
   void Read(const YAML::Node& n, const std::string& p, std::string& v, const Bounds& b);
   void Read(const YAML::Node& n, const std::string& p, Eigen::Vector3d& v, const Bounds& b);
   void Read(const YAML::Node& n, const std::string& p, std::vector<double>& v, const Bounds& b);
-  void Read(const YAML::Node& n, const std::string& p, std::vector<std::string>& v, const Bounds& b);
+  void Read(const YAML::Node& n, const std::string& p, std::vector<std::string>& v,
+            const Bounds& b);
 
   template <class E, std::enable_if_t<IsNamedEnum<E>::value, int> = 0>
   void Read(const YAML::Node& n, const std::string& p, E& v, const Bounds&) {
@@ -76,7 +80,8 @@ class YamlReader {
     for (const auto& [value, name] : EnumNames<E>::Get()) names.emplace_back(name);
     const std::string hint = ClosestMatch(s, names);
     Fail(n, p,
-         "'" + s + "' is not one of: " + EnumChoices<E>() + (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+         "'" + s + "' is not one of: " + EnumChoices<E>() +
+             (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
   }
 
   /// A nested struct with a VisitFields overload.
@@ -98,7 +103,8 @@ class YamlReader {
     if (!n.IsSequence()) Fail(n, p, "expected a list");
     CheckLength(n, p, b);
     v.assign(n.size(), S{});
-    for (std::size_t i = 0; i < n.size(); ++i) Read(n[i], p + "." + std::to_string(i), v[i], Bounds{});
+    for (std::size_t i = 0; i < n.size(); ++i)
+      Read(n[i], p + "." + std::to_string(i), v[i], Bounds{});
   }
 
   std::string Scalar(const YAML::Node& n, const std::string& p, const std::string& expected) const;
@@ -115,8 +121,9 @@ class YamlReader {
 /// Loads a YAML file with a clear error (file, line) on syntax errors or a missing file.
 YAML::Node LoadYamlFile(const std::string& path);
 
-/// Applies `key.path=value` (value parsed as YAML; list items by index, e.g. `operator.segments.0.start_s=2`)
-/// to `root`, recording the path in `source.overrides`. Throws InputError for a malformed override.
+/// Applies `key.path=value` (value parsed as YAML; list items by index, e.g.
+/// `operator.segments.0.start_s=2`) to `root`, recording the path in `source.overrides`. Throws
+/// InputError for a malformed override.
 void ApplyOverride(YAML::Node& root, const std::string& assignment, SourceInfo& source);
 
 }  // namespace clever::scenario

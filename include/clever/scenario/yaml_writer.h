@@ -1,6 +1,6 @@
 #pragma once
-/// Struct → YAML (the effective scenario after defaults and overrides), and struct → documentation rows.
-/// Both use the same VisitFields lists as the reader.
+/// Struct → YAML (the effective scenario after defaults and overrides), and struct → documentation
+/// rows. Both use the same VisitFields lists as the reader.
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
@@ -42,8 +42,8 @@ class YamlWriter {
   void Write(bool v) { out_ << v; }
   void Write(const std::string& v) { out_ << YAML::DoubleQuoted << v; }
   void Write(const Eigen::Vector3d& v) {
-    out_ << YAML::Flow << YAML::BeginSeq << ShortestDouble(v[0]) << ShortestDouble(v[1]) << ShortestDouble(v[2])
-         << YAML::EndSeq;
+    out_ << YAML::Flow << YAML::BeginSeq << ShortestDouble(v[0]) << ShortestDouble(v[1])
+         << ShortestDouble(v[2]) << YAML::EndSeq;
   }
   void Write(const std::vector<double>& v) {
     out_ << YAML::Flow << YAML::BeginSeq;
@@ -85,7 +85,8 @@ struct FieldDoc {
 
 class DocCollector {
  public:
-  explicit DocCollector(std::vector<FieldDoc>* rows, std::string prefix = "") : rows_(rows), prefix_(std::move(prefix)) {}
+  explicit DocCollector(std::vector<FieldDoc>* rows, std::string prefix = "")
+      : rows_(rows), prefix_(std::move(prefix)) {}
 
   template <class T>
   void Field(const char* key, T& value, const char* unit, const char* doc, Bounds bounds = {}) {
@@ -97,8 +98,8 @@ class DocCollector {
 
  private:
   template <class T>
-  void Row(const std::string& path, const std::string& type, const T& value, const char* unit, const char* doc,
-           const Bounds& b) {
+  void Row(const std::string& path, const std::string& type, const T& value, const char* unit,
+           const char* doc, const Bounds& b) {
     YAML::Emitter e;
     e << YAML::Flow;
     YamlWriterProxy(e, value);
@@ -111,8 +112,8 @@ class DocCollector {
     } else if constexpr (std::is_same_v<T, double>) {
       e << ShortestDouble(value);
     } else if constexpr (std::is_same_v<T, Eigen::Vector3d>) {
-      e << YAML::BeginSeq << ShortestDouble(value[0]) << ShortestDouble(value[1]) << ShortestDouble(value[2])
-        << YAML::EndSeq;
+      e << YAML::BeginSeq << ShortestDouble(value[0]) << ShortestDouble(value[1])
+        << ShortestDouble(value[2]) << YAML::EndSeq;
     } else if constexpr (std::is_same_v<T, std::vector<double>>) {
       e << YAML::BeginSeq;
       for (const auto& x : value) e << ShortestDouble(x);
@@ -126,17 +127,43 @@ class DocCollector {
     }
   }
 
-  void Describe(const std::string& p, double& v, const char* u, const char* d, const Bounds& b) { Row(p, "number", v, u, d, b); }
-  void Describe(const std::string& p, int& v, const char* u, const char* d, const Bounds& b) { Row(p, "integer", v, u, d, b); }
-  void Describe(const std::string& p, std::int64_t& v, const char* u, const char* d, const Bounds& b) { Row(p, "integer", v, u, d, b); }
-  void Describe(const std::string& p, std::uint64_t& v, const char* u, const char* d, const Bounds& b) { Row(p, "integer", v, u, d, b); }
-  void Describe(const std::string& p, bool& v, const char* u, const char* d, const Bounds& b) { Row(p, "bool", v, u, d, b); }
-  void Describe(const std::string& p, std::string& v, const char* u, const char* d, const Bounds& b) { Row(p, "string", v, u, d, b); }
-  void Describe(const std::string& p, Eigen::Vector3d& v, const char* u, const char* d, const Bounds& b) { Row(p, "[x, y, z]", v, u, d, b); }
-  void Describe(const std::string& p, std::vector<double>& v, const char* u, const char* d, const Bounds& b) { Row(p, "list of numbers", v, u, d, b); }
-  void Describe(const std::string& p, std::vector<std::string>& v, const char* u, const char* d, const Bounds& b) { Row(p, "list of strings", v, u, d, b); }
-  void Describe(const std::string& p, std::vector<std::vector<double>>& v, const char* u, const char* d, const Bounds& b) {
-    rows_->push_back({p, "list of number lists", u, v.empty() ? "[]" : std::to_string(v.size()) + " items", b.Describe(), d});
+  void Describe(const std::string& p, double& v, const char* u, const char* d, const Bounds& b) {
+    Row(p, "number", v, u, d, b);
+  }
+  void Describe(const std::string& p, int& v, const char* u, const char* d, const Bounds& b) {
+    Row(p, "integer", v, u, d, b);
+  }
+  void Describe(const std::string& p, std::int64_t& v, const char* u, const char* d,
+                const Bounds& b) {
+    Row(p, "integer", v, u, d, b);
+  }
+  void Describe(const std::string& p, std::uint64_t& v, const char* u, const char* d,
+                const Bounds& b) {
+    Row(p, "integer", v, u, d, b);
+  }
+  void Describe(const std::string& p, bool& v, const char* u, const char* d, const Bounds& b) {
+    Row(p, "bool", v, u, d, b);
+  }
+  void Describe(const std::string& p, std::string& v, const char* u, const char* d,
+                const Bounds& b) {
+    Row(p, "string", v, u, d, b);
+  }
+  void Describe(const std::string& p, Eigen::Vector3d& v, const char* u, const char* d,
+                const Bounds& b) {
+    Row(p, "[x, y, z]", v, u, d, b);
+  }
+  void Describe(const std::string& p, std::vector<double>& v, const char* u, const char* d,
+                const Bounds& b) {
+    Row(p, "list of numbers", v, u, d, b);
+  }
+  void Describe(const std::string& p, std::vector<std::string>& v, const char* u, const char* d,
+                const Bounds& b) {
+    Row(p, "list of strings", v, u, d, b);
+  }
+  void Describe(const std::string& p, std::vector<std::vector<double>>& v, const char* u,
+                const char* d, const Bounds& b) {
+    rows_->push_back({p, "list of number lists", u,
+                      v.empty() ? "[]" : std::to_string(v.size()) + " items", b.Describe(), d});
   }
   template <class E, std::enable_if_t<IsNamedEnum<E>::value, int> = 0>
   void Describe(const std::string& p, E& v, const char* u, const char* d, const Bounds& b) {
@@ -149,8 +176,10 @@ class DocCollector {
     VisitFields(sub, v);
   }
   template <class S, std::enable_if_t<std::is_class_v<S>, int> = 0>
-  void Describe(const std::string& p, std::vector<S>& v, const char*, const char* d, const Bounds& b) {
-    rows_->push_back({p, "list of maps", "", v.empty() ? "[]" : std::to_string(v.size()) + " items", b.Describe(), d});
+  void Describe(const std::string& p, std::vector<S>& v, const char*, const char* d,
+                const Bounds& b) {
+    rows_->push_back({p, "list of maps", "", v.empty() ? "[]" : std::to_string(v.size()) + " items",
+                      b.Describe(), d});
     S item{};
     DocCollector sub(rows_, p + "[i]");
     VisitFields(sub, item);

@@ -1,8 +1,8 @@
 #pragma once
-/// The arm in position mode, as the paper's arm is driven: at each control tick it takes a goal joint
-/// configuration and carries the arm there within the interval 1/f_c (linear interpolation of the servo
-/// setpoint at the physics rate). Goals outside the joint limits or needing more than the joint velocity
-/// limits are clamped or refused, and counted. MuJoCo-free.
+/// The arm in position mode, as the paper's arm is driven: at each control tick it takes a goal
+/// joint configuration and carries the arm there within the interval 1/f_c (linear interpolation of
+/// the servo setpoint at the physics rate). Goals outside the joint limits or needing more than the
+/// joint velocity limits are clamped or refused, and counted. MuJoCo-free.
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
@@ -14,16 +14,16 @@ enum class LimitPolicy { kClamp, kRefuse };
 struct ArmBridgeParams {
   Eigen::Matrix<double, 7, 1> q_min_rad = Eigen::Matrix<double, 7, 1>::Constant(-3.0);
   Eigen::Matrix<double, 7, 1> q_max_rad = Eigen::Matrix<double, 7, 1>::Constant(3.0);
-  double limit_margin_rad = 0.01;   ///< goals are kept this far inside the limits
-  double qd_max_radps = 1.0;        ///< per joint; PowerCube modules are rated about 1-2 rad/s
+  double limit_margin_rad = 0.01;  ///< goals are kept this far inside the limits
+  double qd_max_radps = 1.0;       ///< per joint; PowerCube modules are rated about 1-2 rad/s
   LimitPolicy policy = LimitPolicy::kClamp;
-  double tick_period_s = 0.001;     ///< the physics timestep: ticks are counted at this period
+  double tick_period_s = 0.001;  ///< the physics timestep: ticks are counted at this period
 };
 
 struct ArmCommandResult {
   bool position_clamped = false;  ///< the goal was outside the joint limits
   bool velocity_clamped = false;  ///< the goal needed more than qd_max within the interval
-  bool refused = false;           ///< policy kRefuse and a limit was violated: the previous goal is kept
+  bool refused = false;  ///< policy kRefuse and a limit was violated: the previous goal is kept
 };
 
 class ArmBridge {
@@ -32,7 +32,8 @@ class ArmBridge {
   ArmBridge(ArmBridgeParams params, const Vector7& q_start);
 
   /// A new goal at physics tick `now_tick`, to be reached `interval_ticks` later.
-  ArmCommandResult Command(const Vector7& q_goal, std::int64_t now_tick, std::int64_t interval_ticks);
+  ArmCommandResult Command(const Vector7& q_goal, std::int64_t now_tick,
+                           std::int64_t interval_ticks);
   /// The servo setpoint for physics tick `tick` (holds the goal after the interval).
   Vector7 Setpoint(std::int64_t tick) const;
   const Vector7& goal() const { return goal_; }

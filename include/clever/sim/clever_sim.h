@@ -27,8 +27,9 @@ struct RobotGeometry {
   double gripper_max_opening_m = 0.0;  ///< per finger
 };
 
-/// Mass properties of everything distal of the F/T sensor (gripper, fingers and, when given, a payload body),
-/// from the model's body_mass and body_ipos: the ground truth for payload calibration.
+/// Mass properties of everything distal of the F/T sensor (gripper, fingers and, when given, a
+/// payload body), from the model's body_mass and body_ipos: the ground truth for payload
+/// calibration.
 struct DistalMassTruth {
   double mass_kg = 0.0;
   Eigen::Vector3d com_S_m = Eigen::Vector3d::Zero();  ///< centre of gravity in the sensor frame
@@ -36,8 +37,8 @@ struct DistalMassTruth {
 
 class CleverSim {
  public:
-  /// Loads the model file and resolves the robot's names. `timestep_s` overrides the model's option when > 0.
-  /// Throws clever::InputError for a missing file, bad MJCF or a missing name.
+  /// Loads the model file and resolves the robot's names. `timestep_s` overrides the model's option
+  /// when > 0. Throws clever::InputError for a missing file, bad MJCF or a missing name.
   CleverSim(const std::string& model_path, double timestep_s);
 
   const mjModel* model() const { return model_.get(); }
@@ -46,7 +47,8 @@ class CleverSim {
   const std::string& model_path() const { return model_path_; }
   const RobotGeometry& geometry() const { return geometry_; }
 
-  /// Resets to the keyframe `home` if the model has one (else qpos0), then places the platform and arm.
+  /// Resets to the keyframe `home` if the model has one (else qpos0), then places the platform and
+  /// arm.
   void Reset(const Pose2& base_pose_W, const ArmVector* arm_q_rad);
   /// Arm posture of the `home` keyframe (qpos0 of the arm joints when there is none).
   ArmVector HomeArmQ() const;
@@ -54,7 +56,8 @@ class CleverSim {
   // --- readings (valid after Reset() or Step()) ---
   double time_s() const { return data_->time; }
   std::array<double, 2> WheelEncoders_rad() const;  ///< left, right
-  /// MuJoCo's ideal F/T reading: wrench the arm exerts on the gripper subtree, in S, torque about S.
+  /// MuJoCo's ideal F/T reading: wrench the arm exerts on the gripper subtree, in S, torque about
+  /// S.
   Wrench FtIdeal_S() const;
   Transform X_WS() const;
   Transform X_WTcp() const;

@@ -19,7 +19,9 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 /// Loads an MJCF (or .mjb) file. Throws clever::InputError naming the file and MuJoCo's message.
 ModelPtr LoadModel(const std::string& path);
 
-/// Resolves a name to an id; throws clever::InputError("model FILE has no TYPE named NAME") when missing.
-int RequireId(const mjModel* m, mjtObj type, const std::string& name, const std::string& model_file);
+/// Resolves a name to an id; throws clever::InputError("model FILE has no TYPE named NAME") when
+/// missing.
+int RequireId(const mjModel* m, mjtObj type, const std::string& name,
+              const std::string& model_file);
 
 }  // namespace clever::sim

@@ -1,6 +1,6 @@
 #pragma once
-/// Physics stability watch: NaN/Inf in the state, any MuJoCo warning, an energy blow-up or an exploding
-/// contact ends the run as failed, with the simulated time and the cause.
+/// Physics stability watch: NaN/Inf in the state, any MuJoCo warning, an energy blow-up or an
+/// exploding contact ends the run as failed, with the simulated time and the cause.
 #include <string>
 #include <vector>
 
