@@ -230,8 +230,22 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
     if (traj) traj->Write(row);
   };
 
+  auto emit_frame = [&](std::int64_t k) {
+    if (!options.on_frame || options.frame_period_ticks <= 0 || k % options.frame_period_ticks != 0) return;
+    FrameContext f;
+    f.tick = k;
+    f.t_s = static_cast<double>(k) * dt;
+    f.model = sim.model();
+    f.data = sim.data();
+    f.control = &ctrl_out;
+    f.operator_W = op->last_wrench_W();
+    f.odometry_W = odometry.pose();
+    options.on_frame(f);
+  };
+
   if (traj) log_row(0);
   if (state_file) state_file->Append(sim.data());
+  emit_frame(0);
 
   for (tick = 0; tick < total_ticks && !stop_requested; ++tick) {
     // Events due at this tick.
@@ -303,6 +317,7 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
     const std::int64_t done = tick + 1;
     if (done % log_ticks == 0 && traj) log_row(done);
     if (state_file && done % state_ticks == 0) state_file->Append(sim.data());
+    emit_frame(done);
     if (done % control_ticks == 0) metrics.OnControlPeriodEnd(sim, ctrl_out);
   }
 
@@ -318,6 +333,7 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
   result.passed = result.complete;
   for (const auto& e : result.expectations) result.passed = result.passed && e.passed;
 
+  if (options.on_finish) options.on_finish(result.complete);
   if (options.write_outputs) {
     // A failed run's trajectory is kept under a name that cannot pass for a complete one.
     traj->Finish(result.complete ? ""

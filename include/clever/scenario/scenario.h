@@ -170,6 +170,19 @@ struct LoggingSettings {
   double state_rate_hz = 30.0;
 };
 
+/// Defaults for `clever run --video/--frames` and `clever render`; the command line overrides them.
+struct RenderSettings {
+  std::string camera = "follow";  ///< a camera of the model, follow or top
+  int width = 640;
+  int height = 480;
+  double fps = 30.0;
+  std::string quality = "draft";  ///< draft or high
+  bool wrench_arrows = true;      ///< operator and estimated user wrench at the TCP
+  bool preferred_point = true;
+  bool trails = true;             ///< platform reference point and TCP on the floor
+  bool text_panel = true;         ///< time, mode, kappa, velocities
+};
+
 struct StabilitySettings {
   double max_kinetic_energy_J = 2000.0;
   double max_penetration_m = 0.05;
@@ -201,6 +214,7 @@ struct Scenario {
   std::vector<Event> events;
   OperatorSettings operator_;
   LoggingSettings logging;
+  RenderSettings render;
   StabilitySettings stability;
   std::vector<Expectation> expect;
 

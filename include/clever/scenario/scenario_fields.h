@@ -291,6 +291,19 @@ void VisitFields(V& v, LoggingSettings& s) {
 }
 
 template <class V>
+void VisitFields(V& v, RenderSettings& s) {
+  v.Field("camera", s.camera, "", "a camera of the model, follow or top");
+  v.Field("width", s.width, "px", "frame width (even)", Range(16, 3840));
+  v.Field("height", s.height, "px", "frame height (even)", Range(16, 2160));
+  v.Field("fps", s.fps, "1/s", "video frame rate", Range(1, 120));
+  v.Field("quality", s.quality, "", "draft (no shadows, reflections, multisampling) or high");
+  v.Field("wrench_arrows", s.wrench_arrows, "", "draw operator and estimated user wrench at the TCP");
+  v.Field("preferred_point", s.preferred_point, "", "draw the preferred point");
+  v.Field("trails", s.trails, "", "draw trails of the platform reference point and the TCP");
+  v.Field("text_panel", s.text_panel, "", "draw time, mode, kappa and velocities");
+}
+
+template <class V>
 void VisitFields(V& v, StabilitySettings& s) {
   v.Field("max_kinetic_energy_J", s.max_kinetic_energy_J, "J",
           "fail the run above this kinetic energy", Positive());
@@ -324,6 +337,7 @@ void VisitFields(V& v, Scenario& s) {
   v.Field("events", s.events, "", "timed events");
   v.Field("operator", s.operator_, "", "the virtual operator's hand");
   v.Field("logging", s.logging, "", "outputs");
+  v.Field("render", s.render, "", "video and still defaults (clever run --video, clever render)");
   v.Field("stability", s.stability, "", "physics stability watch");
   v.Field("expect", s.expect, "", "assertions on summary metrics; the run passes when all hold");
 }
