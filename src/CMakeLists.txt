@@ -10,6 +10,7 @@ clever_add_layer(sim         DEPS clever::core clever::sensors clever::control m
 clever_add_layer(scenario    DEPS clever::core clever::control clever::sensors clever::operator yaml-cpp)
 clever_add_layer(runner      DEPS clever::sim clever::control clever::calibration clever::skills clever::operator
                                   clever::scenario nlohmann_json::nlohmann_json)
+clever_add_layer(sweep       DEPS clever::scenario nlohmann_json::nlohmann_json)
 if(CLEVER_WITH_RENDER)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
