@@ -236,6 +236,7 @@ LocalResult RunLocal(const SweepPlan& plan, const LocalOptions& options, std::os
     } else {
       how = "exit " + std::to_string(WEXITSTATUS(status));
     }
+    ++result.ran;
     ++result.failed;
     const std::string what = "FAILED: " + how + ": " + LastLine(dir / "log.txt") +
                              " (log: " + (dir / "log.txt").string() + ")";

@@ -15,6 +15,7 @@
 #include "clever/runner/trajectory_log.h"
 #include "clever/scenario/scenario_fields.h"
 #include "clever/scenario/scenario_loader.h"
+#include "sweep_command.h"
 
 namespace fs = std::filesystem;
 using namespace clever;
@@ -128,6 +129,9 @@ int main(int argc, char** argv) {
       "--update", chk_update,
       "write the rerun's trajectory as the new golden file, after showing what changed");
 
+  // sweep, sweep collect (tools/clever/sweep_command.cc)
+  const auto sweep_cmd = cli::AddSweepCommand(app);
+
   // schema
   auto* schema = app.add_subcommand(
       "schema", "print every scenario key with type, unit, default and bounds (Markdown)");
@@ -215,6 +219,7 @@ int main(int argc, char** argv) {
       std::cout << "FAILED\n";
       return kExitFailed;
     }
+    if (sweep_cmd->selected()) return cli::RunSweepCommand(*sweep_cmd);
     if (*schema) {
       std::cout << scenario::ScenarioSchemaMarkdown();
       return kExitOk;

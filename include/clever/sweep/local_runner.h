@@ -17,7 +17,7 @@ struct LocalOptions {
 struct LocalResult {
   int total = 0;
   int skipped = 0;     ///< already finished before this invocation
-  int ran = 0;         ///< finished in this invocation
+  int ran = 0;         ///< ended in this invocation (finished or failed, not interrupted)
   int failed = 0;      ///< did not finish (signal, exit 2) or finished with complete: false
   int not_passed = 0;  ///< finished and complete, but an expectation failed
   int not_run = 0;     ///< left out because of an interruption
