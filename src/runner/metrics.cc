@@ -42,10 +42,23 @@ void MetricsAccumulator::OnStep(const sim::CleverSim& sim, const Pose2& odometry
   ft_saturated_steps_ += ft_saturated;
 }
 
-void MetricsAccumulator::OnControlPeriodEnd(const sim::CleverSim& sim, const ControlOutput& out) {
+void MetricsAccumulator::OnControlPeriodEnd(const sim::CleverSim& sim, const Pose2& odometry_W,
+                                            const ControlOutput& out) {
   max_abs_v_lin_ = std::max(max_abs_v_lin_, std::abs(out.v_lin_mps));
   max_abs_v_rot_ = std::max(max_abs_v_rot_, std::abs(out.v_rot_radps));
-  max_tcp_goal_error_m_ = std::max(max_tcp_goal_error_m_, (sim.X_WTcp().p - out.tcp_goal_W).norm());
+  const Transform X_PT = sim.X_WBase().inverse() * sim.X_WTcp();
+  const Eigen::Vector3d tcp_seen_W = PlatformTransform(odometry_W) * X_PT.p;
+  max_tcp_goal_error_m_ = std::max(max_tcp_goal_error_m_, (tcp_seen_W - out.tcp_goal_W).norm());
+  max_tcp_goal_error_true_m_ = std::max(max_tcp_goal_error_true_m_, (sim.X_WTcp().p - out.tcp_goal_W).norm());
+  const auto q = sim.ArmQ_rad();
+  const auto& g = sim.geometry();
+  for (int i = 0; i < sim::kArmDof; ++i) {
+    min_limit_margin_rad_ = std::min({min_limit_margin_rad_, q[i] - g.q_min_rad[i], g.q_max_rad[i] - q[i]});
+  }
+  ik_clamped_ticks_ += out.ik_clamped;
+  ik_step_limited_ticks_ += out.ik_step_limited;
+  platform_singular_ticks_ += out.platform_singular;
+  max_abs_pref_offset_m_ = std::max(max_abs_pref_offset_m_, std::abs(out.pref_offset_y_m));
 }
 
 std::map<std::string, double> MetricsAccumulator::Finish(const sim::CleverSim& sim,
@@ -67,6 +80,12 @@ std::map<std::string, double> MetricsAccumulator::Finish(const sim::CleverSim& s
   m["tcp_displacement_m"] = (tcp - tcp_start_W_).norm();
   m["tcp_path_length_m"] = tcp_path_m_;
   m["tcp_max_goal_error_m"] = max_tcp_goal_error_m_;
+  m["tcp_max_goal_error_true_m"] = max_tcp_goal_error_true_m_;
+  m["arm_min_limit_margin_rad"] = min_limit_margin_rad_;
+  m["ik_clamped_ticks"] = static_cast<double>(ik_clamped_ticks_);
+  m["ik_step_limited_ticks"] = static_cast<double>(ik_step_limited_ticks_);
+  m["platform_singular_ticks"] = static_cast<double>(platform_singular_ticks_);
+  m["pref_offset_max_abs_m"] = max_abs_pref_offset_m_;
   m["operator_max_force_N"] = max_op_force_N_;
   m["operator_max_torque_Nm"] = max_op_torque_Nm_;
   m["user_max_force_N"] = max_user_force_N_;

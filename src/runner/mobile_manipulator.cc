@@ -3,17 +3,67 @@
 #include <cmath>
 
 #include "clever/calibration/gravity_compensation.h"
+#include "clever/control/axis_mask.h"
 #include "clever/core/error.h"
+#include "clever/sim/arm_chain.h"
 
 namespace clever::runner {
 
 MobileManipulator::MobileManipulator(const scenario::Scenario& s, const sim::CleverSim& sim,
                                      const sim::ArmVector& q_home)
-    : s_(s), sim_(sim), q_home_(q_home) {
+    : s_(s), sim_(sim), q_home_(q_home), q_goal_(q_home) {
   if (s.control.mode != scenario::ControlMode::kHold) {
-    throw InputError(
-        s.source_file, 0, "control.mode",
-        "this build implements mode 'hold' only; guidance and shunting are not wired yet");
+    const auto& g = s.control.guidance;
+    const auto& pc = s.control.platform;
+    const control::AxisMask axes = g.planar ? control::AxisMask::Planar() : control::AxisMask::All();
+    // Configuration errors of the control laws are bad input of the scenario file.
+    try {
+      chain_.emplace(sim::BuildArmChain(sim));
+      control::DlsIk::Params ikp;
+      ikp.q_pref_rad = Eigen::VectorXd(q_home);
+      // One call per control period; the arm bridge enforces the joint speed limit again.
+      ikp.max_joint_step_rad = s.arm_bridge.qd_max_radps / s.control.f_c_hz;
+      ik_.emplace(*chain_, ikp);
+      control::ForceGuidance::Params gp;
+      gp.f_c_hz = s.control.f_c_hz;
+      gp.v_max_mps = g.v_max_mps;
+      gp.omega_max_radps = g.omega_max_radps;
+      gp.F_max_N = g.F_max_N;
+      gp.M_max_Nm = g.M_max_Nm;
+      gp.axes = axes;
+      guidance_.emplace(gp);
+      if (g.law == scenario::GuidanceLaw::kAdmittance) {
+        control::Admittance::Params ap;
+        ap.f_c_hz = s.control.f_c_hz;
+        ap.mass_kg = Eigen::Vector3d::Constant(g.mass_kg);
+        ap.damping_Nspm = Eigen::Vector3d::Constant(g.damping_Ns_per_m);
+        ap.inertia_kgm2 = Eigen::Vector3d::Constant(g.inertia_kgm2);
+        ap.damping_Nmsprad = Eigen::Vector3d::Constant(g.rot_damping_Nms_per_rad);
+        ap.v_max_mps = g.v_max_mps;
+        ap.omega_max_radps = g.omega_max_radps;
+        ap.axes = axes;
+        admittance_.emplace(ap);
+      }
+      compensation_.emplace(control::PlatformCompensation::Params{});
+      control::PlatformController::Params pp;
+      pp.g_P_per_s = pc.g_P_per_s;
+      pp.r_pref_P = Eigen::Vector2d(pc.r_pref_P_m[0], pc.r_pref_P_m[1]);
+      pp.v_lin_max_mps = pc.v_lin_max_mps;
+      pp.v_rot_max_radps = pc.v_rot_max_radps;
+      platform_.emplace(pp);
+      control::Intention::Params ip;
+      ip.rho_per_N2m = s.control.shunting.rho_per_N2m;
+      ip.epsilon_N2m = s.control.shunting.epsilon_N2m;
+      intention_.emplace(ip);
+      control::VirtualPreferredPoint::Params vp;
+      vp.h_m = s.control.shunting.h_m;
+      vp.F_max_N = g.F_max_N;
+      vp.offset_limit_m = s.control.shunting.offset_limit_m;
+      virtual_pref_.emplace(vp);
+    } catch (const InputError& e) {
+      throw InputError(s.source_file, 0, "control", e.what());
+    }
+    X_W_tool_goal_ = sim.X_WTcp();
   }
   // Ideal calibration: the payload model is the MJCF's mass properties of everything distal of the
   // sensor, and the configured sensor bias. (The calibration skill replaces this with an estimate.)
@@ -52,8 +102,93 @@ Wrench MobileManipulator::EstimateUserWrench_P(const ControlInput& in) const {
 
 ControlOutput MobileManipulator::Step(const ControlInput& in) {
   ControlOutput out = last_;
-  out.mode = 0;
   out.user_P = EstimateUserWrench_P(in);
+  if (s_.control.mode == scenario::ControlMode::kHold) {
+    StepHold(in, out);
+  } else {
+    StepGuidance(in, out);
+  }
+  last_ = out;
+  return out;
+}
+
+void MobileManipulator::StepGuidance(const ControlInput& in, ControlOutput& out) {
+  const bool shunting = s_.control.mode == scenario::ControlMode::kShunting;
+  out.mode = shunting ? 2 : 1;
+  const double T = 1.0 / s_.control.f_c_hz;
+  const Wrench& F = out.user_P;
+
+  // Intention (equation 15): kappa near 1 asks for a posture change, and the tool motion is scaled by 1 - kappa.
+  out.kappa = shunting ? intention_->Kappa(F.force_N.y(), F.torque_Nm.z()) : 0.0;
+  if (shunting) {
+    const auto r = virtual_pref_->Step(out.kappa, F.force_N.y());  // equation 16
+    out.pref_offset_y_m = r.delta_r_pref_y_m;
+  }
+
+  // The tool goal in P as the platform stands now (odometry), then one guidance step (equations 1-3).
+  const Transform X_WP_now = PlatformTransform(in.p_W);
+  control::TcpPose goal_P;
+  {
+    const Transform X_P_goal = X_WP_now.inverse() * X_W_tool_goal_;
+    goal_P.r_P = X_P_goal.p;
+    goal_P.A_P = X_P_goal.R;
+  }
+  if (admittance_) {
+    goal_P = admittance_->Step(goal_P, F, 1.0 - out.kappa).next;
+  } else {
+    goal_P = guidance_->Step(goal_P, F, 1.0 - out.kappa).next;
+  }
+  // Where guidance put the tool, in W: it stays there while the platform moves.
+  X_W_tool_goal_ = X_WP_now * Transform{goal_P.A_P, goal_P.r_P};
+
+  // Platform controller (equations 10-14): drive the (virtual) preferred point to the tool.
+  control::PlatformController::Input pin;
+  pin.p_W = in.p_W;
+  pin.r_tool_W = X_W_tool_goal_.p.head<2>();
+  pin.delta_r_pref_P = Eigen::Vector2d(0.0, out.pref_offset_y_m);
+  if (s_.control.platform.enabled) {
+    const auto pr = platform_->Step(pin);
+    out.v_lin_mps = pr.v_lin_mps;
+    out.v_rot_radps = pr.v_rot_radps;
+    out.platform_singular = pr.status != control::PlatformController::Status::kOk;
+  } else {
+    out.v_lin_mps = 0.0;
+    out.v_rot_radps = 0.0;
+  }
+
+  // Compensation of platform motion (equations 4-8), for the motion the platform makes until the arm reaches
+  // the goal: the platform pose at t + 1/f_c predicted from the command just given (unicycle, exact arc).
+  Pose2 p_next = in.p_W;
+  {
+    const double dphi = out.v_rot_radps * T;
+    const double ds = out.v_lin_mps * T;
+    const double chord = std::abs(dphi) < 1e-9 ? ds : ds * std::sin(dphi / 2) / (dphi / 2);
+    p_next.x_m += chord * std::cos(in.p_W.phi_rad + dphi / 2);
+    p_next.y_m += chord * std::sin(in.p_W.phi_rad + dphi / 2);
+    p_next.phi_rad = WrapAngle(in.p_W.phi_rad + dphi);
+  }
+  const auto comp = compensation_->Step(goal_P.r_P.head<2>(), in.p_W, p_next);
+  const control::TcpPose arm_goal_P = control::PlatformCompensation::Apply(comp, goal_P);
+
+  // Inverse kinematics to the goal configuration for the 4 Hz bridge.
+  const auto ik = ik_->Solve(Transform{arm_goal_P.A_P, arm_goal_P.r_P}, Eigen::VectorXd(q_goal_));
+  out.ik_clamped = ik.clamped_to_reach;
+  out.ik_step_limited = ik.step_limited;
+  q_goal_ = ik.q;
+  if (ik.clamped_to_reach) {
+    // Never wind up beyond the reachable: the goal becomes what the arm can reach.
+    const Transform X_P_reached = chain_->ForwardKinematics(ik.q);
+    const Transform X_WP_next = PlatformTransform(p_next);
+    X_W_tool_goal_ = X_WP_next * X_P_reached;
+  }
+  out.q_goal = q_goal_;
+  out.tcp_goal_W = X_W_tool_goal_.p;
+  const Eigen::Vector2d r_pref(s_.control.platform.r_pref_P_m[0], s_.control.platform.r_pref_P_m[1] + out.pref_offset_y_m);
+  out.pref_W = control::PlatformController::PreferredPointInWorld(in.p_W, r_pref);
+}
+
+void MobileManipulator::StepHold(const ControlInput& in, ControlOutput& out) const {
+  out.mode = 0;
   // Arm: home posture plus the scripted joint motions.
   out.q_goal = q_home_;
   // Windows are whole physics ticks [start, start + duration), compared as integers.
@@ -82,8 +217,6 @@ ControlOutput MobileManipulator::Step(const ControlInput& in) {
   const Eigen::Vector3d r_pref_P(s_.control.platform.r_pref_P_m[0],
                                  s_.control.platform.r_pref_P_m[1], 0.0);
   out.pref_W = (X_WP * r_pref_P).head<2>();
-  last_ = out;
-  return out;
 }
 
 }  // namespace clever::runner

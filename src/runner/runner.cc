@@ -1,5 +1,6 @@
 #include "clever/runner/runner.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -182,6 +183,9 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
   limiter.Reset();
   bool stop_requested = false;
   std::int64_t tick = 0;
+  sensors::WheelRates wheel_rate_cmd;
+  std::array<double, 2> wheel_angle_ref = sim.WheelEncoders_rad();
+  constexpr double kWheelPositionGain_per_s = 20.0;
 
   auto log_row = [&](std::int64_t k) {
     row.Clear();
@@ -284,8 +288,16 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
       metrics.OnPlatformCommand(ctrl_out, limiter.status().any());
       ctrl_out.v_lin_mps = v.v_lin_mps;
       ctrl_out.v_rot_radps = v.v_rot_radps;
-      const sensors::WheelRates w = wheels.ToWheelRates(v);
-      sim.SetWheelVelocities(w.left_radps, w.right_radps);
+      wheel_rate_cmd = wheels.ToWheelRates(v);
+    }
+    // The wheel servos follow the integrated wheel angle of the command (velocity feed-forward plus a
+    // position loop), so a standing platform holds its place against a push like a braked drive.
+    {
+      const auto enc = sim.WheelEncoders_rad();
+      wheel_angle_ref[0] += wheel_rate_cmd.left_radps * dt;
+      wheel_angle_ref[1] += wheel_rate_cmd.right_radps * dt;
+      sim.SetWheelVelocities(wheel_rate_cmd.left_radps + kWheelPositionGain_per_s * (wheel_angle_ref[0] - enc[0]),
+                             wheel_rate_cmd.right_radps + kWheelPositionGain_per_s * (wheel_angle_ref[1] - enc[1]));
     }
 
     // The operator's hand, every physics tick.
@@ -298,6 +310,7 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
     sim.SetTcpWrench_W(hand_W.force_N, hand_W.torque_Nm);
 
     sim.SetArmGoal(arm_bridge.Setpoint(tick + 1));
+    sim.SetArmGoalVelocity(arm_bridge.SetpointVelocity(tick));
     sim.Step();
 
     const auto& st = monitor.Check(sim.data());
@@ -318,7 +331,7 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
     if (done % log_ticks == 0 && traj) log_row(done);
     if (state_file && done % state_ticks == 0) state_file->Append(sim.data());
     emit_frame(done);
-    if (done % control_ticks == 0) metrics.OnControlPeriodEnd(sim, ctrl_out);
+    if (done % control_ticks == 0) metrics.OnControlPeriodEnd(sim, odometry.pose(), ctrl_out);
   }
 
   result.steps = static_cast<long>(tick);

@@ -43,6 +43,11 @@ ArmCommandResult ArmBridge::Command(const Vector7& q_goal, std::int64_t now_tick
   return r;
 }
 
+ArmBridge::Vector7 ArmBridge::SetpointVelocity(std::int64_t tick) const {
+  if (tick >= end_tick_ || tick < start_tick_) return Vector7::Zero();
+  return (goal_ - start_) / (static_cast<double>(end_tick_ - start_tick_) * params_.tick_period_s);
+}
+
 ArmBridge::Vector7 ArmBridge::Setpoint(std::int64_t tick) const {
   if (tick >= end_tick_) return goal_;
   if (tick <= start_tick_) return start_;

@@ -101,6 +101,7 @@ void CleverSim::Reset(const Pose2& base_pose_W, const ArmVector* arm_q_rad) {
     d->qpos[arm_qpos_adr_[i]] = arm[i];
   }
   SetArmGoal(arm);
+  arm_qd_ref_.setZero();
   SetWheelVelocities(0, 0);
   tcp_force_W_.setZero();
   tcp_moment_W_.setZero();
@@ -214,8 +215,12 @@ void CleverSim::Step() {
   mjData* d = data_.get();
   // The arm's servos hold position like geared modules with gravity compensation: feed forward the
   // bias forces (gravity, Coriolis) of the arm dofs, computed by the last step.
-  for (int i = 0; i < kArmDof; ++i)
-    d->qfrc_applied[arm_dof_adr_[i]] = d->qfrc_bias[arm_dof_adr_[i]];
+  // bias forces (gravity, Coriolis) of the arm dofs, computed by the last step, and the damping force
+  // of the commanded joint velocity (velocity feed-forward).
+  for (int i = 0; i < kArmDof; ++i) {
+    const int dof = arm_dof_adr_[i];
+    d->qfrc_applied[dof] = d->qfrc_bias[dof] + m->dof_damping[dof] * arm_qd_ref_[i];
+  }
   // xfrc_applied acts at the body's centre of mass: move the hand's moment from the TCP there.
   const Eigen::Vector3d p_tcp(d->site_xpos + 3 * tcp_site_);
   const Eigen::Vector3d p_com(d->xipos + 3 * gripper_body_);

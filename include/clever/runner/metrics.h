@@ -18,7 +18,9 @@ class MetricsAccumulator {
   void OnPlatformCommand(const ControlOutput& out, bool limited);
   void OnStep(const sim::CleverSim& sim, const Pose2& odometry_W, bool ft_saturated,
               const Wrench& hand_W);
-  void OnControlPeriodEnd(const sim::CleverSim& sim, const ControlOutput& out);
+  /// At the end of a control period the TCP should be where the last control tick's goal put it. Measured
+  /// as the controllers see it (odometry and arm kinematics) and against ground truth (adds odometry drift).
+  void OnControlPeriodEnd(const sim::CleverSim& sim, const Pose2& odometry_W, const ControlOutput& out);
   std::map<std::string, double> Finish(const sim::CleverSim& sim, const Pose2& odometry_W,
                                        const MobileManipulator& controller);
   const std::vector<std::string>& warnings() const { return warnings_; }
@@ -32,7 +34,10 @@ class MetricsAccumulator {
   double max_user_force_N_ = 0, max_user_torque_Nm_ = 0;
   double max_abs_v_lin_ = 0, max_abs_v_rot_ = 0;
   double max_odometry_error_m_ = 0;
-  double max_tcp_goal_error_m_ = 0;
+  double max_tcp_goal_error_m_ = 0, max_tcp_goal_error_true_m_ = 0;
+  double min_limit_margin_rad_ = 1e9;
+  long ik_step_limited_ticks_ = 0, ik_clamped_ticks_ = 0, platform_singular_ticks_ = 0;
+  double max_abs_pref_offset_m_ = 0;
   double max_abs_kappa_ = 0;
   long arm_position_clamps_ = 0, arm_velocity_clamps_ = 0, arm_refusals_ = 0, platform_limited_ = 0;
   long ft_saturated_steps_ = 0;

@@ -6,7 +6,17 @@
 #include <Eigen/Core>
 #include <cstdint>
 
+#include <memory>
+#include <optional>
+
 #include "clever/calibration/payload_model.h"
+#include "clever/control/admittance.h"
+#include "clever/control/dls_ik.h"
+#include "clever/control/force_guidance.h"
+#include "clever/control/intention.h"
+#include "clever/control/platform_compensation.h"
+#include "clever/control/platform_controller.h"
+#include "clever/control/serial_chain.h"
 #include "clever/core/types.h"
 #include "clever/scenario/scenario.h"
 #include "clever/sim/clever_sim.h"
@@ -30,7 +40,11 @@ struct ControlOutput {
   Eigen::Vector2d pref_W = Eigen::Vector2d::Zero();
   Wrench user_P;  ///< estimated user wrench, in P, about the TCP
   double kappa = 0.0;
-  int mode = 0;  ///< 0 hold, 1 guidance, 2 shunting
+  double pref_offset_y_m = 0.0;  ///< the virtual preferred point's sideways offset (equation 16)
+  int mode = 0;                  ///< 0 hold, 1 guidance, 2 shunting
+  bool ik_clamped = false;       ///< the TCP goal was out of reach and was clamped to the reachable
+  bool ik_step_limited = false;  ///< the joint speed limit kept the arm from reaching the goal this period
+  bool platform_singular = false;
 };
 
 class MobileManipulator {
@@ -44,12 +58,26 @@ class MobileManipulator {
 
  private:
   Wrench EstimateUserWrench_P(const ControlInput& in) const;
+  void StepHold(const ControlInput& in, ControlOutput& out) const;
+  void StepGuidance(const ControlInput& in, ControlOutput& out);
 
   const scenario::Scenario& s_;
   const sim::CleverSim& sim_;
   sim::ArmVector q_home_;
   calibration::PayloadParams payload_;
   ControlOutput last_;
+
+  // Guidance and shunting (sections 4.1-4.6).
+  std::optional<control::SerialChain> chain_;
+  std::optional<control::DlsIk> ik_;
+  std::optional<control::ForceGuidance> guidance_;
+  std::optional<control::Admittance> admittance_;
+  std::optional<control::PlatformCompensation> compensation_;
+  std::optional<control::PlatformController> platform_;
+  std::optional<control::Intention> intention_;
+  std::optional<control::VirtualPreferredPoint> virtual_pref_;
+  Transform X_W_tool_goal_;   ///< where guidance has put the tool, in W (through odometry)
+  sim::ArmVector q_goal_;
 };
 
 }  // namespace clever::runner

@@ -73,6 +73,9 @@ class CleverSim {
 
   // --- commands (held until changed) ---
   void SetArmGoal(const ArmVector& q_rad);
+  /// Velocity feed-forward of the arm servos: the joints' viscous damping does not resist the commanded
+  /// motion (a servo's velocity loop tracks the reference velocity). Zero holds still.
+  void SetArmGoalVelocity(const ArmVector& qd_radps) { arm_qd_ref_ = qd_radps; }
   void SetWheelVelocities(double left_radps, double right_radps);
   void SetGripperOpening(double per_finger_m);
   /// A hand's wrench at the TCP: force in W, moment in W about the TCP.
@@ -104,6 +107,7 @@ class CleverSim {
   std::array<int, kArmDof> arm_qpos_adr_{}, arm_dof_adr_{}, arm_act_{};
   int home_key_ = -1;
 
+  ArmVector arm_qd_ref_ = ArmVector::Zero();
   Eigen::Vector3d tcp_force_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d tcp_moment_W_ = Eigen::Vector3d::Zero();
 };
