@@ -45,8 +45,13 @@ VideoEncoder::VideoEncoder(std::string path, const VideoSettings& settings)
     throw InputError("VideoEncoder: frame size " + size +
                      " is not allowed; H.264 in yuv420p needs a positive, even width and height");
   }
-  if (settings.fps <= 0)
-    throw InputError("VideoEncoder: fps is " + std::to_string(settings.fps) + ", expected > 0");
+  if (settings.fps <= 0 || settings.fps_den <= 0) {
+    throw InputError("VideoEncoder: fps is " + std::to_string(settings.fps) + "/" +
+                     std::to_string(settings.fps_den) + ", expected > 0");
+  }
+  const std::string rate =
+      std::to_string(settings.fps) +
+      (settings.fps_den == 1 ? std::string() : "/" + std::to_string(settings.fps_den));
   if (path_.empty()) throw InputError("VideoEncoder: empty output path");
   partial_path_ = path_ + ".partial";
   log_path_ = path_ + ".ffmpeg.log";
@@ -64,7 +69,7 @@ VideoEncoder::VideoEncoder(std::string path, const VideoSettings& settings)
                                    "-s",
                                    size,
                                    "-r",
-                                   std::to_string(settings.fps),
+                                   rate,
                                    "-i",
                                    "-",
                                    "-c:v",

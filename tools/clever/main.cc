@@ -15,6 +15,7 @@
 #include "clever/runner/trajectory_log.h"
 #include "clever/scenario/scenario_fields.h"
 #include "clever/scenario/scenario_loader.h"
+#include "render_commands.h"
 #include "sweep_command.h"
 
 namespace fs = std::filesystem;
@@ -102,6 +103,12 @@ int main(int argc, char** argv) {
   run->add_option("--out", run_out, "output directory (default runs/<scenario>/)");
   run->add_option("--set", run_sets, "override a scenario key: key.path=value (repeatable)");
   run->add_flag("--quiet", run_quiet, "print only failures");
+  cli::VideoCliOptions run_video;
+  cli::AddVideoOptions(run, &run_video);
+
+  // render
+  cli::RenderCliOptions render_opts;
+  auto* render_cmd = cli::AddRenderCommand(&app, &render_opts);
 
   // validate
   auto* validate =
@@ -159,9 +166,14 @@ int main(int argc, char** argv) {
       runner::RunOptions opt;
       opt.out_dir = out;
       opt.quiet = run_quiet;
+      const cli::RecordingPtr recording = cli::AttachRecording(run_video, s, &opt);
       const runner::RunResult r = runner::Run(s, opt);
       if (!run_quiet || !r.passed) PrintResult(s, r, out);
-      return r.passed ? kExitOk : kExitFailed;
+      const int code = r.passed ? kExitOk : kExitFailed;
+      return recording ? cli::ReportRecording(*recording, r, run_quiet, code) : code;
+    }
+    if (*render_cmd) {
+      return cli::RunRenderCommand(render_opts);
     }
     if (*validate) {
       const scenario::Scenario s = scenario::LoadScenario(val_file, val_sets);

@@ -12,12 +12,13 @@ struct VideoSettings {
   int width = 640;   ///< Must be even (yuv420p): odd sizes are refused, not rounded.
   int height = 480;  ///< Must be even.
   int fps = 30;
+  int fps_den = 1;  ///< The frame rate is fps / fps_den frames/s, e.g. 1000/33 for one every 33 ms.
   int crf = 23;
   std::string preset = "veryfast";
   std::string ffmpeg = "ffmpeg";  ///< Program name (looked up in PATH) or path.
 };
 
-/// Runs `ffmpeg -f rawvideo -pix_fmt rgb24 -s WxH -r FPS -i - -c:v libx264 -preset P -pix_fmt
+/// Runs `ffmpeg -f rawvideo -pix_fmt rgb24 -s WxH -r FPS[/DEN] -i - -c:v libx264 -preset P -pix_fmt
 /// yuv420p -crf C -f mp4 PATH.partial` (exec'd directly, no shell) and streams frames to its
 /// standard input. Finish() waits for ffmpeg, checks its exit status and renames PATH.partial to
 /// PATH, so a file at PATH is always complete. Destroyed without Finish(), it stops ffmpeg and

@@ -1,0 +1,327 @@
+#include "clever/render/run_recorder.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numeric>
+#include <sstream>
+#include <utility>
+
+#include "clever/core/error.h"
+
+namespace clever::render {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr Rgba kOperatorRgba{0.9f, 0.1f, 0.1f, 1.0f};
+constexpr Rgba kUserRgba{0.1f, 0.8f, 0.2f, 1.0f};
+constexpr Rgba kPreferredRgba{1.0f, 0.85f, 0.0f, 1.0f};
+constexpr Rgba kPlatformTrailRgba{0.1f, 0.35f, 1.0f, 1.0f};
+constexpr Rgba kTcpTrailRgba{1.0f, 0.5f, 0.0f, 1.0f};
+
+std::string Fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
+  return buf;
+}
+
+/// `dir/video.mp4` -> `dir/video.partial.mp4`.
+std::string PartialName(const std::string& path) {
+  const fs::path p(path);
+  return (p.parent_path() / (p.stem().string() + ".partial" + p.extension().string())).string();
+}
+
+}  // namespace
+
+FrameTiming FrameTimingForPeriod(std::int64_t period_ticks, double timestep_s) {
+  if (period_ticks < 1 || !(timestep_s > 0)) {
+    throw InputError("frame period of " + std::to_string(period_ticks) + " ticks of " +
+                     std::to_string(timestep_s) + " s: expected at least one tick of > 0 s");
+  }
+  // rate = 1 / (period * dt) as a fraction over microseconds: exact for timesteps that are whole
+  // microseconds, which the scenario's timestep bounds (0.1 to 10 ms) make the usual case.
+  const long long frame_us = std::llround(static_cast<double>(period_ticks) * timestep_s * 1e6);
+  long long num = 1000000, den = std::max<long long>(1, frame_us);
+  const long long g = std::gcd(num, den);
+  num /= g;
+  den /= g;
+  FrameTiming t;
+  t.period_ticks = period_ticks;
+  t.rate_num = static_cast<int>(num);
+  t.rate_den = static_cast<int>(den);
+  return t;
+}
+
+FrameTiming FrameTimingFor(double fps, double timestep_s) {
+  if (!(fps > 0) || !std::isfinite(fps))
+    throw InputError("frame rate " + std::to_string(fps) + ": expected a number > 0");
+  if (!(timestep_s > 0)) throw InputError("timestep " + std::to_string(timestep_s) + " s");
+  const std::int64_t period = std::max<std::int64_t>(1, std::llround(1.0 / (fps * timestep_s)));
+  return FrameTimingForPeriod(period, timestep_s);
+}
+
+CameraMode CameraFromName(const std::string& name) {
+  if (name == "follow") return CameraMode::Follow("base");
+  if (name == "top") return CameraMode::Top("base");
+  return CameraMode::Named(name);
+}
+
+void CheckCamera(const mjModel* m, const CameraMode& camera) {
+  if (camera.kind == CameraMode::Kind::kNamed) {
+    if (mj_name2id(m, mjOBJ_CAMERA, camera.name.c_str()) >= 0) return;
+    std::string names;
+    for (int i = 0; i < m->ncam; ++i) {
+      const char* n = mj_id2name(m, mjOBJ_CAMERA, i);
+      if (n == nullptr) continue;
+      names += (names.empty() ? "" : ", ") + std::string(n);
+    }
+    throw InputError("--camera", 0, "",
+                     "unknown camera '" + camera.name +
+                         "': expected follow, top or a camera of "
+                         "the model (" +
+                         (names.empty() ? "it has none" : names) + ")");
+  }
+  if (!camera.name.empty() && mj_name2id(m, mjOBJ_BODY, camera.name.c_str()) < 0) {
+    throw InputError("--camera", 0, "", "the model has no body '" + camera.name + "' to follow");
+  }
+}
+
+Quality QualityFromName(const std::string& name) {
+  if (name == "draft") return Quality::kDraft;
+  if (name == "high") return Quality::kHigh;
+  throw InputError("--quality", 0, "", "'" + name + "': expected draft or high");
+}
+
+std::string ModeName(int mode) {
+  switch (mode) {
+    case 0:
+      return "hold";
+    case 1:
+      return "guidance";
+    case 2:
+      return "shunting";
+    default:
+      return "mode " + std::to_string(mode);
+  }
+}
+
+FrameQuantities QuantitiesFrom(const runner::FrameContext& f) {
+  FrameQuantities q;
+  q.t_s = f.t_s;
+  if (f.control != nullptr) {
+    q.has_control = true;
+    q.mode = f.control->mode;
+    q.kappa = f.control->kappa;
+    q.v_lin_mps = f.control->v_lin_mps;
+    q.v_rot_radps = f.control->v_rot_radps;
+    q.user_force_P = f.control->user_P.force_N;
+    q.pref_W = f.control->pref_W;
+  }
+  q.has_operator = true;
+  q.operator_force_W = f.operator_W.force_N;
+  return q;
+}
+
+// --- OverlayBuilder ---
+
+OverlayBuilder::OverlayBuilder(const mjModel* m, const OverlaySwitches& switches)
+    : switches_(switches) {
+  base_body_ = mj_name2id(m, mjOBJ_BODY, "base");
+  tcp_site_ = mj_name2id(m, mjOBJ_SITE, "tcp");
+  if (base_body_ < 0 || tcp_site_ < 0) {
+    throw InputError(
+        "overlays need a body 'base' and a site 'tcp' in the model (see "
+        "models/README.md)");
+  }
+}
+
+void OverlayBuilder::Append(std::vector<Eigen::Vector3d>* trail, const Eigen::Vector3d& p) {
+  if (!trail->empty() && (trail->back() - p).norm() < kMinSpacing_m) return;
+  trail->push_back(p);
+  if (trail->size() > kMaxPoints) {
+    std::vector<Eigen::Vector3d> thin;
+    thin.reserve(trail->size() / 2 + 1);
+    for (std::size_t i = 0; i < trail->size(); i += 2) thin.push_back((*trail)[i]);
+    if (thin.back() != trail->back()) thin.push_back(trail->back());
+    trail->swap(thin);
+  }
+}
+
+void OverlayBuilder::AddTrailPoints(const mjData* d) {
+  const double* pb = d->xpos + 3 * base_body_;
+  const double* pt = d->site_xpos + 3 * tcp_site_;
+  Append(&platform_trail_W_, Eigen::Vector3d(pb[0], pb[1], kTrailHeight_m));
+  Append(&tcp_trail_W_, Eigen::Vector3d(pt[0], pt[1], kTrailHeight_m));
+}
+
+Overlay OverlayBuilder::Build(const mjData* d, const FrameQuantities& q) const {
+  Overlay o;
+  o.show_arrows = switches_.arrows;
+  o.show_markers = switches_.preferred;
+  o.show_polylines = switches_.trails;
+  o.show_text = switches_.text;
+  const Eigen::Vector3d p_tcp_W(d->site_xpos + 3 * tcp_site_);
+  const double* pb = d->xpos + 3 * base_body_;
+  if (switches_.arrows) {
+    if (q.has_operator) {
+      Arrow a;
+      a.from_W = p_tcp_W;
+      a.vector_W = q.operator_force_W;
+      a.rgba = kOperatorRgba;
+      a.label = "F_op " + Fixed(q.operator_force_W.norm(), 1) + " N";
+      o.arrows.push_back(a);
+    }
+    if (q.has_control) {
+      // P turns with the platform's true yaw, as drawn (heading of the base body's x axis).
+      const double* R = d->xmat + 9 * base_body_;
+      const double yaw = std::atan2(R[3], R[0]);
+      const double c = std::cos(yaw), s = std::sin(yaw);
+      const Eigen::Vector3d& f = q.user_force_P;
+      Arrow a;
+      a.from_W = p_tcp_W;
+      a.vector_W = Eigen::Vector3d(c * f.x() - s * f.y(), s * f.x() + c * f.y(), f.z());
+      a.rgba = kUserRgba;
+      a.label = "F_user " + Fixed(f.norm(), 1) + " N";
+      o.arrows.push_back(a);
+    }
+  }
+  if (switches_.preferred && q.has_control) {
+    Marker m;
+    m.pos_W = Eigen::Vector3d(q.pref_W.x(), q.pref_W.y(), 0.03);
+    m.radius_m = 0.03;
+    m.rgba = kPreferredRgba;
+    o.markers.push_back(m);
+  }
+  if (switches_.trails) {
+    Polyline platform;
+    platform.points_W = platform_trail_W_;
+    platform.points_W.emplace_back(pb[0], pb[1], kTrailHeight_m);
+    platform.rgba = kPlatformTrailRgba;
+    platform.width_m = 0.02;
+    Polyline tcp;
+    tcp.points_W = tcp_trail_W_;
+    tcp.points_W.emplace_back(p_tcp_W.x(), p_tcp_W.y(), kTrailHeight_m);
+    tcp.rgba = kTcpTrailRgba;
+    tcp.width_m = 0.02;
+    o.polylines = {platform, tcp};
+  }
+  if (switches_.text) {
+    o.text_lines.push_back("t      " + Fixed(q.t_s, 2) + " s");
+    if (q.has_control) {
+      o.text_lines.push_back("mode   " + ModeName(q.mode));
+      o.text_lines.push_back("kappa  " + Fixed(q.kappa, 2));
+      o.text_lines.push_back("v_lin  " + Fixed(q.v_lin_mps, 3) + " m/s");
+      o.text_lines.push_back("v_rot  " + Fixed(q.v_rot_radps, 3) + " rad/s");
+    }
+  }
+  return o;
+}
+
+// --- RunRecorder ---
+
+RunRecorder::RunRecorder(const RecorderOptions& options, double timestep_s) : options_(options) {
+  const RenderSettings& r = options.render;
+  if (options.video_path.empty() && options.frames_dir.empty())
+    throw InputError("RunRecorder: neither a video path nor a frames directory");
+  if (r.width < 16 || r.width > 3840 || r.height < 16 || r.height > 2160 || r.width % 2 != 0 ||
+      r.height % 2 != 0) {
+    throw InputError("--size", 0, "",
+                     std::to_string(r.width) + "x" + std::to_string(r.height) +
+                         ": expected an even width in [16, 3840] and an even height in [16, "
+                         "2160] (H.264 in yuv420p needs even sizes)");
+  }
+  if (!(options.fps > 0) || options.fps > 1000) {
+    throw InputError("--fps", 0, "",
+                     std::to_string(options.fps) + ": expected a number in (0, 1000]");
+  }
+  video_timing_ = options.video_period_ticks > 0
+                      ? FrameTimingForPeriod(options.video_period_ticks, timestep_s)
+                      : FrameTimingFor(options.fps, timestep_s);
+  if (!options.frames_dir.empty()) {
+    if (!(options.every_s > 0)) {
+      throw InputError("--every", 0, "",
+                       std::to_string(options.every_s) + ": expected seconds > 0");
+    }
+    still_timing_ = FrameTimingFor(1.0 / options.every_s, timestep_s);
+    stills_ = std::make_unique<PngWriter>(options.frames_dir, r.width, r.height);
+  }
+  if (!options.video_path.empty()) {
+    partial_video_path_ = PartialName(options.video_path);
+    // A stale video of an earlier run must not pass for this one's.
+    fs::remove(options.video_path);
+    fs::remove(partial_video_path_);
+    const fs::path parent = fs::path(options.video_path).parent_path();
+    if (!parent.empty()) fs::create_directories(parent);
+    VideoSettings vs;
+    vs.width = r.width;
+    vs.height = r.height;
+    vs.fps = video_timing_.rate_num;
+    vs.fps_den = video_timing_.rate_den;
+    encoder_ = std::make_unique<VideoEncoder>(partial_video_path_, vs);
+  }
+}
+
+RunRecorder::~RunRecorder() = default;
+
+std::int64_t RunRecorder::callback_period_ticks() const {
+  if (encoder_ && stills_) return std::gcd(video_timing_.period_ticks, still_timing_.period_ticks);
+  return encoder_ ? video_timing_.period_ticks : still_timing_.period_ticks;
+}
+
+void RunRecorder::OnFrame(const runner::FrameContext& f) {
+  const bool video = encoder_ && f.tick % video_timing_.period_ticks == 0;
+  const bool still = stills_ && f.tick % still_timing_.period_ticks == 0;
+  AddState(f.model, f.data, QuantitiesFrom(f), video, still);
+}
+
+void RunRecorder::AddState(const mjModel* m, const mjData* d, const FrameQuantities& q,
+                           bool video_frame, bool still) {
+  if (finished_) throw RunError("RunRecorder::AddState after Finish()");
+  if (!renderer_) {
+    CheckCamera(m, options_.render.camera);
+    overlay_ = std::make_unique<OverlayBuilder>(m, options_.overlays);
+    renderer_ = std::make_unique<SceneRenderer>(m, options_.render);
+    model_ = m;
+  } else if (m != model_) {
+    throw InputError("RunRecorder: frames of another model");
+  }
+  overlay_->AddTrailPoints(d);
+  video_frame = video_frame && encoder_ != nullptr;
+  still = still && stills_ != nullptr;
+  if (!video_frame && !still) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  renderer_->Render(d, overlay_->Build(d, q), &rgb_);
+  dropped_geoms_ = std::max(dropped_geoms_, renderer_->dropped_overlay_geoms());
+  if (video_frame) encoder_->AddFrame(rgb_);
+  if (still) stills_->Write(rgb_);
+  render_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void RunRecorder::Finish(bool complete) {
+  if (finished_) return;
+  finished_ = true;
+  if (!encoder_) return;
+  try {
+    video_frames_ = encoder_->frames_written();
+    if (video_frames_ == 0) {
+      encoder_.reset();  // removes the partial file
+      error_ = "no video frame was rendered";
+      return;
+    }
+    encoder_->Finish();  // now a complete file at partial_video_path_
+    encoder_.reset();
+    if (complete) {
+      fs::rename(partial_video_path_, options_.video_path);
+      video_written_ = options_.video_path;
+    } else {
+      video_written_ = partial_video_path_;
+    }
+  } catch (const std::exception& e) {
+    encoder_.reset();
+    error_ = e.what();
+  }
+}
+
+}  // namespace clever::render

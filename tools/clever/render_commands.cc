@@ -1,0 +1,261 @@
+#include "render_commands.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <regex>
+
+#include "clever/core/error.h"
+
+#if CLEVER_WITH_RENDER
+#include "clever/render/replay.h"
+#include "clever/render/run_recorder.h"
+#include "clever/sim/clever_sim.h"
+#endif
+
+namespace clever::cli {
+
+#if CLEVER_WITH_RENDER
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string Fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
+  return buf;
+}
+
+}  // namespace
+
+namespace {
+
+/// The scenario's render: section with the command line's overrides; checks what needs no model.
+render::RecorderOptions MakeRecorderOptions(const scenario::RenderSettings& yaml,
+                                            const VideoCliOptions& cli) {
+  render::RecorderOptions o;
+  o.video_path = cli.video;
+  o.frames_dir = cli.frames_dir;
+  if (!std::isnan(cli.every_s) && cli.frames_dir.empty())
+    throw InputError("--every", 0, "", "needs --frames DIR");
+  if (!cli.frames_dir.empty()) {
+    o.every_s = std::isnan(cli.every_s) ? 1.0 : cli.every_s;
+    if (!(o.every_s > 0) || !std::isfinite(o.every_s))
+      throw InputError("--every", 0, "", Fixed(cli.every_s, 3) + ": expected seconds > 0");
+  }
+  o.fps = yaml.fps;
+  if (!std::isnan(cli.fps)) {
+    if (!(cli.fps > 0) || !std::isfinite(cli.fps))
+      throw InputError("--fps", 0, "", Fixed(cli.fps, 3) + ": expected frames per second > 0");
+    o.fps = cli.fps;
+  }
+  o.render.width = yaml.width;
+  o.render.height = yaml.height;
+  if (!cli.size.empty()) {
+    static const std::regex kSize("([0-9]{1,5})x([0-9]{1,5})");
+    std::smatch m;
+    if (!std::regex_match(cli.size, m, kSize))
+      throw InputError("--size", 0, "", "'" + cli.size + "': expected WIDTHxHEIGHT, e.g. 1280x720");
+    o.render.width = std::stoi(m[1].str());
+    o.render.height = std::stoi(m[2].str());
+  }
+  const int w = o.render.width, h = o.render.height;
+  if (w % 2 != 0 || h % 2 != 0 || w < 16 || h < 16 || w > 3840 || h > 2160) {
+    throw InputError("--size", 0, "",
+                     std::to_string(w) + "x" + std::to_string(h) +
+                         ": expected an even width in [16, 3840] and an even height in [16, 2160]"
+                         " (H.264 in yuv420p needs even sizes)");
+  }
+  o.render.quality = render::QualityFromName(cli.quality.empty() ? yaml.quality : cli.quality);
+  o.render.camera = render::CameraFromName(cli.camera.empty() ? yaml.camera : cli.camera);
+  o.overlays.arrows = yaml.wrench_arrows;
+  o.overlays.preferred = yaml.preferred_point;
+  o.overlays.trails = yaml.trails;
+  o.overlays.text = yaml.text_panel;
+  for (const std::string& k : cli.no_overlay) {
+    if (k == "arrows") {
+      o.overlays.arrows = false;
+    } else if (k == "preferred") {
+      o.overlays.preferred = false;
+    } else if (k == "trails") {
+      o.overlays.trails = false;
+    } else if (k == "text") {
+      o.overlays.text = false;
+    } else {
+      throw InputError("--no-overlay", 0, "",
+                       "'" + k + "': expected arrows, preferred, trails or text");
+    }
+  }
+  return o;
+}
+
+std::string TimingText(const render::FrameTiming& t, double dt, double asked_fps) {
+  std::string s = Fixed(t.effective_fps(), 2) + " fps (a frame every " +
+                  std::to_string(t.period_ticks) + " ticks of " + Fixed(dt * 1e3, 3) + " ms";
+  if (std::abs(t.effective_fps() - asked_fps) > 1e-9 * asked_fps)
+    s += "; the nearest whole number of ticks to the asked " + Fixed(asked_fps, 2) + " fps";
+  return s + ")";
+}
+
+void PrintOutputs(const render::RunRecorder& rec, const render::RecorderOptions& o, double dt,
+                  std::ostream& out) {
+  if (!o.video_path.empty()) {
+    if (!rec.error().empty()) {
+      out << "  video: NOT written: " << rec.error() << "\n";
+    } else if (rec.video_written_path() != o.video_path) {
+      out << "  video: the run failed; its frames up to the failure are in "
+          << rec.video_written_path() << " (" << rec.video_frames() << " frames), no "
+          << o.video_path << "\n";
+    } else {
+      out << "  video: " << o.video_path << ", " << rec.video_frames() << " frames "
+          << o.render.width << "x" << o.render.height << " at "
+          << TimingText(rec.video_timing(), dt, o.fps) << "\n";
+    }
+  }
+  if (!o.frames_dir.empty()) {
+    out << "  stills: " << rec.stills_written() << " PNGs in " << o.frames_dir << ", one every "
+        << Fixed(static_cast<double>(rec.still_timing().period_ticks) * dt, 3) << " s\n";
+  }
+  if (rec.dropped_overlay_geoms() > 0) {
+    out << "  warning: up to " << rec.dropped_overlay_geoms()
+        << " overlay geoms a frame did not fit in the scene\n";
+  }
+}
+
+}  // namespace
+
+class Recording {
+ public:
+  Recording(const render::RecorderOptions& o, double dt)
+      : options(o), dt_s(dt), start(Clock::now()), recorder(o, dt) {}
+  render::RecorderOptions options;
+  double dt_s;
+  Clock::time_point start;
+  render::RunRecorder recorder;
+};
+
+void RecordingDeleter::operator()(Recording* r) const { delete r; }
+
+void AddVideoOptions(CLI::App* command, VideoCliOptions* o) {
+  command->add_option("--video", o->video, "render while running: write an H.264 MP4 here");
+  command->add_option("--fps", o->fps,
+                      "video frames per second (default render.fps, 30); the nearest whole "
+                      "number of physics ticks a frame is used and reported");
+  command->add_option("--size", o->size, "frame size WIDTHxHEIGHT, even (default 640x480)");
+  command->add_option("--camera", o->camera,
+                      "follow, top or a camera of the model (default render.camera, follow)");
+  command->add_option("--quality", o->quality,
+                      "draft (no shadows, reflections, multisampling) or high");
+  command
+      ->add_option("--no-overlay", o->no_overlay,
+                   "switch an overlay off: arrows, preferred, trails, text (repeatable, or "
+                   "comma-separated)")
+      ->delimiter(',');
+  command->add_option("--frames", o->frames_dir, "write PNG stills into this directory");
+  command->add_option("--every", o->every_s, "with --frames: a still every SECONDS (default 1)");
+}
+
+RecordingPtr AttachRecording(const VideoCliOptions& cli, const scenario::Scenario& s,
+                             runner::RunOptions* options) {
+  if (cli.video.empty() && cli.frames_dir.empty()) {
+    if (!std::isnan(cli.every_s)) throw InputError("--every", 0, "", "needs --frames DIR");
+    if (!std::isnan(cli.every_s) || !std::isnan(cli.fps) || !cli.size.empty() ||
+        !cli.camera.empty() || !cli.quality.empty() || !cli.no_overlay.empty()) {
+      throw InputError("--video/--frames", 0, "",
+                       "rendering options given without --video FILE or --frames DIR");
+    }
+    return nullptr;
+  }
+  const render::RecorderOptions o = MakeRecorderOptions(s.render, cli);
+  if (o.render.camera.kind == render::CameraMode::Kind::kNamed) {
+    const sim::CleverSim probe(s.model_path, s.timestep_s);  // the camera must exist before a run
+    render::CheckCamera(probe.model(), o.render.camera);
+  }
+  RecordingPtr rec(new Recording(o, s.timestep_s));
+  render::RunRecorder* r = &rec->recorder;
+  options->frame_period_ticks = r->callback_period_ticks();
+  options->on_frame = [r](const runner::FrameContext& f) { r->OnFrame(f); };
+  options->on_finish = [r](bool complete) { r->Finish(complete); };
+  return rec;
+}
+
+int ReportRecording(const Recording& rec, const runner::RunResult& result, bool quiet,
+                    int exit_code) {
+  const double wall = std::chrono::duration<double>(Clock::now() - rec.start).count();
+  const bool failed = !rec.recorder.error().empty();
+  if (quiet && !failed && result.passed) return exit_code;
+  PrintOutputs(rec.recorder, rec.options, rec.dt_s, std::cout);
+  std::cout << "  with rendering: " << Fixed(result.sim_time_s, 3) << " s simulated in "
+            << Fixed(wall, 3) << " s wall (" << Fixed(wall > 0 ? result.sim_time_s / wall : 0.0, 2)
+            << "x real time; rendering " << Fixed(rec.recorder.render_seconds(), 3) << " s)\n";
+  return failed ? 1 : exit_code;
+}
+
+CLI::App* AddRenderCommand(CLI::App* app, RenderCliOptions* o) {
+  auto* cmd = app->add_subcommand(
+      "render", "re-render a recorded run (RUN_DIR/state.bin) to a video or stills, no simulation");
+  cmd->add_option("RUN_DIR", o->run_dir, "output directory of `clever run`")->required();
+  cmd->add_option("--model", o->model,
+                  "the run's model file (default: found from RUN_DIR/summary.json)");
+  AddVideoOptions(cmd, &o->video);
+  return cmd;
+}
+
+int RunRenderCommand(const RenderCliOptions& o) {
+  const auto start = Clock::now();
+  if (o.video.video.empty() && o.video.frames_dir.empty())
+    throw InputError("render", 0, "", "nothing to render: give --video FILE and/or --frames DIR");
+  render::RecordedRun run(o.run_dir, o.model);
+  const scenario::Scenario& s = run.scenario();
+  render::RecorderOptions ro = MakeRecorderOptions(s.render, o.video);
+  render::CheckCamera(run.model(), ro.render.camera);
+  ro.video_period_ticks = render::ReplayVideoPeriodTicks(run, ro.fps);
+  render::RunRecorder rec(ro, s.timestep_s);
+  const long states = render::Replay(&run, &rec);
+  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  std::cout << "replayed " << states << " recorded states of " << s.name << " (" << run.model_path()
+            << ")" << (run.has_trajectory() ? "" : "; no trajectory: no controller overlays")
+            << "\n";
+  PrintOutputs(rec, ro, s.timestep_s, std::cout);
+  if (!ro.video_path.empty() &&
+      std::abs(rec.video_timing().effective_fps() - ro.fps) > 1e-9 * ro.fps) {
+    std::cout << "  note: the recording holds a state every " << run.state_period_ticks()
+              << " ticks; set logging.state_rate_hz for other frame rates\n";
+  }
+  std::cout << "  in " << Fixed(wall, 3) << " s wall\n";
+  return rec.error().empty() ? 0 : 1;
+}
+
+#else  // built without the renderer
+
+class Recording {};
+void RecordingDeleter::operator()(Recording* r) const { delete r; }
+
+void AddVideoOptions(CLI::App*, VideoCliOptions*) {}
+
+RecordingPtr AttachRecording(const VideoCliOptions&, const scenario::Scenario&,
+                             runner::RunOptions*) {
+  return nullptr;
+}
+
+int ReportRecording(const Recording&, const runner::RunResult&, bool, int exit_code) {
+  return exit_code;
+}
+
+CLI::App* AddRenderCommand(CLI::App* app, RenderCliOptions* o) {
+  auto* cmd = app->add_subcommand("render", "re-render a recorded run (needs the renderer)");
+  cmd->add_option("RUN_DIR", o->run_dir, "output directory of `clever run`");
+  cmd->allow_extras();
+  return cmd;
+}
+
+int RunRenderCommand(const RenderCliOptions&) {
+  throw InputError("render", 0, "",
+                   "this clever was built without the renderer (CLEVER_WITH_RENDER=OFF)");
+}
+
+#endif
+
+}  // namespace clever::cli

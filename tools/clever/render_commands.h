@@ -1,0 +1,59 @@
+#pragma once
+// `clever run --video/--frames ...` and `clever render RUN_DIR ...`: option parsing and actions,
+// kept out of main.cc. Without the renderer (CLEVER_WITH_RENDER off) `run` gets no video options
+// and `render` exits 2 saying so.
+#include <CLI/CLI.hpp>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "clever/runner/runner.h"
+#include "clever/scenario/scenario.h"
+
+namespace clever::cli {
+
+/// The options shared by `run` and `render`; empty strings and NaN mean "not given": from the
+/// scenario's render: section.
+struct VideoCliOptions {
+  std::string video;
+  std::string frames_dir;
+  double every_s = std::numeric_limits<double>::quiet_NaN();
+  double fps = std::numeric_limits<double>::quiet_NaN();
+  std::string size;
+  std::string camera;
+  std::string quality;
+  std::vector<std::string> no_overlay;
+};
+
+/// Adds --video, --fps, --size, --camera, --quality, --no-overlay, --frames, --every.
+void AddVideoOptions(CLI::App* command, VideoCliOptions* options);
+
+class Recording;
+struct RecordingDeleter {
+  void operator()(Recording* r) const;
+};
+using RecordingPtr = std::unique_ptr<Recording, RecordingDeleter>;
+
+/// When --video or --frames was given: checks the options against the scenario and its model
+/// (exits 2 through clever::InputError), starts the encoder and sets options->on_frame,
+/// frame_period_ticks and on_finish. Otherwise returns null and changes nothing.
+RecordingPtr AttachRecording(const VideoCliOptions& cli, const scenario::Scenario& s,
+                             runner::RunOptions* options);
+/// After runner::Run: prints what was written (frames, effective fps, wall time against simulated
+/// time) and returns `exit_code`, or 1 when the video could not be written.
+int ReportRecording(const Recording& recording, const runner::RunResult& result, bool quiet,
+                    int exit_code);
+
+struct RenderCliOptions {
+  std::string run_dir;
+  std::string model;
+  VideoCliOptions video;
+};
+
+/// Adds the `render` subcommand.
+CLI::App* AddRenderCommand(CLI::App* app, RenderCliOptions* options);
+/// `clever render RUN_DIR ...`; returns the exit code (throws clever::InputError for bad input).
+int RunRenderCommand(const RenderCliOptions& options);
+
+}  // namespace clever::cli
