@@ -102,6 +102,7 @@ int RunPlot(const SweepOptions& o) {
     argv.emplace_back("--y");
     argv.push_back(o.plot_y);
   }
+  std::cout.flush();
   const int rc = std::system(sweep::ShellLine(argv).c_str());
   if (rc != 0) {
     std::cerr << "error: " << script << " failed (status " << rc << ")\n";
