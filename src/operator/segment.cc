@@ -97,7 +97,8 @@ void Segment::Validate(const std::string& key) const {
   if (frame != Frame::kWorld && frame != Frame::kPlatform && frame != Frame::kTool) {
     throw InputError("", 0, key + ".frame", "unknown frame (expected world, platform or tool)");
   }
-  static const char* const kShapeNames[] = {"constant", "ramp", "sine", "zigzag", "lead"};
+  static const char* const kShapeNames[] = {"constant", "ramp", "sine",
+                                            "zigzag",   "lead", "sideways"};
   const std::string shape_key = key + "." + kShapeNames[shape.index()];
   std::visit([&](const auto& s) { s.Validate(shape_key); }, shape);
   if (std::holds_alternative<LeadShape>(shape) && frame != Frame::kWorld) {
@@ -111,6 +112,22 @@ void Timeline::Validate() const {
   for (std::size_t i = 0; i < segments.size(); ++i) {
     segments[i].Validate("timeline.segments[" + std::to_string(i) + "]");
   }
+}
+
+void SidewaysShape::Validate(const std::string& key) const {
+  RequireFinite(lateral_goal_m, key + ".lateral_goal_m");
+  if (lateral_goal_m == 0.0) throw InputError("", 0, key + ".lateral_goal_m", "must not be 0");
+  RequirePositive(tolerance_m, key + ".tolerance_m");
+  RequirePositive(heading_tolerance_rad, key + ".heading_tolerance_rad");
+  RequirePositive(stroke_m, key + ".stroke_m");
+  RequirePositive(diagonal_rad, key + ".diagonal_rad");
+  RequirePositive(turn_rad, key + ".turn_rad");
+  RequirePositive(symbol_force_N, key + ".symbol_force_N");
+  RequirePositive(symbol_torque_Nm, key + ".symbol_torque_Nm");
+  RequirePositive(phase_timeout_s, key + ".phase_timeout_s");
+  LeadShape h = hand;
+  if (h.waypoints.empty()) h.waypoints.push_back(LeadWaypoint{});
+  h.Validate(key + ".hand");
 }
 
 }  // namespace clever::op

@@ -110,6 +110,8 @@ std::int64_t MaxDelayTicks(const VirtualOperator::Params& p) {
   for (const Segment& s : p.timeline.segments) {
     if (const auto* lead = std::get_if<LeadShape>(&s.shape))
       d = std::max(d, ToTicks(lead->reaction_delay_s, p.dt_s));
+    if (const auto* sw = std::get_if<SidewaysShape>(&s.shape))
+      d = std::max(d, ToTicks(sw->hand.reaction_delay_s, p.dt_s));
   }
   return d;
 }
@@ -134,6 +136,10 @@ VirtualOperator::VirtualOperator(const Params& params, std::uint64_t seed)
     if (const auto* lead = std::get_if<LeadShape>(&s.shape)) {
       c.delay_ticks = ToTicks(lead->reaction_delay_s, dt);
       c.lead.emplace(*lead);
+    }
+    if (const auto* sw = std::get_if<SidewaysShape>(&s.shape)) {
+      c.delay_ticks = ToTicks(sw->hand.reaction_delay_s, dt);
+      c.sideways.emplace(*sw, dt);
     }
     compiled_.push_back(std::move(c));
   }
@@ -162,8 +168,10 @@ Wrench VirtualOperator::Evaluate(std::size_t i, std::int64_t tick, const Observa
           static_cast<std::size_t>((j / period) % static_cast<std::int64_t>(zz->symbols.size()));
       local = Scaled(zz->symbols[symbol], ZigzagEnvelope(j % period, c.rise_ticks, c.hold_ticks));
     }
-  } else {  // lead: already in W
+  } else if (c.lead) {  // lead: already in W
     return c.lead->Step(seen_.Delayed(c.delay_ticks));
+  } else {  // sideways worker: already in W
+    return c.sideways->Step(seen_.Delayed(c.delay_ticks));
   }
   return s.frame == Frame::kWorld ? local : Rotated(FrameRotation_W(s.frame, obs), local);
 }
@@ -187,9 +195,14 @@ Wrench VirtualOperator::Step(std::int64_t tick, const Observation& obs) {
 bool VirtualOperator::lead_done() const {
   bool any = false;
   for (const Compiled& c : compiled_) {
-    if (!c.lead) continue;
-    if (!c.lead->done()) return false;
-    any = true;
+    if (c.lead) {
+      if (!c.lead->done()) return false;
+      any = true;
+    }
+    if (c.sideways) {
+      if (!c.sideways->done()) return false;
+      any = true;
+    }
   }
   return any;
 }

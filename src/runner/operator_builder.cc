@@ -7,6 +7,20 @@ namespace clever::runner {
 namespace {
 Wrench MakeWrench(const Eigen::Vector3d& f, const Eigen::Vector3d& t) { return Wrench{f, t}; }
 
+op::LeadShape LeadHandOf(const scenario::OperatorSegment& in) {
+  op::LeadShape sh;
+  sh.position_tolerance_m = in.position_tolerance_m;
+  sh.yaw_tolerance_rad = in.yaw_tolerance_rad;
+  sh.stiffness_Npm = in.stiffness_N_per_m;
+  sh.damping_Nspm = in.damping_Ns_per_m;
+  sh.rot_stiffness_Nmprad = in.rot_stiffness_Nm_per_rad;
+  sh.rot_damping_Nmsprad = in.rot_damping_Nms_per_rad;
+  sh.force_limit_N = in.force_limit_N;
+  sh.torque_limit_Nm = in.torque_limit_Nm;
+  sh.reaction_delay_s = in.reaction_delay_s;
+  return sh;
+}
+
 op::Frame ToFrame(scenario::OperatorFrame f) {
   switch (f) {
     case scenario::OperatorFrame::kWorld:
@@ -63,17 +77,26 @@ std::unique_ptr<op::VirtualOperator> BuildOperator(const scenario::Scenario& s, 
         break;
       }
       case scenario::OperatorShape::kLead: {
-        op::LeadShape sh;
+        op::LeadShape sh = LeadHandOf(in);
         for (const auto& w : in.waypoints) sh.waypoints.push_back({w[0], w[1], w[2], w[3]});
-        sh.position_tolerance_m = in.position_tolerance_m;
-        sh.yaw_tolerance_rad = in.yaw_tolerance_rad;
-        sh.stiffness_Npm = in.stiffness_N_per_m;
-        sh.damping_Nspm = in.damping_Ns_per_m;
-        sh.rot_stiffness_Nmprad = in.rot_stiffness_Nm_per_rad;
-        sh.rot_damping_Nmsprad = in.rot_damping_Nms_per_rad;
-        sh.force_limit_N = in.force_limit_N;
-        sh.torque_limit_Nm = in.torque_limit_Nm;
-        sh.reaction_delay_s = in.reaction_delay_s;
+        seg.shape = sh;
+        break;
+      }
+      case scenario::OperatorShape::kSideways: {
+        op::SidewaysShape sh;
+        sh.strategy = in.strategy == scenario::SidewaysStrategy::kClassic
+                          ? op::SidewaysShape::Strategy::kClassic
+                          : op::SidewaysShape::Strategy::kShunting;
+        sh.lateral_goal_m = in.lateral_goal_m;
+        sh.tolerance_m = in.tolerance_m;
+        sh.heading_tolerance_rad = in.heading_tolerance_rad;
+        sh.stroke_m = in.stroke_m;
+        sh.diagonal_rad = in.diagonal_rad;
+        sh.turn_rad = in.turn_rad;
+        sh.symbol_force_N = in.symbol_force_N;
+        sh.symbol_torque_Nm = in.symbol_torque_Nm;
+        sh.phase_timeout_s = in.phase_timeout_s;
+        sh.hand = LeadHandOf(in);
         seg.shape = sh;
         break;
       }

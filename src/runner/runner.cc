@@ -186,6 +186,8 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
   sensors::WheelRates wheel_rate_cmd;
   std::array<double, 2> wheel_angle_ref = sim.WheelEncoders_rad();
   constexpr double kWheelPositionGain_per_s = 20.0;
+  double operator_done_time_s =
+      -1.0;  // when a closed-loop operator (lead, sideways) reached its goal
 
   auto log_row = [&](std::int64_t k) {
     row.Clear();
@@ -235,7 +237,8 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
   };
 
   auto emit_frame = [&](std::int64_t k) {
-    if (!options.on_frame || options.frame_period_ticks <= 0 || k % options.frame_period_ticks != 0) return;
+    if (!options.on_frame || options.frame_period_ticks <= 0 || k % options.frame_period_ticks != 0)
+      return;
     FrameContext f;
     f.tick = k;
     f.t_s = static_cast<double>(k) * dt;
@@ -290,14 +293,15 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
       ctrl_out.v_rot_radps = v.v_rot_radps;
       wheel_rate_cmd = wheels.ToWheelRates(v);
     }
-    // The wheel servos follow the integrated wheel angle of the command (velocity feed-forward plus a
-    // position loop), so a standing platform holds its place against a push like a braked drive.
+    // The wheel servos follow the integrated wheel angle of the command (velocity feed-forward plus
+    // a position loop), so a standing platform holds its place against a push like a braked drive.
     {
       const auto enc = sim.WheelEncoders_rad();
       wheel_angle_ref[0] += wheel_rate_cmd.left_radps * dt;
       wheel_angle_ref[1] += wheel_rate_cmd.right_radps * dt;
-      sim.SetWheelVelocities(wheel_rate_cmd.left_radps + kWheelPositionGain_per_s * (wheel_angle_ref[0] - enc[0]),
-                             wheel_rate_cmd.right_radps + kWheelPositionGain_per_s * (wheel_angle_ref[1] - enc[1]));
+      sim.SetWheelVelocities(
+          wheel_rate_cmd.left_radps + kWheelPositionGain_per_s * (wheel_angle_ref[0] - enc[0]),
+          wheel_rate_cmd.right_radps + kWheelPositionGain_per_s * (wheel_angle_ref[1] - enc[1]));
     }
 
     // The operator's hand, every physics tick.
@@ -307,6 +311,8 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
     obs.w_tcp_W = sim.TcpAngularVelocity_W();
     obs.platform_W = sim.BaseTruePose_W();
     const Wrench hand_W = op->Step(tick, obs);
+    if (operator_done_time_s < 0 && op->lead_done())
+      operator_done_time_s = static_cast<double>(tick) * dt;
     sim.SetTcpWrench_W(hand_W.force_N, hand_W.torque_Nm);
 
     sim.SetArmGoal(arm_bridge.Setpoint(tick + 1));
@@ -342,6 +348,12 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
   const auto wall_end = std::chrono::steady_clock::now();
   result.wall_time_s = std::chrono::duration<double>(wall_end - wall_start).count();
   result.metrics["sim_time_s"] = result.sim_time_s;
+  result.metrics["operator_done_time_s"] = operator_done_time_s;
+  {
+    const double path = result.metrics["tcp_path_length_m"];
+    result.metrics["lateral_per_tool_path"] =
+        path > 0 ? std::abs(result.metrics["base_lateral_displacement_m"]) / path : 0.0;
+  }
   result.expectations = EvaluateExpectations(s.expect, result.metrics);
   result.passed = result.complete;
   for (const auto& e : result.expectations) result.passed = result.passed && e.passed;

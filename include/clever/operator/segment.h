@@ -96,7 +96,32 @@ struct LeadShape {
   void Validate(const std::string& key) const;
 };
 
-using Shape = std::variant<ConstantShape, RampShape, SineShape, ZigzagShape, LeadShape>;
+/// Closed loop: a worker who wants the platform displaced sideways by `lateral_goal_m` (in the
+/// platform's frame at the segment's start, left +), keeping its heading, and produces the
+/// force/torque pattern the robot's mode needs (section 4.7). Strategy kClassic: only tool motion
+/// exists, so the worker leads the tool on a zigzag: a stroke forward and sideways, then a stroke
+/// back, repeated. Strategy kShunting: the worker turns the platform about the tool with the
+/// force/torque symbol of Figure 5b (F_y and M_z of opposite sign), pushes the tool along the new
+/// heading, turns back, repeated. The worker watches the platform (ground truth) with the reaction
+/// delay and pulls the tool through the lead hand's spring-damper.
+struct SidewaysShape {
+  enum class Strategy { kClassic, kShunting };
+  Strategy strategy = Strategy::kShunting;
+  double lateral_goal_m = 0.8;         ///< sideways displacement wanted, left + (non-zero)
+  double tolerance_m = 0.05;           ///< done within this of the goal ...
+  double heading_tolerance_rad = 0.1;  ///< ... and with the heading back within this
+  double stroke_m = 0.5;               ///< length of a tool stroke
+  double diagonal_rad = 0.6;           ///< classic: angle of the sideways stroke to the heading
+  double turn_rad = 0.5;               ///< shunting: heading change of a turn
+  double symbol_force_N = 30.0;        ///< shunting: |F_y| of the turning symbol
+  double symbol_torque_Nm = 4.0;       ///< shunting: |M_z| of the turning symbol
+  LeadShape hand;  ///< spring-damper, limits and delay of the strokes (waypoints unused)
+  double phase_timeout_s = 20.0;  ///< a phase that makes no progress ends after this
+  void Validate(const std::string& key) const;
+};
+
+using Shape =
+    std::variant<ConstantShape, RampShape, SineShape, ZigzagShape, LeadShape, SidewaysShape>;
 
 struct Segment {
   std::string name;         ///< Free text for logs.

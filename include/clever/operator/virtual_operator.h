@@ -19,6 +19,7 @@
 #include "clever/operator/observation.h"
 #include "clever/operator/observation_delay_line.h"
 #include "clever/operator/segment.h"
+#include "clever/operator/sideways_worker.h"
 #include "clever/operator/tremor.h"
 
 namespace clever::op {
@@ -75,6 +76,7 @@ class VirtualOperator {
     // zigzag
     std::int64_t rise_ticks = 0, hold_ticks = 0, pause_ticks = 0, pattern_ticks = 0;
     std::optional<LeadHand> lead;
+    std::optional<SidewaysWorker> sideways;
   };
 
   Wrench Evaluate(std::size_t i, std::int64_t tick, const Observation& obs);

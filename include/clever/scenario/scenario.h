@@ -21,7 +21,8 @@ enum class ControlMode {
 enum class GuidanceLaw { kPaper, kAdmittance };
 enum class LimitPolicyChoice { kClamp, kRefuse };
 enum class OperatorFrame { kWorld, kPlatform, kTool };
-enum class OperatorShape { kConstant, kRamp, kSine, kZigzag, kLead };
+enum class OperatorShape { kConstant, kRamp, kSine, kZigzag, kLead, kSideways };
+enum class SidewaysStrategy { kClassic, kShunting };
 
 struct InitialState {
   double base_x_m = 0.0;
@@ -109,6 +110,18 @@ struct OperatorSegment {
   double reaction_delay_s = 0.2;
   double position_tolerance_m = 0.02;
   double yaw_tolerance_rad = 0.05;
+  // sideways (a worker displacing the platform sideways, section 4.7); the hand uses the lead keys
+  // above
+  SidewaysStrategy strategy = SidewaysStrategy::kShunting;
+  double lateral_goal_m = 0.8;
+  double tolerance_m = 0.05;
+  double heading_tolerance_rad = 0.1;
+  double stroke_m = 0.5;
+  double diagonal_rad = 0.6;
+  double turn_rad = 0.5;
+  double symbol_force_N = 30.0;
+  double symbol_torque_Nm = 4.0;
+  double phase_timeout_s = 20.0;
 };
 
 struct TremorSettings {
@@ -179,8 +192,8 @@ struct RenderSettings {
   std::string quality = "draft";  ///< draft or high
   bool wrench_arrows = true;      ///< operator and estimated user wrench at the TCP
   bool preferred_point = true;
-  bool trails = true;             ///< platform reference point and TCP on the floor
-  bool text_panel = true;         ///< time, mode, kappa, velocities
+  bool trails = true;      ///< platform reference point and TCP on the floor
+  bool text_panel = true;  ///< time, mode, kappa, velocities
 };
 
 struct StabilitySettings {

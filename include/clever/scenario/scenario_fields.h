@@ -57,11 +57,17 @@ template <>
 struct EnumNames<OperatorShape> {
   static const std::vector<std::pair<OperatorShape, const char*>>& Get() {
     static const std::vector<std::pair<OperatorShape, const char*>> names = {
-        {OperatorShape::kConstant, "constant"},
-        {OperatorShape::kRamp, "ramp"},
-        {OperatorShape::kSine, "sine"},
-        {OperatorShape::kZigzag, "zigzag"},
-        {OperatorShape::kLead, "lead"}};
+        {OperatorShape::kConstant, "constant"}, {OperatorShape::kRamp, "ramp"},
+        {OperatorShape::kSine, "sine"},         {OperatorShape::kZigzag, "zigzag"},
+        {OperatorShape::kLead, "lead"},         {OperatorShape::kSideways, "sideways"}};
+    return names;
+  }
+};
+template <>
+struct EnumNames<SidewaysStrategy> {
+  static const std::vector<std::pair<SidewaysStrategy, const char*>>& Get() {
+    static const std::vector<std::pair<SidewaysStrategy, const char*>> names = {
+        {SidewaysStrategy::kClassic, "classic"}, {SidewaysStrategy::kShunting, "shunting"}};
     return names;
   }
 };
@@ -200,6 +206,9 @@ void VisitFields(V& v, OperatorSegment& s) {
   if (all || s.shape == OperatorShape::kLead) {
     v.Field("waypoints", s.waypoints, "m, rad",
             "lead: TCP targets [x, y, z, yaw] in W, visited in order");
+  }
+  // The lead's hand (spring-damper, limits, delay) also drives the sideways worker's strokes.
+  if (all || s.shape == OperatorShape::kLead || s.shape == OperatorShape::kSideways) {
     v.Field("stiffness_N_per_m", s.stiffness_N_per_m, "N/m", "lead: hand spring", Positive());
     v.Field("damping_Ns_per_m", s.damping_Ns_per_m, "N s/m", "lead: hand damper", NonNegative());
     v.Field("rot_stiffness_Nm_per_rad", s.rot_stiffness_Nm_per_rad, "N m/rad", "lead: yaw spring",
@@ -215,6 +224,27 @@ void VisitFields(V& v, OperatorSegment& s) {
             "lead: a waypoint is reached within", Positive());
     v.Field("yaw_tolerance_rad", s.yaw_tolerance_rad, "rad", "lead: and within this yaw",
             Positive());
+  }
+  if (all || s.shape == OperatorShape::kSideways) {
+    v.Field("strategy", s.strategy, "",
+            "sideways: classic (tool zigzag) or shunting (turn about the tool)");
+    v.Field("lateral_goal_m", s.lateral_goal_m, "m",
+            "sideways: platform displacement wanted, left +", Range(-5, 5));
+    v.Field("tolerance_m", s.tolerance_m, "m", "sideways: done within this of the goal",
+            Positive());
+    v.Field("heading_tolerance_rad", s.heading_tolerance_rad, "rad",
+            "sideways: and with the heading back within this", Positive());
+    v.Field("stroke_m", s.stroke_m, "m", "sideways: length of a tool stroke", Range(0.01, 3));
+    v.Field("diagonal_rad", s.diagonal_rad, "rad", "sideways classic: stroke angle to the heading",
+            Range(0.01, 1.5));
+    v.Field("turn_rad", s.turn_rad, "rad", "sideways shunting: heading change of a turn",
+            Range(0.01, 1.5));
+    v.Field("symbol_force_N", s.symbol_force_N, "N",
+            "sideways shunting: |F_y| of the turning symbol", Range(0.1, 200));
+    v.Field("symbol_torque_Nm", s.symbol_torque_Nm, "N m",
+            "sideways shunting: |M_z| of the turning symbol", Range(0.01, 50));
+    v.Field("phase_timeout_s", s.phase_timeout_s, "s",
+            "sideways: a phase without progress ends after", Positive());
   }
 }
 
@@ -297,7 +327,8 @@ void VisitFields(V& v, RenderSettings& s) {
   v.Field("height", s.height, "px", "frame height (even)", Range(16, 2160));
   v.Field("fps", s.fps, "1/s", "video frame rate", Range(1, 120));
   v.Field("quality", s.quality, "", "draft (no shadows, reflections, multisampling) or high");
-  v.Field("wrench_arrows", s.wrench_arrows, "", "draw operator and estimated user wrench at the TCP");
+  v.Field("wrench_arrows", s.wrench_arrows, "",
+          "draw operator and estimated user wrench at the TCP");
   v.Field("preferred_point", s.preferred_point, "", "draw the preferred point");
   v.Field("trails", s.trails, "", "draw trails of the platform reference point and the TCP");
   v.Field("text_panel", s.text_panel, "", "draw time, mode, kappa and velocities");
