@@ -158,6 +158,7 @@ void OverlayBuilder::AddTrailPoints(const mjData* d) {
 
 Overlay OverlayBuilder::Build(const mjData* d, const FrameQuantities& q) const {
   Overlay o;
+  o.arrow_scale_m_per_unit = kArrowScale_m_per_N;
   o.show_arrows = switches_.arrows;
   o.show_markers = switches_.preferred;
   o.show_polylines = switches_.trails;
@@ -170,7 +171,6 @@ Overlay OverlayBuilder::Build(const mjData* d, const FrameQuantities& q) const {
       a.from_W = p_tcp_W;
       a.vector_W = q.operator_force_W;
       a.rgba = kOperatorRgba;
-      a.label = "F_op " + Fixed(q.operator_force_W.norm(), 1) + " N";
       o.arrows.push_back(a);
     }
     if (q.has_control) {
@@ -183,7 +183,6 @@ Overlay OverlayBuilder::Build(const mjData* d, const FrameQuantities& q) const {
       a.from_W = p_tcp_W;
       a.vector_W = Eigen::Vector3d(c * f.x() - s * f.y(), s * f.x() + c * f.y(), f.z());
       a.rgba = kUserRgba;
-      a.label = "F_user " + Fixed(f.norm(), 1) + " N";
       o.arrows.push_back(a);
     }
   }
@@ -215,6 +214,11 @@ Overlay OverlayBuilder::Build(const mjData* d, const FrameQuantities& q) const {
       o.text_lines.push_back("v_lin  " + Fixed(q.v_lin_mps, 3) + " m/s");
       o.text_lines.push_back("v_rot  " + Fixed(q.v_rot_radps, 3) + " rad/s");
     }
+    // Arrow labels at the TCP would overlap: the magnitudes go here, named by colour.
+    if (switches_.arrows && q.has_operator)
+      o.text_lines.push_back("F_op   " + Fixed(q.operator_force_W.norm(), 1) + " N (red)");
+    if (switches_.arrows && q.has_control)
+      o.text_lines.push_back("F_user " + Fixed(q.user_force_P.norm(), 1) + " N (green)");
   }
   return o;
 }

@@ -120,9 +120,11 @@ TEST_F(PlatformScene, TheUserForceTurnsWithThePlatformAndBothArrowsStartAtTheTcp
   ASSERT_EQ(o.markers.size(), 1u);
   EXPECT_DOUBLE_EQ(o.markers[0].pos_W.x(), 1.5);
   EXPECT_DOUBLE_EQ(o.markers[0].pos_W.y(), 0.25);
-  ASSERT_GE(o.text_lines.size(), 5u);
+  ASSERT_EQ(o.text_lines.size(), 7u);
   EXPECT_THAT(o.text_lines[1], HasSubstr("shunting"));
   EXPECT_THAT(o.text_lines[2], HasSubstr("0.50"));
+  EXPECT_THAT(o.text_lines[5], HasSubstr("20.0 N (red)"));
+  EXPECT_THAT(o.text_lines[6], HasSubstr("10.2 N (green)"));  // |(10, 0, 2)|
 }
 
 TEST_F(PlatformScene, TrailsFollowThePlatformAndTheTcpOnTheFloorAndSkipStandstill) {

@@ -65,7 +65,7 @@ struct OverlaySwitches {
   bool arrows = true;     ///< operator (red) and estimated user (green) force at the TCP
   bool preferred = true;  ///< yellow sphere on the floor at the preferred point
   bool trails = true;     ///< platform reference point (blue) and TCP (orange) on the floor
-  bool text = true;       ///< time, mode, kappa, platform velocities
+  bool text = true;       ///< time, mode, kappa, platform velocities, force magnitudes
 };
 
 /// Builds each frame's Overlay and keeps the trails between frames. Positions come from `data`
@@ -81,6 +81,7 @@ class OverlayBuilder {
   void AddTrailPoints(const mjData* d);
   Overlay Build(const mjData* d, const FrameQuantities& q) const;
 
+  static constexpr double kArrowScale_m_per_N = 0.02;  ///< 25 N: a 0.5 m arrow
   static constexpr double kTrailHeight_m = 0.005;
   static constexpr double kMinSpacing_m = 0.01;
   static constexpr std::size_t kMaxPoints = 1500;
