@@ -52,11 +52,12 @@ Eigen::Matrix3d NearestRotation(const Eigen::Matrix3d& M) {
 }  // namespace
 
 std::vector<ArmVector> DefaultCalibrationPoseOffsets_rad() {
-  return {Offset(5, 1.2), Offset(6, 1.2), Offset(5, -1.2), Offset(6, -1.2), Offset(6, -2.4)};
+  return {Offset(5, -0.5) + Offset(6, 1.6), Offset(6, 2.6), Offset(5, 0.5) + Offset(6, 1.6),
+          Offset(6, -0.2)};
 }
 
 std::vector<ArmVector> DefaultMassOnlyPoseOffsets_rad() {
-  return {Offset(6, 1.2), Offset(5, 1.2), Offset(6, -1.2)};
+  return {Offset(5, 0.3) + Offset(6, 1.2), Offset(5, 0.3) + Offset(6, -1.2)};
 }
 
 void CalibrationSkillParams::Validate() const {
@@ -67,8 +68,15 @@ void CalibrationSkillParams::Validate() const {
     throw InputError("settle_s must be in [0, 10], got " + Num(settle_s));
   if (!(average_s >= dt_s && average_s <= 10.0))
     throw InputError("average_s must be in [dt_s, 10], got " + Num(average_s));
-  if (!(qd_max_radps > 0.0 && qd_max_radps <= 5.0))
-    throw InputError("qd_max_radps must be in (0, 5], got " + Num(qd_max_radps));
+  for (int j = 0; j < kArmJoints; ++j) {
+    if (!(qd_max_radps[j] > 0.0 && qd_max_radps[j] <= 5.0))
+      throw InputError("qd_max_radps[" + std::to_string(j) + "] must be in (0, 5], got " +
+                       Num(qd_max_radps[j]));
+  }
+  if (!(reach_tolerance_rad > 0.0 && reach_tolerance_rad <= 0.1))
+    throw InputError("reach_tolerance_rad must be in (0, 0.1], got " + Num(reach_tolerance_rad));
+  if (!(reach_timeout_s > 0.0 && reach_timeout_s <= 60.0))
+    throw InputError("reach_timeout_s must be in (0, 60], got " + Num(reach_timeout_s));
   if (!(limit_margin_rad >= 0.0 && limit_margin_rad < 1.0))
     throw InputError("limit_margin_rad must be in [0, 1), got " + Num(limit_margin_rad));
   for (int j = 0; j < kArmJoints; ++j) {
@@ -133,8 +141,8 @@ CalibrationSkill::CalibrationSkill(CalibrationSkillParams params) : params_(std:
   settle_ticks_ = params_.settle_ticks();
   average_ticks_ = params_.average_ticks();
   // A hair below the bridge's limit so that rounding never makes the bridge clamp a step.
-  max_step_rad_ =
-      params_.qd_max_radps * static_cast<double>(period_ticks_) * params_.dt_s * (1.0 - 1e-9);
+  max_step_rad_ = params_.qd_max_radps * (static_cast<double>(period_ticks_) * params_.dt_s);
+  reach_timeout_ticks_ = Ticks(params_.reach_timeout_s, params_.dt_s);
 }
 
 StartResult CalibrationSkill::Start(std::int64_t tick, const ArmVector& q_now_rad,
@@ -188,6 +196,8 @@ StartResult CalibrationSkill::Begin(std::int64_t tick, CalibrationMode mode, con
 void CalibrationSkill::BeginPose(int index, std::int64_t tick) {
   pose_ = index;
   target_ = poses_[static_cast<std::size_t>(index)];
+  move_steps_ = 0;
+  target_commanded_ = false;
   target_reached_ = false;
   phase_ = CalibrationPhase::kMoving;
   sum_R_.setZero();
@@ -198,32 +208,60 @@ void CalibrationSkill::BeginPose(int index, std::int64_t tick) {
 }
 
 void CalibrationSkill::StepTowardsTarget(std::int64_t tick) {
-  if (target_reached_) return;
-  const ArmVector step = target_ - goal_;
-  const double worst = step.cwiseAbs().maxCoeff();
-  if (worst <= max_step_rad_) {
+  if (target_commanded_) return;
+  if (move_steps_ == 0) {
+    // Plan the move: equal steps, as few as the slowest joint (relative to its speed) allows.
+    move_from_ = goal_;
+    const double ratio =
+        ((target_ - move_from_).cwiseAbs().array() / max_step_rad_.array()).maxCoeff();
+    move_steps_ = std::max<long>(1, static_cast<long>(std::ceil(ratio - 1e-9)));
+    move_step_ = 0;
+  }
+  ++move_step_;
+  if (move_step_ >= move_steps_) {
     goal_ = target_;
-    target_reached_ = true;
-    reached_tick_ = tick + period_ticks_;  // the bridge ends its interpolation there
-    window_begin_ = reached_tick_ + settle_ticks_;
-    window_end_ = window_begin_ + average_ticks_;
+    target_commanded_ = true;
+    goal_done_tick_ = tick;
   } else {
-    goal_ += step * (max_step_rad_ / worst);
+    goal_ = move_from_ + (target_ - move_from_) *
+                             (static_cast<double>(move_step_) / static_cast<double>(move_steps_));
   }
 }
 
-ArmVector CalibrationSkill::Goal(std::int64_t tick) {
+bool CalibrationSkill::Arrived(std::int64_t tick, const ArmVector& q_measured) {
+  if (target_reached_) return true;
+  if (!target_commanded_) return false;
+  // The bridge needs one period to interpolate onto the last goal.
+  const bool close = q_measured.allFinite() &&
+                     (q_measured - target_).cwiseAbs().maxCoeff() <= params_.reach_tolerance_rad;
+  if (close && tick >= goal_done_tick_ + period_ticks_) {
+    target_reached_ = true;
+    reached_tick_ = tick;
+    if (phase_ != CalibrationPhase::kReturning)
+      report_.arrival_lag_ticks.push_back(tick - goal_done_tick_ - period_ticks_);
+    window_begin_ = reached_tick_ + settle_ticks_;
+    window_end_ = window_begin_ + average_ticks_;
+    return true;
+  }
+  return false;
+}
+
+ArmVector CalibrationSkill::Goal(std::int64_t tick, const ArmVector& q_measured) {
   switch (phase_) {
     case CalibrationPhase::kIdle:
     case CalibrationPhase::kDone:
       return goal_;
     case CalibrationPhase::kReturning:
-      if (target_reached_ && tick >= reached_tick_) {
-        phase_ = CalibrationPhase::kDone;
-        report_.done_tick = reached_tick_;
-        return goal_;
-      }
       StepTowardsTarget(tick);
+      if (Arrived(tick, q_measured)) {
+        phase_ = CalibrationPhase::kDone;
+        report_.done_tick = tick;
+      } else if (target_commanded_ && tick >= goal_done_tick_ + reach_timeout_ticks_) {
+        // Home is commanded; the arm is the bridge's business now. Report and stop.
+        phase_ = CalibrationPhase::kDone;
+        report_.done_tick = tick;
+        if (report_.message.empty()) report_.message = "the arm did not settle at home in time";
+      }
       return goal_;
     case CalibrationPhase::kMoving:
     case CalibrationPhase::kSettling:
@@ -232,7 +270,20 @@ ArmVector CalibrationSkill::Goal(std::int64_t tick) {
   }
   if (!target_reached_) {
     StepTowardsTarget(tick);
-    if (target_reached_) phase_ = CalibrationPhase::kSettling;
+    if (Arrived(tick, q_measured)) {
+      phase_ = CalibrationPhase::kSettling;
+    } else if (target_commanded_ && tick >= goal_done_tick_ + reach_timeout_ticks_) {
+      const ArmVector err = q_measured - target_;
+      Eigen::Index j = 0;
+      err.cwiseAbs().maxCoeff(&j);
+      report_.outcome = CalibrationOutcome::kRefused;
+      report_.message = "the arm did not reach calibration pose " + std::to_string(pose_) +
+                        " within reach_timeout_s (" + Num(params_.reach_timeout_s) + " s): joint " +
+                        std::to_string(j + 1) + " is " + Num(err[j]) +
+                        " rad off (blocked, or a goal refused by the arm bridge?)";
+      report_.solve_tick = tick;
+      ReturnHome(tick);
+    }
     return goal_;
   }
   if (tick < window_end_) {
@@ -243,15 +294,20 @@ ArmVector CalibrationSkill::Goal(std::int64_t tick) {
   if (pose_ + 1 < pose_count()) {
     BeginPose(pose_ + 1, tick);
     StepTowardsTarget(tick);
-    if (target_reached_) phase_ = CalibrationPhase::kSettling;
     return goal_;
   }
   Solve(tick);
+  ReturnHome(tick);
+  return goal_;
+}
+
+void CalibrationSkill::ReturnHome(std::int64_t tick) {
   target_ = home_;
+  move_steps_ = 0;
+  target_commanded_ = false;
   target_reached_ = false;
   phase_ = CalibrationPhase::kReturning;
   StepTowardsTarget(tick);
-  return goal_;
 }
 
 void CalibrationSkill::Sample(std::int64_t tick, const Eigen::Matrix3d& R_WS,
@@ -311,7 +367,10 @@ void CalibrationSkill::Abort(std::int64_t tick, const std::string& why) {
   report_.outcome = CalibrationOutcome::kAborted;
   report_.message = why;
   report_.solve_tick = tick;
+  // No step now: Abort may come between control ticks; the next Goal() steps towards home.
   target_ = home_;
+  move_steps_ = 0;
+  target_commanded_ = false;
   target_reached_ = false;
   phase_ = CalibrationPhase::kReturning;
 }

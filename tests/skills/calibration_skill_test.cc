@@ -57,7 +57,7 @@ class Loop {
   calibration::PayloadParams truth = Truth();
   ArmVector from = kHome, to = kHome;
   std::int64_t cmd_tick = 0;
-  double max_goal_step_rad = 0.0;
+  double max_goal_step_rad = 0.0;  ///< largest goal step / allowed step per period
   double max_limit_violation_rad = 0.0;
   std::function<Wrench(std::int64_t, const Wrench&)> reading;
 
@@ -75,9 +75,12 @@ class Loop {
     for (; k < start + max_ticks && !skill.done(); ++k) {
       if (k % period == 0) {
         if (at_control) at_control(k);
-        const ArmVector goal = skill.Goal(k);
-        const ArmVector now = Setpoint(k, period);
-        max_goal_step_rad = std::max(max_goal_step_rad, (goal - now).cwiseAbs().maxCoeff());
+        const ArmVector now = Setpoint(k, period);  // an ideal arm: measured = setpoint
+        const ArmVector goal = skill.Goal(k, now);
+        // Step relative to the joint's allowance per period (1 = at the limit).
+        const ArmVector allowed = skill.params().qd_max_radps * 0.25;
+        max_goal_step_rad = std::max(
+            max_goal_step_rad, ((goal - now).cwiseAbs().array() / allowed.array()).maxCoeff());
         const auto& p = skill.params();
         max_limit_violation_rad =
             std::max({max_limit_violation_rad, (p.q_min_rad - goal).maxCoeff(),
@@ -114,26 +117,48 @@ TEST(CalibrationSkill, ExactReadingsGiveTheExactPayloadAndBias) {
   ExpectNear(e.f_bias_N, Truth().f_bias_N, 1e-9);
   ExpectNear(e.t_bias_Nm, Truth().t_bias_Nm, 1e-9);
   EXPECT_LT(r.result.rms_force_residual_N, 1e-9);
-  ASSERT_EQ(r.samples_per_pose.size(), 5u);
-  for (long n : r.samples_per_pose) EXPECT_EQ(n, 500);  // average_s / dt_s
+  ASSERT_EQ(r.samples_per_pose.size(), 4u);
+  for (long n : r.samples_per_pose) EXPECT_EQ(n, 350);  // average_s / dt_s
   std::printf("fake wrist: force cond %.3f, torque cond %.3f; solved at tick %lld, home at %lld\n",
               r.result.force_condition_number, r.result.torque_condition_number,
               static_cast<long long>(r.solve_tick), static_cast<long long>(r.done_tick));
 }
 
-TEST(CalibrationSkill, TheDefaultScheduleTakesFiveMovesOfOnePointTwoRadiansAndAReturn) {
-  // Per pose: 1.2 rad at 0.25 rad per control period = 5 goals, reached one period after the last
-  // (1.25 s), then 0.5 s settle and 0.5 s averaging: 2.25 s = 2250 ticks. Return from j7 -2.4:
-  // 10 goals = 2.5 s. Total 5 x 2250 + 2500 = 13750 ticks.
+TEST(CalibrationSkill, TheDefaultScheduleIsTimedByTheSlowestJoint) {
+  // Steps per period: j6 0.25 / 4 = 0.0625 rad, j7 0.5 / 4 = 0.125 rad. Moves (j6, j7) from home:
+  // (0.5, 1.6) -> 13 periods; (0.5, 1.0) -> 8; (0.5, 1.0) -> 8; (0.5, 1.8) -> 15; home (0, 0.2)
+  // -> 2. An ideal arm arrives when the last goal's interpolation ends (one period after it), then
+  // 0.4 s settle + 0.35 s averaging = 750 ticks. Solve at (13 + 8 + 8 + 15) x 250 + 4 x 750 =
+  // 14000; home at 14000 + 2 x 250 = 14500.
   CalibrationSkill skill(TestParams());
   ASSERT_TRUE(skill.Start(0, kHome, kHome).started);
   Loop loop(skill);
   loop.Run(0, 40000);
-  EXPECT_EQ(skill.report().solve_tick, 11250);
-  EXPECT_EQ(skill.report().done_tick, 13750);
-  EXPECT_LE(loop.max_goal_step_rad, 0.25);
+  EXPECT_EQ(skill.report().solve_tick, 14000);
+  EXPECT_EQ(skill.report().done_tick, 14500);
+  EXPECT_LE(loop.max_goal_step_rad, 1.0);
+  EXPECT_GT(loop.max_goal_step_rad, 0.98);  // equal steps: 12.8 allowances in 13 periods
   EXPECT_LE(loop.max_limit_violation_rad, 0.0);
-  EXPECT_TRUE((skill.Goal(14000) - kHome).isZero(0.0));
+  EXPECT_TRUE((skill.Goal(20000, kHome) - kHome).isZero(0.0));
+}
+
+TEST(CalibrationSkill, APoseCountsAsReachedOnlyWhenTheMeasuredArmIsThere) {
+  CalibrationSkill skill(TestParams());
+  ASSERT_TRUE(skill.Start(0, kHome, kHome).started);
+  const std::int64_t period = skill.params().control_period_ticks();
+  // The arm stays at home (blocked): the skill keeps waiting, then refuses and goes home.
+  std::int64_t k = 0;
+  for (; k < 40000 && !skill.done(); k += period) {
+    skill.Goal(k, kHome);
+    if (k < 10000) {
+      EXPECT_NE(skill.phase(), CalibrationPhase::kAveraging);
+    }
+  }
+  EXPECT_EQ(skill.report().outcome, CalibrationOutcome::kRefused);
+  EXPECT_THAT(skill.report().message, HasSubstr("did not reach calibration pose 0 within "
+                                                "reach_timeout_s (10 s): joint 7 is -1.6 rad off"));
+  // 13 periods to command the pose (the last at tick 12 x 250), then 10 s.
+  EXPECT_EQ(skill.report().solve_tick, 12 * 250 + 10000);
 }
 
 TEST(CalibrationSkill, ReadingsOutsideTheAveragingWindowsAreIgnored) {
@@ -156,7 +181,7 @@ TEST(CalibrationSkill, MassOnlyReCalibrationKeepsTheGivenBias) {
   CalibrationSkill skill(TestParams());
   const calibration::SensorBias bias{Truth().f_bias_N, Truth().t_bias_Nm};
   ASSERT_TRUE(skill.StartMassOnly(0, kHome, kHome, bias).started);
-  EXPECT_EQ(skill.pose_count(), 3);
+  EXPECT_EQ(skill.pose_count(), 2);
   Loop loop(skill);
   loop.Run(0, 40000);
   const CalibrationReport& r = skill.report();
@@ -166,8 +191,8 @@ TEST(CalibrationSkill, MassOnlyReCalibrationKeepsTheGivenBias) {
   EXPECT_TRUE(r.result.estimate.t_bias_Nm == bias.t_bias_Nm);
   EXPECT_NEAR(r.result.estimate.mass_kg, Truth().mass_kg, 1e-9);
   ExpectNear(r.result.estimate.com_S_m, Truth().com_S_m, 1e-9);
-  // 3 x 2250 + 1.2 rad back = 5 goals: 6750 + 1250.
-  EXPECT_EQ(r.done_tick, 8000);
+  // (0.3, 1.2): 10 periods; (0, 2.4): 20; each + 750 ticks; home (0.3, 1.2): 10.
+  EXPECT_EQ(r.done_tick, (10 + 20) * 250 + 2 * 750 + 10 * 250);
 }
 
 TEST(CalibrationSkill, ADegeneratePoseSetIsRefusedWithTheLibrarysMessageAndTheArmReturns) {
@@ -193,7 +218,9 @@ TEST(CalibrationSkill, MissingSamplesAreRefusedNotGuessed) {
   CalibrationSkill skill(TestParams());
   ASSERT_TRUE(skill.Start(0, kHome, kHome).started);
   const std::int64_t period = skill.params().control_period_ticks();
-  for (std::int64_t k = 0; k < 40000 && !skill.done(); k += period) skill.Goal(k);
+  // An ideal arm, but no Sample() calls.
+  ArmVector q = kHome;
+  for (std::int64_t k = 0; k < 40000 && !skill.done(); k += period) q = skill.Goal(k, q);
   EXPECT_EQ(skill.report().outcome, CalibrationOutcome::kRefused);
   EXPECT_THAT(skill.report().message, HasSubstr("pose 0 got no sensor sample"));
 }
@@ -201,10 +228,10 @@ TEST(CalibrationSkill, MissingSamplesAreRefusedNotGuessed) {
 TEST(CalibrationSkill, APoseOutsideTheJointLimitsIsNotStarted) {
   CalibrationSkill skill(TestParams());
   ArmVector home = kHome;
-  home[5] = -1.5;  // j6 -1.5 - 1.2 = -2.7 < -2.0 + 0.1
+  home[6] = 0.5;  // j7 0.5 + 2.6 = 3.1 > 3.0 - 0.1
   const StartResult s = skill.Start(0, kHome, home);
   EXPECT_FALSE(s.started);
-  EXPECT_THAT(s.message, HasSubstr("puts joint 6 at -2.7 rad"));
+  EXPECT_THAT(s.message, HasSubstr("puts joint 7 at 3.1 rad"));
   EXPECT_EQ(skill.phase(), CalibrationPhase::kIdle);
 }
 
@@ -230,8 +257,8 @@ TEST(CalibrationSkill, AbortReturnsHomeWithoutSolving) {
   EXPECT_EQ(skill.report().outcome, CalibrationOutcome::kAborted);
   EXPECT_EQ(skill.report().message, "operator contact");
   EXPECT_EQ(skill.report().solve_tick, 3000);
-  EXPECT_TRUE((skill.Goal(skill.report().done_tick) - kHome).isZero(0.0));
-  EXPECT_LE(loop.max_goal_step_rad, 0.25);
+  EXPECT_TRUE((skill.Goal(skill.report().done_tick, kHome) - kHome).isZero(0.0));
+  EXPECT_LE(loop.max_goal_step_rad, 1.0);
 }
 
 TEST(CalibrationSkill, ParamsOutOfBoundsAreRejectedByName) {

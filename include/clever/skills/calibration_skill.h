@@ -8,12 +8,15 @@
 ///
 /// Scheduling, by integer physics ticks (tick k = the state at time k dt_s):
 ///   - Start(k, q_now, q_home) / StartMassOnly(k, q_now, q_home, bias) at a control tick k.
-///   - Goal(k) at every control tick k while active(): the 7 joint goals for
-///     ArmBridge::Command(goal, k, control_period_ticks()). Each goal moves every joint by at most
-///     qd_max_radps / f_c_hz from the previous goal (straight line in joint space), so a bridge
-///     with the same or a higher speed limit never clamps or refuses it. A pose counts as reached
-///     at k + control_period_ticks() of the control tick whose goal equals it (the bridge's
-///     interpolation ends there); then settle_s of waiting and average_s of averaging follow.
+///   - Goal(k, q_measured) at every control tick k while active(): the 7 joint goals for
+///     ArmBridge::Command(goal, k, control_period_ticks()). A move is a straight line in joint
+///     space in equal steps, as few as let joint j move at most qd_max_radps[j] / f_c_hz per
+///     period, so a bridge with higher speed limits never clamps or refuses a goal (with equal
+///     limits a step may exceed the bridge's by rounding). A pose counts as reached at the first
+///     control tick, at least one period after the goal reached it, at which every measured joint
+///     is within reach_tolerance_rad of it (the arm's servos lag the setpoint under load); then
+///     settle_s of waiting and average_s of averaging follow. A pose not reached within
+///     reach_timeout_s ends the job as kRefused.
 ///   - Sample(k + 1, R_WS, reading_S) after every physics step k (the step that turned the state of
 ///     tick k into that of tick k + 1): only samples whose tick falls in the averaging window of
 ///     the current pose are used. R_WS is the sensor's orientation in W from the arm's kinematics
@@ -27,11 +30,13 @@
 ///   kAborted.
 ///
 /// Default poses (DefaultCalibrationPoseOffsets_rad(), offsets from the home posture of
-/// models/README.md, measured by tests/sim/calibration_skill_sim_test.cc with the model's
-/// kinematics): a ring of four wrist tilts of 1.2 rad (j6 +-1.2, j7 +-1.2) plus j7 -2.4; gravity
-/// directions in S spread so that ConditionOfPoseSet gives force 1.22 and torque 1.54. With settle
-/// 0.5 s, average 0.5 s and 1 rad/s the skill finishes, back at home, 15.25 s after Start.
-/// The short mass-only set (j7 +1.2, j6 +1.2, j7 -1.2) takes 8.75 s.
+/// models/README.md): four wrist poses, (j6, j7) = (-0.5, +1.6), (0, +2.6), (+0.5, +1.6),
+/// (0, -0.2) rad, from a search over j6/j7 grids for the best conditioning reachable in time: with
+/// 10 kg the servos move j6 at about 0.15 rad/s upwards (joint damping 80 N m s/rad and gravity
+/// against the 40 N m limit), 0.25 downwards, j7 at 0.5. With the model's kinematics
+/// ConditionOfPoseSet gives force 1.77 and torque 2.97 (tests/sim/calibration_skill_sim_test.cc).
+/// The short mass-only set: (j6, j7) = (+0.3, +1.2), (+0.3, -1.2). Durations (ideal arm, unit
+/// test): 14.5 s and 11.5 s from Start to home; in the loop see the sim test's output.
 ///
 /// On-line refinement (calibration/online_payload_estimator.h) needs no skill: after a successful
 /// calibration, construct OnlinePayloadEstimator(params, report().result.estimate) and, every
@@ -60,19 +65,28 @@ using ArmVector = Eigen::Matrix<double, kArmJoints, 1>;
 /// kept.
 enum class CalibrationMode { kFull, kMassOnly };
 
-/// Offsets from home of the default full pose set (see the file comment): j6 +1.2; j7 +1.2; j6
-/// -1.2; j7 -1.2; j7 -2.4 (rad, other joints 0).
+/// Offsets from home of the default full pose set (see the file comment), rad, other joints 0.
 std::vector<ArmVector> DefaultCalibrationPoseOffsets_rad();
-/// Offsets of the default short mass-only set: j7 +1.2; j6 +1.2; j7 -1.2.
+/// Offsets of the default short mass-only set (see the file comment).
 std::vector<ArmVector> DefaultMassOnlyPoseOffsets_rad();
 
 struct CalibrationSkillParams {
-  double dt_s = 0.001;     ///< physics tick period
-  double f_c_hz = 4.0;     ///< control rate at which Goal() is called
-  double settle_s = 0.5;   ///< wait after a pose is reached, before averaging
-  double average_s = 0.5;  ///< averaging window per pose
-  /// Per-joint speed of the goals; keep it at or below the arm bridge's qd_max_radps.
-  double qd_max_radps = 1.0;
+  double dt_s = 0.001;  ///< physics tick period
+  double f_c_hz = 4.0;  ///< control rate at which Goal() is called
+  /// Wait after a pose is reached, before averaging. settle_s + average_s is a whole number of
+  /// control periods (0.75 s = 3), so no time is lost waiting for the next control tick.
+  double settle_s = 0.4;
+  double average_s = 0.35;  ///< averaging window per pose (350 raw samples at 1 kHz)
+  /// Per-joint speed of the goals; keep each at or below the arm bridge's qd_max_radps. The
+  /// defaults are what the Clever arm's servos can follow with a 10 kg payload: joint damping
+  /// (600/250/80/30 N m s/rad) against the force limits (250/120/40/20 N m) caps j1-j4 near
+  /// 0.3-0.4, j5 and j6 near 0.27 (0.5 unloaded) and j7 near 0.6 rad/s.
+  ArmVector qd_max_radps = (ArmVector() << 0.3, 0.3, 0.3, 0.3, 0.25, 0.25, 0.5).finished();
+  /// A pose counts as reached at the first control tick at which the goal is the pose and every
+  /// measured joint is within this of it; settling starts there.
+  double reach_tolerance_rad = 0.005;
+  /// Refuse (outcome kRefused, arm sent home) when a pose is not reached within this.
+  double reach_timeout_s = 10.0;
   /// Poses as offsets from the home posture given to Start(): 3 to 8 (full), 2 to 8 (mass-only).
   std::vector<ArmVector> pose_offsets_rad = DefaultCalibrationPoseOffsets_rad();
   std::vector<ArmVector> mass_only_pose_offsets_rad = DefaultMassOnlyPoseOffsets_rad();
@@ -106,6 +120,9 @@ struct CalibrationReport {
   calibration::PoseSetCondition pose_condition;
   std::vector<calibration::CalibrationSample> samples;  ///< one averaged sample per pose
   std::vector<long> samples_per_pose;                   ///< raw samples averaged into each
+  /// Per pose: how long the arm lagged behind the goals (arrival tick - the tick at which an ideal
+  /// arm would have arrived, one period after the last goal), in ticks.
+  std::vector<std::int64_t> arrival_lag_ticks;
   std::int64_t start_tick = -1;
   std::int64_t solve_tick = -1;  ///< control tick at which it solved (or was aborted)
   std::int64_t done_tick = -1;   ///< tick at which the arm was back home
@@ -129,9 +146,9 @@ class CalibrationSkill {
   StartResult StartMassOnly(std::int64_t tick, const ArmVector& q_now_rad,
                             const ArmVector& q_home_rad, const calibration::SensorBias& bias);
 
-  /// The arm goal for the control tick `tick` (see the file comment). When not active: the last
-  /// goal (q_now of Start, or home when done). Never throws.
-  ArmVector Goal(std::int64_t tick);
+  /// The arm goal for the control tick `tick`, given the measured joint angles (see the file
+  /// comment). When not active: the last goal (q_now of Start, or home when done). Never throws.
+  ArmVector Goal(std::int64_t tick, const ArmVector& q_measured_rad);
   /// One reading; used only inside the current pose's averaging window. Never throws.
   void Sample(std::int64_t tick, const Eigen::Matrix3d& R_WS, const Wrench& reading_S);
   /// Stops the calibration (outcome kAborted) and returns the arm home. No effect when not active.
@@ -153,15 +170,21 @@ class CalibrationSkill {
  private:
   StartResult Begin(std::int64_t tick, CalibrationMode mode, const ArmVector& q_now,
                     const ArmVector& q_home, const std::vector<ArmVector>& offsets);
-  /// Moves goal_ one step towards target_; when it arrives, the arrival tick is set.
+  /// Moves goal_ one step towards target_ (target_commanded_ once the goal is the target).
   void StepTowardsTarget(std::int64_t tick);
+  /// Whether the arm has arrived at target_ (goal on it and measured within tolerance); sets the
+  /// windows. False also on timeout, which it reports.
+  bool Arrived(std::int64_t tick, const ArmVector& q_measured);
   void BeginPose(int index, std::int64_t tick);
+  void ReturnHome(std::int64_t tick);
   void FinishPose();
   void Solve(std::int64_t tick);
 
   CalibrationSkillParams params_;
   std::int64_t period_ticks_ = 1, settle_ticks_ = 0, average_ticks_ = 1;
-  double max_step_rad_ = 0.0;
+  ArmVector max_step_rad_ = ArmVector::Zero();
+  std::int64_t reach_timeout_ticks_ = 0;
+  std::int64_t goal_done_tick_ = 0;  ///< control tick of the last step onto the target
 
   CalibrationPhase phase_ = CalibrationPhase::kIdle;
   calibration::SensorBias bias_;
@@ -169,6 +192,9 @@ class CalibrationSkill {
   ArmVector home_ = ArmVector::Zero();
   ArmVector goal_ = ArmVector::Zero();
   ArmVector target_ = ArmVector::Zero();
+  ArmVector move_from_ = ArmVector::Zero();
+  long move_steps_ = 0, move_step_ = 0;  ///< 0 steps: the move is not planned yet
+  bool target_commanded_ = false;
   bool target_reached_ = false;
   std::int64_t reached_tick_ = 0;
   std::int64_t window_begin_ = 0, window_end_ = 0;
