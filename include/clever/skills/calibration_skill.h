@@ -25,7 +25,8 @@
 ///   - At the first control tick after the last pose's window, Goal() solves; report().outcome is
 ///     then kSucceeded (estimate, residuals, condition numbers) or kRefused (the calibration
 ///     library's message: nothing in the tick path throws) while the arm is still returning home;
-///     done() turns true once the arm's goal is home again and the bridge has reached it.
+///     done() turns true once the measured arm is back home (within reach_tolerance_rad), or
+///     reach_timeout_s after home was commanded (then report().message says so).
 ///   Abort(k) (e.g. the operator touched the gripper) stops averaging and returns home, outcome
 ///   kAborted.
 ///
@@ -43,9 +44,10 @@
 /// physics tick after Step(), call
 ///     Update({R_WS, reading_S, w_WS, wdot_WS}, contact_possible)
 /// with w_WS the angular velocity of S in W (CleverSim::TcpAngularVelocity_W(): S and the TCP are
-/// on the same body), wdot_WS its finite difference over one tick, and contact_possible true while
-/// the operator's script has a segment active (or the guidance is engaged); the estimator's own
-/// residual gate rejects undeclared contact. After a grasp or release call ResetCovariance().
+/// on the same body), wdot_WS its difference over about 50 ms (a one-tick difference spikes at
+/// every 4 Hz goal change), and contact_possible true while the operator's script has a segment
+/// active (or the guidance is engaged); the estimator's own residual gate rejects undeclared
+/// contact. After a grasp or release call ResetCovariance().
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
