@@ -31,6 +31,7 @@ clever_add_layer_tests(e2e         clever::runner)
 if(TARGET e2e_tests)
   add_dependencies(e2e_tests clever)
   target_compile_definitions(e2e_tests PRIVATE CLEVER_EXE="$<TARGET_FILE:clever>")
+  target_link_libraries(e2e_tests PRIVATE nlohmann_json::nlohmann_json)
 endif()
 # A sweep end to end through a one-node Slurm and GNU parallel; skips (77) when not root or when
 # Slurm cannot start.

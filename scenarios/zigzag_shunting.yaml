@@ -1,0 +1,51 @@
+# Section 4.7, Figure 10: sideways displacement of the platform with the movable (virtual) preferred point.
+# The worker turns the platform about the tool with the force/torque symbol of Figure 5b (F_y and M_z of
+# opposite sign, so F_y M_z < epsilon and kappa -> 1: the tool stays, the preferred point moves, equation 16),
+# pushes the tool along the new heading, turns to the mirrored heading, pushes back, and finally straightens
+# up, until the platform stands 0.8 m to the left of where it started. Compare with zigzag_classic.yaml.
+description: zigzag sideways displacement with shunting (paper Figure 10)
+model: ../models/scenes/factory_hall.xml
+duration_s: 90
+seed: 21
+initial: {base_yaw_rad: 3.141592653589793}  # facing the open hall, tool ahead of the platform (Figure 3)
+sensors:
+  ft: {bias_force_N: [3, -2, 4], bias_torque_Nm: [0.1, -0.05, 0.02], noise_force_N: 0.5, noise_torque_Nm: 0.02}
+control:
+  f_c_hz: 4                       # the paper's control rate
+  mode: shunting
+  guidance: {planar: true, v_max_mps: 0.15, omega_max_radps: 0.4, F_max_N: 40, M_max_Nm: 8}
+  platform: {g_P_per_s: 1.0, r_pref_P_m: [0.85, 0.0], v_lin_max_mps: 0.3, v_rot_max_radps: 0.6}
+  shunting: {rho_per_N2m: 1.0, epsilon_N2m: -50.0, h_m: 0.025, offset_limit_m: 1.0}
+operator:
+  tremor: {force_std_N: 1.0, torque_std_Nm: 0.05}
+  segments:
+    - start_s: 1
+      duration_s: 88
+      shape: sideways
+      strategy: shunting
+      lateral_goal_m: 0.8
+      tolerance_m: 0.05
+      heading_tolerance_rad: 0.1
+      stroke_m: 0.6
+      turn_rad: 0.5
+      symbol_force_N: 30
+      symbol_torque_Nm: 4
+      stiffness_N_per_m: 300
+      damping_Ns_per_m: 40
+      rot_stiffness_Nm_per_rad: 12
+      rot_damping_Nms_per_rad: 2
+      force_limit_N: 55
+      torque_limit_Nm: 6
+      reaction_delay_s: 0.2
+      position_tolerance_m: 0.06
+logging: {rate_hz: 4}
+expect:
+  # It reaches the sideways goal (the same as the classic run's) with the heading restored ...
+  - {metric: base_lateral_displacement_m, op: near, value: 0.8, tolerance: 0.1}
+  - {metric: base_yaw_change_rad, op: near, value: 0.0, tolerance: 0.1}
+  - {metric: operator_done_time_s, op: gt, value: 0}
+  # ... with less tool motion per metre of sideways displacement: at least 1.5 times the classic run's
+  # ratio. 0.34 = 1.5 x 0.225, the classic run's measured value; tests/e2e also checks the ratio of the
+  # two runs directly.
+  - {metric: lateral_per_tool_path, op: ge, value: 0.34}
+  - {metric: operator_max_force_N, op: lt, value: 60}

@@ -1,0 +1,80 @@
+// The paper's experiment (section 4.7): the same sideways displacement with classic force guidance
+// (Figure 9) and with the movable preferred point (Figure 10).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kSource = CLEVER_SOURCE_DIR;
+
+int RunClever(const std::string& args) {
+  const int status =
+      std::system((std::string(CLEVER_EXE) + " " + args + " > /dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+nlohmann::json Metrics(const fs::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  return nlohmann::json::parse(in)["metrics"];
+}
+
+class Zigzag : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("clever_zigzag_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    classic_rc_ = RunClever("run " + kSource + "/scenarios/zigzag_classic.yaml --out " +
+                            (dir_ / "classic").string());
+    shunting_rc_ = RunClever("run " + kSource + "/scenarios/zigzag_shunting.yaml --out " +
+                             (dir_ / "shunting").string());
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  static fs::path dir_;
+  static int classic_rc_, shunting_rc_;
+};
+fs::path Zigzag::dir_;
+int Zigzag::classic_rc_ = -1;
+int Zigzag::shunting_rc_ = -1;
+
+TEST_F(Zigzag, BothRunsMeetTheirExpectations) {
+  EXPECT_EQ(classic_rc_, 0);
+  EXPECT_EQ(shunting_rc_, 0);
+}
+
+TEST_F(Zigzag, ShuntingNeedsLessToolMotionPerMetreOfSidewaysDisplacement) {
+  const auto c = Metrics(dir_ / "classic"), s = Metrics(dir_ / "shunting");
+  const double ratio_classic = c["lateral_per_tool_path"].get<double>();
+  const double ratio_shunting = s["lateral_per_tool_path"].get<double>();
+  // The issue asks for at least 1.5 times the classic run's ratio (and aims for twice).
+  EXPECT_GE(ratio_shunting, 1.5 * ratio_classic)
+      << "classic " << ratio_classic << ", shunting " << ratio_shunting;
+}
+
+TEST_F(Zigzag, BothReachTheSameSidewaysGoal) {
+  const auto c = Metrics(dir_ / "classic"), s = Metrics(dir_ / "shunting");
+  // Both scenarios ask for 0.8 m to the left; the workers stop within 0.05 m as they see it.
+  EXPECT_NEAR(c["base_lateral_displacement_m"].get<double>(), 0.8, 0.1);
+  EXPECT_NEAR(s["base_lateral_displacement_m"].get<double>(), 0.8, 0.1);
+  EXPECT_GT(c["operator_done_time_s"].get<double>(), 0.0);
+  EXPECT_GT(s["operator_done_time_s"].get<double>(), 0.0);
+}
+
+TEST_F(Zigzag, TrajectoriesMatchTheirGoldenFiles) {
+  for (const char* name : {"zigzag_classic", "zigzag_shunting"}) {
+    EXPECT_EQ(RunClever("check " + kSource + "/scenarios/" + name + ".yaml --golden " + kSource +
+                        "/tests/golden/" + name + ".csv --out " +
+                        (dir_ / (std::string(name) + "_check")).string()),
+              0)
+        << name;
+  }
+}
+
+}  // namespace
