@@ -65,8 +65,11 @@ void SidewaysWorker::Enter(Phase p, const Observation& seen) {
       // Forward and sideways at once, in the start frame: the only way to move the platform
       // sideways when only the tool can be moved.
       const double side = std::min(shape_.stroke_m * std::sin(shape_.diagonal_rad), std::abs(e));
-      target_W_ = tool + shape_.stroke_m * std::cos(shape_.diagonal_rad) * Heading(p0_W_.phi_rad) +
-                  Sign(e) * side * Left(p0_W_.phi_rad);
+      target_W_ =
+          tool +
+          stroke_sign_ * shape_.stroke_m * std::cos(shape_.diagonal_rad) * Heading(p0_W_.phi_rad) +
+          Sign(e) * side * Left(p0_W_.phi_rad);
+      stroke_sign_ = -stroke_sign_;  // the zigzag: forward-sideways, then back-sideways
       break;
     }
     case Phase::kBack:
@@ -112,57 +115,68 @@ Wrench SidewaysWorker::Symbol(const Observation& seen, double sigma) const {
 
 Wrench SidewaysWorker::Step(const Observation& seen) {
   const Pose2& p = seen.platform_W;
+  const bool shunting = shape_.strategy == SidewaysShape::Strategy::kShunting;
   if (phase_ == Phase::kStart) {
     p0_W_ = p;
-    Enter(
-        shape_.strategy == SidewaysShape::Strategy::kShunting ? Phase::kTurnOut : Phase::kDiagonal,
-        seen);
-    sigma_ = Sign(shape_.lateral_goal_m);
+    // Shunting turns first, toward the goal side: a left turn then a backward stroke would undo the
+    // forward displacement of the next cycle, so the turns alternate sides and the strokes
+    // direction.
+    target_heading_rad_ = p0_W_.phi_rad + Sign(shape_.lateral_goal_m) * shape_.turn_rad;
+    Enter(shunting ? Phase::kTurnOut : Phase::kDiagonal, seen);
   }
   lateral_m_ = -(p.x_m - p0_W_.x_m) * std::sin(p0_W_.phi_rad) +
                (p.y_m - p0_W_.y_m) * std::cos(p0_W_.phi_rad);
   const double delta = WrapAngle(p.phi_rad - p0_W_.phi_rad);
+  const double e = shape_.lateral_goal_m - lateral_m_;
   const auto timeout = static_cast<std::int64_t>(std::llround(shape_.phase_timeout_s / dt_s_));
   ++phase_ticks_;
 
   switch (phase_) {
     case Phase::kTurnOut:
-      if (std::abs(delta) >= shape_.turn_rad || phase_ticks_ > timeout) {
+    case Phase::kTurnBack: {
+      // The symbol with F_y > 0 moves the virtual preferred point left (equation 16), and the
+      // platform turns right to bring it back onto the tool: to turn by +x the worker pushes right
+      // with a positive moment.
+      const double to_go = WrapAngle(target_heading_rad_ - p.phi_rad);
+      const bool arrived = std::abs(to_go) <= shape_.heading_tolerance_rad / 2;
+      if (arrived || phase_ticks_ > timeout) {
+        if (phase_ == Phase::kTurnBack) {
+          ++cycles_;
+          Enter(Phase::kDone, seen);
+          break;
+        }
         Enter(Phase::kStroke, seen);
         break;
       }
-      return Symbol(seen, sigma_);
+      return Symbol(seen, -Sign(to_go));
+    }
     case Phase::kStroke:
       if (Reached(seen) || phase_ticks_ > timeout) {
-        Enter(Phase::kTurnBack, seen);
-        break;
-      }
-      return Pull(seen);
-    case Phase::kTurnBack:
-      if (std::abs(delta) <= shape_.heading_tolerance_rad / 2 || phase_ticks_ > timeout) {
         ++cycles_;
-        Enter(GoalMet(delta) ? Phase::kDone : Phase::kTurnOut, seen);
-        break;
-      }
-      // The opposite symbol turns the platform back toward the start heading.
-      return Symbol(seen, -sigma_);
-    case Phase::kDiagonal:
-      if (Reached(seen) || phase_ticks_ > timeout) {
-        Enter(Phase::kBack, seen);
+        if (std::abs(e) <= shape_.tolerance_m) {
+          target_heading_rad_ = p0_W_.phi_rad;  // finally: straighten up
+          Enter(Phase::kTurnBack, seen);
+        } else {
+          target_heading_rad_ = p0_W_.phi_rad - Sign(delta) * shape_.turn_rad;  // mirror the turn
+          Enter(Phase::kTurnOut, seen);
+        }
         break;
       }
       return Pull(seen);
-    case Phase::kBack:
+    case Phase::kDiagonal:
       if (Reached(seen) || phase_ticks_ > timeout) {
         ++cycles_;
         // Classic guidance cannot restore the heading on its own; the worker stops at the lateral
         // goal.
-        Enter(std::abs(shape_.lateral_goal_m - lateral_m_) <= shape_.tolerance_m ? Phase::kDone
-                                                                                 : Phase::kDiagonal,
-              seen);
+        if (std::abs(e) <= shape_.tolerance_m) {
+          Enter(Phase::kDone, seen);
+        } else {
+          Enter(Phase::kDiagonal, seen);
+        }
         break;
       }
       return Pull(seen);
+    case Phase::kBack:
     case Phase::kDone:
     case Phase::kStart:
       break;

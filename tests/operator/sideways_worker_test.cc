@@ -29,10 +29,12 @@ SidewaysShape Shape(SidewaysShape::Strategy s) {
 TEST(SidewaysWorker, ShuntingStartsWithTheTurningSymbolOfFigure5b) {
   SidewaysWorker w(Shape(SidewaysShape::Strategy::kShunting), 0.001);
   const Wrench f = w.Step(RobotAt(0, 0, 0));
-  // In P (= W here): a sideways force toward the goal and a moment of opposite sign, so that
-  // F_y M_z = 30 * -4 = -120 N^2 m lies below the default epsilon of -50 N^2 m (kappa -> 1).
-  EXPECT_NEAR(f.force_N.y(), 30.0, 1e-12);
-  EXPECT_NEAR(f.torque_Nm.z(), -4.0, 1e-12);
+  // The goal is to the left, so the first turn is to the left (counter-clockwise). Equation 16
+  // moves the preferred point toward sign(F_y) and the platform turns the other way to bring it
+  // back onto the tool: to turn left the worker pushes right with a positive moment. In P (= W
+  // here) F_y M_z = -30 * 4 = -120 N^2 m, below the default epsilon of -50 N^2 m (kappa -> 1).
+  EXPECT_NEAR(f.force_N.y(), -30.0, 1e-12);
+  EXPECT_NEAR(f.torque_Nm.z(), 4.0, 1e-12);
   EXPECT_LT(f.force_N.y() * f.torque_Nm.z(), -50.0);
   EXPECT_STREQ(w.phase_name(), "turn_out");
 }
@@ -40,15 +42,14 @@ TEST(SidewaysWorker, ShuntingStartsWithTheTurningSymbolOfFigure5b) {
 TEST(SidewaysWorker, ShuntingStrokesOnceThePlatformHasTurned) {
   SidewaysWorker w(Shape(SidewaysShape::Strategy::kShunting), 0.001);
   w.Step(RobotAt(0, 0, 0));
-  // The platform turned right by 0.6 rad: the worker now pulls the tool along the new heading,
-  // backwards, since driving back along a right-turned heading moves the platform to the left
-  // (sin(-0.6) * 0.8 < 0).
-  const Observation turned = RobotAt(0, 0, -0.6);
+  // The platform turned left by 0.5 rad (the default turn): the worker now pulls the tool forward
+  // along the new heading, which moves the platform to the left (sin(0.5) * 0.8 > 0).
+  const Observation turned = RobotAt(0, 0, 0.5);
   w.Step(turned);
   EXPECT_STREQ(w.phase_name(), "stroke");
   const Wrench f = w.Step(turned);
-  const Eigen::Vector3d heading(std::cos(-0.6), std::sin(-0.6), 0);
-  EXPECT_LT(f.force_N.dot(heading), 0.0);
+  const Eigen::Vector3d heading(std::cos(0.5), std::sin(0.5), 0);
+  EXPECT_GT(f.force_N.dot(heading), 0.0);
 }
 
 TEST(SidewaysWorker, ClassicPullsTheToolForwardAndToTheGoalSide) {
