@@ -8,6 +8,7 @@ MetricsAccumulator::MetricsAccumulator(const scenario::Scenario&, const sim::Cle
                                        const Pose2& base_start_W)
     : base_start_W_(sim.BaseTruePose_W()),
       tcp_start_W_(sim.X_WTcp().p),
+      tcp_start_yaw_rad_(std::atan2(sim.X_WTcp().R(1, 0), sim.X_WTcp().R(0, 0))),
       tcp_prev_W_(tcp_start_W_),
       base_prev_W_(base_start_W.x_m, base_start_W.y_m) {
   base_prev_W_ = Eigen::Vector2d(base_start_W_.x_m, base_start_W_.y_m);
@@ -78,6 +79,17 @@ std::map<std::string, double> MetricsAccumulator::Finish(const sim::CleverSim& s
   m["odometry_max_error_m"] = max_odometry_error_m_;
   const Eigen::Vector3d tcp = sim.X_WTcp().p;
   m["tcp_displacement_m"] = (tcp - tcp_start_W_).norm();
+  {
+    // The TCP's displacement in the platform frame at the start, and its heading change.
+    const Eigen::Vector3d d_P =
+        PlatformTransform(base_start_W_).R.transpose() * (tcp - tcp_start_W_);
+    m["tcp_displacement_P0_x_m"] = d_P.x();
+    m["tcp_displacement_P0_y_m"] = d_P.y();
+    m["tcp_displacement_P0_z_m"] = d_P.z();
+    const Eigen::Matrix3d R = sim.X_WTcp().R;
+    m["tcp_yaw_change_rad"] = WrapAngle(std::atan2(R(1, 0), R(0, 0)) - tcp_start_yaw_rad_);
+    m["tcp_final_speed_mps"] = sim.TcpLinearVelocity_W().norm();
+  }
   m["tcp_path_length_m"] = tcp_path_m_;
   m["tcp_max_goal_error_m"] = max_tcp_goal_error_m_;
   m["tcp_max_goal_error_true_m"] = max_tcp_goal_error_true_m_;

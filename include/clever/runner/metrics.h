@@ -27,7 +27,9 @@ class MetricsAccumulator {
 
  private:
   Pose2 base_start_W_;
-  Eigen::Vector3d tcp_start_W_, tcp_prev_W_;
+  Eigen::Vector3d tcp_start_W_;
+  double tcp_start_yaw_rad_ = 0.0;
+  Eigen::Vector3d tcp_prev_W_;
   double tcp_path_m_ = 0, base_path_m_ = 0;
   Eigen::Vector2d base_prev_W_;
   double max_op_force_N_ = 0, max_op_torque_Nm_ = 0;
