@@ -1,5 +1,6 @@
 #include "clever/render/scene_renderer.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -239,9 +240,23 @@ void SceneRenderer::AddOverlayGeoms(const Overlay& overlay) {
         if ((q - p).norm() < 1e-9) continue;
         mjvGeom* g = NextGeom();
         if (g == nullptr) continue;
-        mjv_makeConnector(g, mjGEOM_CAPSULE, 0.5 * line.width_m, p.x(), p.y(), p.z(), q.x(), q.y(),
-                          q.z());
-        SetRgba(g, line.rgba);
+        // A flat box along the segment (12 triangles; a capsule has about 1000, which made long
+        // trails cost as much as the scene under llvmpipe). Local x along the segment, z as close
+        // to world up as the segment allows.
+        const Eigen::Vector3d x = (q - p).normalized();
+        const Eigen::Vector3d up =
+            std::abs(x.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+        const Eigen::Vector3d y = up.cross(x).normalized();
+        const Eigen::Vector3d z = x.cross(y);
+        const Eigen::Vector3d c = 0.5 * (p + q);
+        const double half_width = 0.5 * line.width_m;
+        const mjtNum size[3] = {0.5 * (q - p).norm() + half_width, half_width, 0.25 * half_width};
+        const mjtNum pos[3] = {c.x(), c.y(), c.z()};
+        const mjtNum mat[9] = {x.x(), y.x(), z.x(), x.y(), y.y(), z.y(), x.z(), y.z(), z.z()};
+        const float rgba[4] = {line.rgba[0], line.rgba[1], line.rgba[2], line.rgba[3]};
+        mjv_initGeom(g, mjGEOM_BOX, size, pos, mat, rgba);
+        g->category = mjCAT_DECOR;
+        g->emission = 0.3f;
       }
     }
   }

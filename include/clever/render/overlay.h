@@ -18,7 +18,7 @@ struct Arrow {
   std::string label;  ///< Drawn next to the arrow when not empty (at most 99 characters).
 };
 
-/// A path drawn as a chain of thin capsules, e.g. the platform's trail on the floor.
+/// A path drawn as a chain of thin flat boxes, e.g. the platform's trail on the floor.
 struct Polyline {
   std::vector<Eigen::Vector3d> points_W;
   Rgba rgba{0.1f, 0.4f, 1.0f, 1.0f};
