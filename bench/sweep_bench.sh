@@ -27,6 +27,19 @@ else
   same="DIFFERENT"
 fi
 rows=$(($(wc -l < "$work/j1/results.csv") - 1))
+# Control: what the machine gives two processes at once right now, without the sweep (two runs one
+# after the other, then both at once). Under other load this bounds what --jobs 2 can show.
+one="$exe run $src/scenarios/demo_push.yaml --set duration_s=8 --set expect=[] --quiet"
+c0=$(now)
+$one --out "$work/c1" && $one --out "$work/c2"
+c1=$(now)
+$one --out "$work/c3" & $one --out "$work/c4"
+wait
+c2=$(now)
+awk -v a="$c0" -v b="$c1" -v c="$c2" 'BEGIN {
+  printf "control: two clever runs in sequence %.2f s, at once %.2f s: the machine allows %.2fx\n",
+         b - a, c - b, (b - a) / (c - b) }'
+echo "load at the end: $(load)"
 awk -v a="$t0" -v b="$t1" -v c="$t2" -v n="$jobs" -v rows="$rows" -v same="$same" 'BEGIN {
   j1 = b - a; jn = c - b;
   printf "%d variants: --jobs 1 %.2f s, --jobs %d %.2f s, speed-up %.2fx; collected results %s\n",
