@@ -15,6 +15,7 @@
 #include "clever/runner/trajectory_log.h"
 #include "clever/scenario/scenario_fields.h"
 #include "clever/scenario/scenario_loader.h"
+#include "kappa_map_command.h"
 #include "render_commands.h"
 #include "sweep_command.h"
 
@@ -139,6 +140,10 @@ int main(int argc, char** argv) {
   // sweep, sweep collect (tools/clever/sweep_command.cc)
   const auto sweep_cmd = cli::AddSweepCommand(app);
 
+  // kappa-map (tools/clever/kappa_map_command.cc)
+  cli::KappaMapOptions kappa_opts;
+  auto* kappa_cmd = cli::AddKappaMapCommand(&app, &kappa_opts);
+
   // schema
   auto* schema = app.add_subcommand(
       "schema", "print every scenario key with type, unit, default and bounds (Markdown)");
@@ -232,6 +237,7 @@ int main(int argc, char** argv) {
       return kExitFailed;
     }
     if (sweep_cmd->selected()) return cli::RunSweepCommand(*sweep_cmd);
+    if (*kappa_cmd) return cli::RunKappaMap(kappa_opts);
     if (*schema) {
       std::cout << scenario::ScenarioSchemaMarkdown();
       return kExitOk;
