@@ -39,7 +39,9 @@ TEST(KappaMap, WritesTheGridAndThePictureOfTheForceTorqueSymbols) {
       EXPECT_DOUBLE_EQ(k, 0.5);
     }
     // Force and moment of the same sign: kappa near 0 (tool guidance).
-    if (fy == 10 && mz == 5) EXPECT_LT(k, 0.01);
+    if (fy == 10 && mz == 5) {
+      EXPECT_LT(k, 0.01);
+    }
   }
   EXPECT_EQ(rows, 25);
   EXPECT_TRUE(found_threshold);
