@@ -50,11 +50,13 @@ void MetricsAccumulator::OnControlPeriodEnd(const sim::CleverSim& sim, const Pos
   const Transform X_PT = sim.X_WBase().inverse() * sim.X_WTcp();
   const Eigen::Vector3d tcp_seen_W = PlatformTransform(odometry_W) * X_PT.p;
   max_tcp_goal_error_m_ = std::max(max_tcp_goal_error_m_, (tcp_seen_W - out.tcp_goal_W).norm());
-  max_tcp_goal_error_true_m_ = std::max(max_tcp_goal_error_true_m_, (sim.X_WTcp().p - out.tcp_goal_W).norm());
+  max_tcp_goal_error_true_m_ =
+      std::max(max_tcp_goal_error_true_m_, (sim.X_WTcp().p - out.tcp_goal_W).norm());
   const auto q = sim.ArmQ_rad();
   const auto& g = sim.geometry();
   for (int i = 0; i < sim::kArmDof; ++i) {
-    min_limit_margin_rad_ = std::min({min_limit_margin_rad_, q[i] - g.q_min_rad[i], g.q_max_rad[i] - q[i]});
+    min_limit_margin_rad_ =
+        std::min({min_limit_margin_rad_, q[i] - g.q_min_rad[i], g.q_max_rad[i] - q[i]});
   }
   ik_clamped_ticks_ += out.ik_clamped;
   ik_step_limited_ticks_ += out.ik_step_limited;

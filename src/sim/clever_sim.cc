@@ -215,8 +215,8 @@ void CleverSim::Step() {
   mjData* d = data_.get();
   // The arm's servos hold position like geared modules with gravity compensation: feed forward the
   // bias forces (gravity, Coriolis) of the arm dofs, computed by the last step.
-  // bias forces (gravity, Coriolis) of the arm dofs, computed by the last step, and the damping force
-  // of the commanded joint velocity (velocity feed-forward).
+  // bias forces (gravity, Coriolis) of the arm dofs, computed by the last step, and the damping
+  // force of the commanded joint velocity (velocity feed-forward).
   for (int i = 0; i < kArmDof; ++i) {
     const int dof = arm_dof_adr_[i];
     d->qfrc_applied[dof] = d->qfrc_bias[dof] + m->dof_damping[dof] * arm_qd_ref_[i];

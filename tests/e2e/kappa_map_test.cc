@@ -16,8 +16,10 @@ TEST(KappaMap, WritesTheGridAndThePictureOfTheForceTorqueSymbols) {
   const fs::path dir = fs::temp_directory_path() / ("clever_kappa_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string prefix = (dir / "k").string();
-  // A 5 x 5 grid over F_y, M_z in [-10, 10] x [-5, 5]: the corner (10, -5) has F_y M_z = -50 = epsilon.
-  const std::string cmd = std::string(CLEVER_EXE) + " kappa-map --fy-max 10 --mz-max 5 --n 5 --out " + prefix +
+  // A 5 x 5 grid over F_y, M_z in [-10, 10] x [-5, 5]: the corner (10, -5) has F_y M_z = -50 =
+  // epsilon.
+  const std::string cmd = std::string(CLEVER_EXE) +
+                          " kappa-map --fy-max 10 --mz-max 5 --n 5 --out " + prefix +
                           " > /dev/null 2>&1";
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);

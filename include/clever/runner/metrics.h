@@ -18,9 +18,11 @@ class MetricsAccumulator {
   void OnPlatformCommand(const ControlOutput& out, bool limited);
   void OnStep(const sim::CleverSim& sim, const Pose2& odometry_W, bool ft_saturated,
               const Wrench& hand_W);
-  /// At the end of a control period the TCP should be where the last control tick's goal put it. Measured
-  /// as the controllers see it (odometry and arm kinematics) and against ground truth (adds odometry drift).
-  void OnControlPeriodEnd(const sim::CleverSim& sim, const Pose2& odometry_W, const ControlOutput& out);
+  /// At the end of a control period the TCP should be where the last control tick's goal put it.
+  /// Measured as the controllers see it (odometry and arm kinematics) and against ground truth
+  /// (adds odometry drift).
+  void OnControlPeriodEnd(const sim::CleverSim& sim, const Pose2& odometry_W,
+                          const ControlOutput& out);
   std::map<std::string, double> Finish(const sim::CleverSim& sim, const Pose2& odometry_W,
                                        const MobileManipulator& controller);
   const std::vector<std::string>& warnings() const { return warnings_; }
