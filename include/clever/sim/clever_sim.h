@@ -73,8 +73,8 @@ class CleverSim {
 
   // --- commands (held until changed) ---
   void SetArmGoal(const ArmVector& q_rad);
-  /// Velocity feed-forward of the arm servos: the joints' viscous damping does not resist the commanded
-  /// motion (a servo's velocity loop tracks the reference velocity). Zero holds still.
+  /// Velocity feed-forward of the arm servos: the joints' viscous damping does not resist the
+  /// commanded motion (a servo's velocity loop tracks the reference velocity). Zero holds still.
   void SetArmGoalVelocity(const ArmVector& qd_radps) { arm_qd_ref_ = qd_radps; }
   void SetWheelVelocities(double left_radps, double right_radps);
   void SetGripperOpening(double per_finger_m);
