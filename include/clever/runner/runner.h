@@ -35,15 +35,16 @@ struct RunResult {
   std::vector<std::string> warnings;
 };
 
-/// What a frame consumer (video, stills) sees at a frame tick: the simulation state after the step and the
-/// controllers' and operator's quantities for overlays. Valid only during the callback.
+/// What a frame consumer (video, stills) sees at a frame tick: the simulation state after the step
+/// and the controllers' and operator's quantities for overlays. Valid only during the callback.
 struct FrameContext {
   std::int64_t tick = 0;
   double t_s = 0.0;
   const mjModel* model = nullptr;
   const mjData* data = nullptr;
-  const ControlOutput* control = nullptr;  ///< the last control tick's output (mode, kappa, user wrench, goals)
-  Wrench operator_W;                       ///< what the operator applied: force in W, moment about the TCP
+  const ControlOutput* control =
+      nullptr;        ///< the last control tick's output (mode, kappa, user wrench, goals)
+  Wrench operator_W;  ///< what the operator applied: force in W, moment about the TCP
   Pose2 odometry_W;
 };
 
@@ -51,7 +52,8 @@ struct RunOptions {
   std::string out_dir;  ///< where the outputs go; created if missing
   bool write_outputs = true;
   bool quiet = false;
-  /// Called after the step at every tick where tick % frame_period_ticks == 0 (and at tick 0), when set.
+  /// Called after the step at every tick where tick % frame_period_ticks == 0 (and at tick 0), when
+  /// set.
   std::function<void(const FrameContext&)> on_frame;
   std::int64_t frame_period_ticks = 0;
   /// Called once when the run ends (complete or not), e.g. to finish or discard a video.

@@ -36,7 +36,8 @@ class ArmBridge {
                            std::int64_t interval_ticks);
   /// The servo setpoint for physics tick `tick` (holds the goal after the interval).
   Vector7 Setpoint(std::int64_t tick) const;
-  /// The setpoint's rate of change at physics tick `tick` (rad/s), for the servos' velocity feed-forward.
+  /// The setpoint's rate of change at physics tick `tick` (rad/s), for the servos' velocity
+  /// feed-forward.
   Vector7 SetpointVelocity(std::int64_t tick) const;
   const Vector7& goal() const { return goal_; }
 
