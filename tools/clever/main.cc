@@ -16,6 +16,7 @@
 #include "clever/scenario/scenario_fields.h"
 #include "clever/scenario/scenario_loader.h"
 #include "kappa_map_command.h"
+#include "manipulability_command.h"
 #include "render_commands.h"
 #include "sweep_command.h"
 
@@ -140,6 +141,10 @@ int main(int argc, char** argv) {
   // sweep, sweep collect (tools/clever/sweep_command.cc)
   const auto sweep_cmd = cli::AddSweepCommand(app);
 
+  // manipulability (tools/clever/manipulability_command.cc)
+  cli::ManipulabilityOptions manip_opts;
+  auto* manip_cmd = cli::AddManipulabilityCommand(&app, &manip_opts);
+
   // kappa-map (tools/clever/kappa_map_command.cc)
   cli::KappaMapOptions kappa_opts;
   auto* kappa_cmd = cli::AddKappaMapCommand(&app, &kappa_opts);
@@ -238,6 +243,7 @@ int main(int argc, char** argv) {
     }
     if (sweep_cmd->selected()) return cli::RunSweepCommand(*sweep_cmd);
     if (*kappa_cmd) return cli::RunKappaMap(kappa_opts);
+    if (*manip_cmd) return cli::RunManipulability(manip_opts);
     if (*schema) {
       std::cout << scenario::ScenarioSchemaMarkdown();
       return kExitOk;

@@ -1,0 +1,23 @@
+#pragma once
+// `clever manipulability`: the arm's manipulability over the platform's x-y plane at the tool
+// height of the home posture, and the proposed preferred point (section 4.3, equation 9).
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace clever::cli {
+
+struct ManipulabilityOptions {
+  std::string model;  ///< default: models/clever.xml of the source tree
+  double step_m = 0.05;
+  double x_min_m = 0.2;  ///< also the smallest x proposed (keeps r_pref off the wheel axis)
+  double x_max_m = 1.4;
+  double y_max_m = 0.8;
+  bool planar =
+      true;  ///< manipulability of the planar task (x, y, yaw), as in the zigzag experiment
+  std::string out = "manipulability";
+};
+
+CLI::App* AddManipulabilityCommand(CLI::App* app, ManipulabilityOptions* options);
+int RunManipulability(const ManipulabilityOptions& options);
+
+}  // namespace clever::cli
