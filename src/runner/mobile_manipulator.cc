@@ -15,7 +15,8 @@ MobileManipulator::MobileManipulator(const scenario::Scenario& s, const sim::Cle
   if (s.control.mode != scenario::ControlMode::kHold) {
     const auto& g = s.control.guidance;
     const auto& pc = s.control.platform;
-    const control::AxisMask axes = g.planar ? control::AxisMask::Planar() : control::AxisMask::All();
+    const control::AxisMask axes =
+        g.planar ? control::AxisMask::Planar() : control::AxisMask::All();
     // Configuration errors of the control laws are bad input of the scenario file.
     try {
       chain_.emplace(sim::BuildArmChain(sim));
@@ -66,12 +67,15 @@ MobileManipulator::MobileManipulator(const scenario::Scenario& s, const sim::Cle
     X_W_tool_goal_ = sim.X_WTcp();
   }
   // Ideal calibration: the payload model is the MJCF's mass properties of everything distal of the
-  // sensor, and the configured sensor bias. (The calibration skill replaces this with an estimate.)
-  const sim::DistalMassTruth truth = sim.DistalMass();
-  payload_.mass_kg = truth.mass_kg;
-  payload_.com_S_m = truth.com_S_m;
-  payload_.f_bias_N = s.sensors.ft.bias_force_N;
-  payload_.t_bias_Nm = s.sensors.ft.bias_torque_Nm;
+  // sensor, and the configured sensor bias. With source skill the runner sets the estimate once
+  // the calibration succeeds; until then, as with none, nothing is compensated.
+  if (s.calibration.source == scenario::CalibrationSource::kIdeal) {
+    const sim::DistalMassTruth truth = sim.DistalMass();
+    payload_.mass_kg = truth.mass_kg;
+    payload_.com_S_m = truth.com_S_m;
+    payload_.f_bias_N = s.sensors.ft.bias_force_N;
+    payload_.t_bias_Nm = s.sensors.ft.bias_torque_Nm;
+  }
   last_ = Initial();
 }
 
@@ -112,20 +116,46 @@ ControlOutput MobileManipulator::Step(const ControlInput& in) {
   return out;
 }
 
+ControlOutput MobileManipulator::StepCalibration(const ControlInput& in) {
+  ControlOutput out = last_;
+  out.user_P = EstimateUserWrench_P(in);
+  out.mode = 3;
+  out.v_lin_mps = 0.0;
+  out.v_rot_radps = 0.0;
+  out.kappa = 0.0;
+  out.ik_clamped = false;
+  out.ik_step_limited = false;
+  out.platform_singular = false;
+  // The TCP goal as in hold: where the TCP is relative to the platform, seen through odometry.
+  const Transform X_PT = sim_.X_WBase().inverse() * sim_.X_WTcp();
+  out.tcp_goal_W = PlatformTransform(in.p_W) * X_PT.p;
+  last_ = out;
+  return out;
+}
+
+void MobileManipulator::ResumeAt(const ControlInput& in, const sim::ArmVector& q_rad) {
+  if (s_.control.mode == scenario::ControlMode::kHold) return;
+  const Transform X_PT = sim_.X_WBase().inverse() * sim_.X_WTcp();
+  X_W_tool_goal_ = PlatformTransform(in.p_W) * X_PT;
+  q_goal_ = q_rad;
+}
+
 void MobileManipulator::StepGuidance(const ControlInput& in, ControlOutput& out) {
   const bool shunting = s_.control.mode == scenario::ControlMode::kShunting;
   out.mode = shunting ? 2 : 1;
   const double T = 1.0 / s_.control.f_c_hz;
   const Wrench& F = out.user_P;
 
-  // Intention (equation 15): kappa near 1 asks for a posture change, and the tool motion is scaled by 1 - kappa.
+  // Intention (equation 15): kappa near 1 asks for a posture change, and the tool motion is scaled
+  // by 1 - kappa.
   out.kappa = shunting ? intention_->Kappa(F.force_N.y(), F.torque_Nm.z()) : 0.0;
   if (shunting) {
     const auto r = virtual_pref_->Step(out.kappa, F.force_N.y());  // equation 16
     out.pref_offset_y_m = r.delta_r_pref_y_m;
   }
 
-  // The tool goal in P as the platform stands now (odometry), then one guidance step (equations 1-3).
+  // The tool goal in P as the platform stands now (odometry), then one guidance step (equations
+  // 1-3).
   const Transform X_WP_now = PlatformTransform(in.p_W);
   control::TcpPose goal_P;
   {
@@ -156,8 +186,9 @@ void MobileManipulator::StepGuidance(const ControlInput& in, ControlOutput& out)
     out.v_rot_radps = 0.0;
   }
 
-  // Compensation of platform motion (equations 4-8), for the motion the platform makes until the arm reaches
-  // the goal: the platform pose at t + 1/f_c predicted from the command just given (unicycle, exact arc).
+  // Compensation of platform motion (equations 4-8), for the motion the platform makes until the
+  // arm reaches the goal: the platform pose at t + 1/f_c predicted from the command just given
+  // (unicycle, exact arc).
   Pose2 p_next = in.p_W;
   {
     const double dphi = out.v_rot_radps * T;
@@ -183,7 +214,8 @@ void MobileManipulator::StepGuidance(const ControlInput& in, ControlOutput& out)
   }
   out.q_goal = q_goal_;
   out.tcp_goal_W = X_W_tool_goal_.p;
-  const Eigen::Vector2d r_pref(s_.control.platform.r_pref_P_m[0], s_.control.platform.r_pref_P_m[1] + out.pref_offset_y_m);
+  const Eigen::Vector2d r_pref(s_.control.platform.r_pref_P_m[0],
+                               s_.control.platform.r_pref_P_m[1] + out.pref_offset_y_m);
   out.pref_W = control::PlatformController::PreferredPointInWorld(in.p_W, r_pref);
 }
 

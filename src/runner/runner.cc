@@ -1,5 +1,6 @@
 #include "clever/runner/runner.h"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -7,8 +8,10 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
+#include "clever/calibration/online_payload_estimator.h"
 #include "clever/core/error.h"
 #include "clever/runner/metrics.h"
 #include "clever/runner/mobile_manipulator.h"
@@ -24,6 +27,7 @@
 #include "clever/sim/clever_sim.h"
 #include "clever/sim/stability_monitor.h"
 #include "clever/sim/state_file.h"
+#include "clever/skills/calibration_skill.h"
 
 namespace clever::runner {
 
@@ -37,6 +41,68 @@ std::int64_t ToTicks(double t_s, double dt_s) {
 }
 
 double Yaw(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+
+std::vector<skills::ArmVector> PoseOffsets(const std::vector<std::vector<double>>& lists,
+                                           const std::vector<skills::ArmVector>& defaults,
+                                           const std::string& source, const std::string& key) {
+  if (lists.empty()) return defaults;
+  std::vector<skills::ArmVector> out;
+  for (std::size_t i = 0; i < lists.size(); ++i) {
+    const auto& l = lists[i];
+    const std::string path = key + "." + std::to_string(i);
+    if (l.size() != static_cast<std::size_t>(skills::kArmJoints))
+      throw InputError(source, 0, path,
+                       "expected 7 joint offsets, got " + std::to_string(l.size()));
+    skills::ArmVector q;
+    for (int j = 0; j < skills::kArmJoints; ++j) {
+      const double x = l[static_cast<std::size_t>(j)];
+      if (!(std::abs(x) <= 3.0))
+        throw InputError(source, 0, path, "offsets must be in [-3, 3] rad");
+      q[j] = x;
+    }
+    out.push_back(q);
+  }
+  return out;
+}
+
+// One calibration's outcome and its truth, for the summary metrics.
+struct CalibrationRecord {
+  bool ran = false;
+  skills::CalibrationReport report;
+  sim::DistalMassTruth truth;
+  bool payload_carried = false;
+};
+
+// The body's position in S; a payload body counts as carried by a calibration when this stayed
+// within 5 mm from the calibration's start to its solve.
+Eigen::Vector3d BodyInSensorFrame(const sim::CleverSim& sim, int body) {
+  const double* x = sim.data()->xpos + 3 * body;
+  return sim.X_WS().inverse() * Eigen::Vector3d(x[0], x[1], x[2]);
+}
+
+void AddCalibrationMetrics(const std::string& prefix, const CalibrationRecord& r, double dt,
+                           std::map<std::string, double>& m) {
+  const auto& rep = r.report;
+  const auto& e = rep.result.estimate;
+  m[prefix + "_mass_kg"] = e.mass_kg;
+  m[prefix + "_mass_true_kg"] = r.truth.mass_kg;
+  m[prefix + "_mass_error_kg"] = std::abs(e.mass_kg - r.truth.mass_kg);
+  m[prefix + "_com_error_m"] = (e.com_S_m - r.truth.com_S_m).norm();
+  const char* axes[] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    m[prefix + "_com_" + axes[i] + "_m"] = e.com_S_m[i];
+    m[prefix + "_com_true_" + axes[i] + "_m"] = r.truth.com_S_m[i];
+  }
+  m[prefix + "_force_residual_N"] = rep.result.rms_force_residual_N;
+  m[prefix + "_torque_residual_Nm"] = rep.result.rms_torque_residual_Nm;
+  m[prefix + "_condition_force"] = rep.result.force_condition_number;
+  m[prefix + "_condition_torque"] = rep.result.torque_condition_number;
+  m[prefix + "_poses"] = static_cast<double>(rep.samples.size());
+  m[prefix + "_time_s"] = static_cast<double>(rep.solve_tick - rep.start_tick) * dt;
+  m[prefix + "_total_time_s"] =
+      rep.done_tick >= 0 ? static_cast<double>(rep.done_tick - rep.start_tick) * dt : -1.0;
+  m[prefix + "_payload_carried"] = r.payload_carried ? 1.0 : 0.0;
+}
 
 }  // namespace
 
@@ -147,6 +213,62 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
   stp.max_kinetic_energy_J = s.stability.max_kinetic_energy_J;
   stp.max_penetration_m = s.stability.max_penetration_m;
   sim::StabilityMonitor monitor(sim.model(), stp);
+
+  // Payload calibration: the skill (source skill, recalibrate events) and the on-line estimator.
+  const auto& cs = s.calibration;
+  const bool has_recalibrate = std::any_of(
+      s.events.begin(), s.events.end(),
+      [](const scenario::Event& e) { return e.action == scenario::EventAction::kRecalibrate; });
+  std::optional<skills::CalibrationSkill> skill;
+  int payload_body = -1;
+  // Configuration errors of the skill are bad input of the scenario file.
+  try {
+    if (!cs.payload_body.empty()) payload_body = sim.BodyId(cs.payload_body);
+  } catch (const InputError& e) {
+    throw InputError(s.source_file, 0, "calibration.payload_body", e.what());
+  }
+  try {
+    if (cs.source == scenario::CalibrationSource::kSkill || has_recalibrate) {
+      skills::CalibrationSkillParams cp;
+      cp.dt_s = dt;
+      cp.f_c_hz = s.control.f_c_hz;
+      cp.settle_s = cs.settle_s;
+      cp.average_s = cs.average_s;
+      cp.pose_offsets_rad =
+          PoseOffsets(cs.pose_offsets_rad, skills::DefaultCalibrationPoseOffsets_rad(),
+                      s.source_file, "calibration.pose_offsets_rad");
+      cp.mass_only_pose_offsets_rad =
+          PoseOffsets(cs.mass_only_pose_offsets_rad, skills::DefaultMassOnlyPoseOffsets_rad(),
+                      s.source_file, "calibration.mass_only_pose_offsets_rad");
+      cp.q_min_rad = geo.q_min_rad;
+      cp.q_max_rad = geo.q_max_rad;
+      // The skill's goals must pass the bridge unclamped.
+      cp.qd_max_radps = cp.qd_max_radps.cwiseMin(s.arm_bridge.qd_max_radps);
+      cp.limit_margin_rad = std::max(cp.limit_margin_rad, s.arm_bridge.limit_margin_rad);
+      skill.emplace(cp);
+    }
+    if (!cs.recalibrate_home_offset_rad.empty() &&
+        cs.recalibrate_home_offset_rad.size() != static_cast<std::size_t>(skills::kArmJoints))
+      throw InputError(s.source_file, 0, "calibration.recalibrate_home_offset_rad",
+                       "expected 7 joint offsets or none");
+  } catch (const InputError& e) {
+    if (!e.key().empty()) throw;
+    throw InputError(s.source_file, 0, "calibration", e.what());
+  }
+  calibration::OnlinePayloadEstimator::Params opp;
+  opp.force_noise_sd_N = std::max(s.sensors.ft.noise_force_N, 0.05);
+  opp.torque_noise_sd_Nm = std::max(s.sensors.ft.noise_torque_Nm, 0.002);
+  std::optional<calibration::OnlinePayloadEstimator> online;
+  const std::int64_t wdot_ticks = std::max<std::int64_t>(1, ToTicks(0.05, dt));
+  std::vector<Eigen::Vector3d> w_history(static_cast<std::size_t>(wdot_ticks),
+                                         Eigen::Vector3d::Zero());
+  CalibrationRecord full_cal, re_cal;
+  long recalibrations = 0;
+  bool recalibrate_pending = false;
+  bool skill_outcome_handled = true;
+  Eigen::Vector3d payload_in_S_at_start = Eigen::Vector3d::Zero();
+  double user_max_force_no_contact_N = 0.0, user_max_torque_no_contact_Nm = 0.0;
+  bool skill_had_period = false;  // the control period just ended was under the skill
 
   // Events and open-loop scripts as tick ranges.
   struct TickEvent {
@@ -271,7 +393,13 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
         case scenario::EventAction::kStop:
           stop_requested = true;
           break;
+        case scenario::EventAction::kRecalibrate:
+          recalibrate_pending = true;
+          break;
       }
+      if (online && e.event.action != scenario::EventAction::kStop &&
+          e.event.action != scenario::EventAction::kRecalibrate)
+        online->ResetCovariance();  // a grasp or release changes the payload
     }
     if (stop_requested) break;
 
@@ -284,7 +412,82 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
       in.ft_S = ft_reading_S;
       in.q = sim.ArmQ_rad();
       in.q_goal_prev = arm_bridge.goal();
-      ctrl_out = controller.Step(in);
+      if (skill && tick == 0 && cs.source == scenario::CalibrationSource::kSkill) {
+        const auto r = skill->Start(tick, sim.ArmQ_rad(), q_init);
+        if (!r.started) {
+          result.failure = "calibration could not start: " + r.message;
+          break;
+        }
+        skill_outcome_handled = false;
+        if (payload_body >= 0) payload_in_S_at_start = BodyInSensorFrame(sim, payload_body);
+      }
+      if (skill && recalibrate_pending && !skill->active()) {
+        recalibrate_pending = false;
+        // Back to where the controllers had the arm; the bias of the current payload model kept.
+        skills::ArmVector recal_home = arm_bridge.goal();
+        for (std::size_t j = 0; j < cs.recalibrate_home_offset_rad.size(); ++j)
+          recal_home[static_cast<int>(j)] += cs.recalibrate_home_offset_rad[j];
+        const auto r = skill->StartMassOnly(tick, sim.ArmQ_rad(), recal_home,
+                                            calibration::BiasOf(controller.payload()));
+        if (!r.started) {
+          result.failure =
+              "recalibration could not start at t = " + std::to_string(in.t_s) + " s: " + r.message;
+          break;
+        }
+        skill_outcome_handled = false;
+        if (payload_body >= 0) payload_in_S_at_start = BodyInSensorFrame(sim, payload_body);
+      }
+      if (skill_had_period && skill && skill->done()) controller.ResumeAt(in, arm_bridge.goal());
+      skill_had_period = skill && skill->active();
+      if (skill_had_period) {
+        ctrl_out = controller.StepCalibration(in);
+        ctrl_out.q_goal = skill->Goal(tick, in.q);
+        const auto& rep = skill->report();
+        if (skill->done()) {
+          for (CalibrationRecord* r : {&full_cal, &re_cal}) {
+            if (r->ran && r->report.start_tick == rep.start_tick)
+              r->report.done_tick = rep.done_tick;
+          }
+        }
+        if (!skill_outcome_handled && rep.outcome != skills::CalibrationOutcome::kNone) {
+          skill_outcome_handled = true;
+          const bool full = rep.mode == skills::CalibrationMode::kFull;
+          if (rep.outcome != skills::CalibrationOutcome::kSucceeded) {
+            std::ostringstream why;
+            why << (full ? "calibration " : "recalibration ") << skills::ToString(rep.outcome)
+                << " at t = " << in.t_s << " s: " << rep.message;
+            result.failure = why.str();
+            break;
+          }
+          CalibrationRecord& rec = full ? full_cal : re_cal;
+          rec.ran = true;
+          rec.report = rep;
+          rec.payload_carried =
+              payload_body >= 0 &&
+              (BodyInSensorFrame(sim, payload_body) - payload_in_S_at_start).norm() < 5e-3;
+          rec.truth = sim.DistalMass(rec.payload_carried ? cs.payload_body : "");
+          if (!full) ++recalibrations;
+          controller.SetPayload(rep.result.estimate);
+          if (cs.online) {
+            if (online) {
+              online->Reset(rep.result.estimate);
+            } else {
+              online.emplace(opp, rep.result.estimate);
+            }
+          }
+        }
+      } else {
+        if (cs.online && !online && cs.source != scenario::CalibrationSource::kSkill)
+          online.emplace(opp, controller.payload());
+        if (online) controller.SetPayload(online->Estimate());
+        ctrl_out = controller.Step(in);
+        if (!op->active()) {
+          user_max_force_no_contact_N =
+              std::max(user_max_force_no_contact_N, ctrl_out.user_P.force_N.norm());
+          user_max_torque_no_contact_Nm =
+              std::max(user_max_torque_no_contact_Nm, ctrl_out.user_P.torque_Nm.norm());
+        }
+      }
       const auto cmd = arm_bridge.Command(ctrl_out.q_goal, tick, control_ticks);
       metrics.OnArmCommand(cmd);
       const sensors::PlatformVelocity v = limiter.Limit({ctrl_out.v_lin_mps, ctrl_out.v_rot_radps});
@@ -332,14 +535,35 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
     odometry.Update(enc[0], enc[1]);
     ft_reading_S = ft_sensor.Measure(sim.FtIdeal_S());
     metrics.OnStep(sim, odometry.pose(), ft_sensor.saturated(), hand_W);
+    if (skill && skill->active()) skill->Sample(tick + 1, sim.X_WS().R, ft_reading_S);
+    if (online) {
+      const Eigen::Vector3d w = sim.TcpAngularVelocity_W();
+      Eigen::Vector3d& w_old = w_history[static_cast<std::size_t>(tick % wdot_ticks)];
+      calibration::OnlinePayloadSample sample;
+      sample.R_WS = sim.X_WS().R;
+      sample.reading_S = ft_reading_S;
+      sample.w_WS_radps = w;
+      sample.wdot_WS_radps2 = (w - w_old) / (static_cast<double>(wdot_ticks) * dt);
+      w_old = w;
+      if (!(skill && skill->active())) online->Update(sample, op->active());
+    }
 
     const std::int64_t done = tick + 1;
     if (done % log_ticks == 0 && traj) log_row(done);
     if (state_file && done % state_ticks == 0) state_file->Append(sim.data());
     emit_frame(done);
-    if (done % control_ticks == 0) metrics.OnControlPeriodEnd(sim, odometry.pose(), ctrl_out);
+    // The goal error is the controllers': periods under the calibration skill do not count.
+    if (done % control_ticks == 0 && !skill_had_period)
+      metrics.OnControlPeriodEnd(sim, odometry.pose(), ctrl_out);
   }
 
+  // The reports were copied at the solve; the last job's return home may have completed since.
+  if (skill && skill->done()) {
+    for (CalibrationRecord* r : {&full_cal, &re_cal}) {
+      if (r->ran && r->report.start_tick == skill->report().start_tick)
+        r->report.done_tick = skill->report().done_tick;
+    }
+  }
   result.steps = static_cast<long>(tick);
   result.sim_time_s = static_cast<double>(tick) * dt;
   result.complete = result.failure.empty();
@@ -349,6 +573,39 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
   result.wall_time_s = std::chrono::duration<double>(wall_end - wall_start).count();
   result.metrics["sim_time_s"] = result.sim_time_s;
   result.metrics["operator_done_time_s"] = operator_done_time_s;
+  // Where a lead ends, how far the tool is from its last waypoint (position and heading).
+  for (const auto& seg : s.operator_.segments) {
+    if (seg.shape != scenario::OperatorShape::kLead || seg.waypoints.empty()) continue;
+    const auto& w = seg.waypoints.back();
+    const Transform X_WT = sim.X_WTcp();
+    result.metrics["lead_final_position_error_m"] =
+        (X_WT.p - Eigen::Vector3d(w[0], w[1], w[2])).norm();
+    result.metrics["lead_final_yaw_error_rad"] = std::abs(WrapAngle(Yaw(X_WT.R) - w[3]));
+  }
+  result.metrics["user_max_force_no_contact_N"] = user_max_force_no_contact_N;
+  result.metrics["user_max_torque_no_contact_Nm"] = user_max_torque_no_contact_Nm;
+  if (full_cal.ran) {
+    AddCalibrationMetrics("calibration", full_cal, dt, result.metrics);
+    const auto& e = full_cal.report.result.estimate;
+    result.metrics["calibration_bias_force_error_N"] =
+        (e.f_bias_N - s.sensors.ft.bias_force_N).norm();
+    result.metrics["calibration_bias_torque_error_Nm"] =
+        (e.t_bias_Nm - s.sensors.ft.bias_torque_Nm).norm();
+  }
+  if (re_cal.ran) AddCalibrationMetrics("recalibration", re_cal, dt, result.metrics);
+  if (has_recalibrate) result.metrics["recalibrations"] = static_cast<double>(recalibrations);
+  if (online) {
+    const calibration::PayloadParams e = online->Estimate();
+    const bool carried =
+        payload_body >= 0 &&
+        (re_cal.ran ? re_cal.payload_carried : (!full_cal.ran || full_cal.payload_carried));
+    const sim::DistalMassTruth truth = sim.DistalMass(carried ? cs.payload_body : "");
+    result.metrics["online_payload_mass_kg"] = e.mass_kg;
+    result.metrics["online_payload_mass_error_kg"] = std::abs(e.mass_kg - truth.mass_kg);
+    result.metrics["online_payload_com_error_m"] = (e.com_S_m - truth.com_S_m).norm();
+    result.metrics["online_payload_updates"] = static_cast<double>(online->state().updates);
+    result.metrics["online_payload_refused"] = static_cast<double>(online->state().refused);
+  }
   {
     const double path = result.metrics["tcp_path_length_m"];
     result.metrics["lateral_per_tool_path"] =

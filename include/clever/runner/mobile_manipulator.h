@@ -5,7 +5,6 @@
 /// control laws of clever::control on top of the same inputs.
 #include <Eigen/Core>
 #include <cstdint>
-
 #include <memory>
 #include <optional>
 
@@ -41,9 +40,10 @@ struct ControlOutput {
   Wrench user_P;  ///< estimated user wrench, in P, about the TCP
   double kappa = 0.0;
   double pref_offset_y_m = 0.0;  ///< the virtual preferred point's sideways offset (equation 16)
-  int mode = 0;                  ///< 0 hold, 1 guidance, 2 shunting
-  bool ik_clamped = false;       ///< the TCP goal was out of reach and was clamped to the reachable
-  bool ik_step_limited = false;  ///< the joint speed limit kept the arm from reaching the goal this period
+  int mode = 0;  ///< 0 hold, 1 guidance, 2 shunting, 3 calibration (the skill has the arm)
+  bool ik_clamped = false;  ///< the TCP goal was out of reach and was clamped to the reachable
+  bool ik_step_limited =
+      false;  ///< the joint speed limit kept the arm from reaching the goal this period
   bool platform_singular = false;
 };
 
@@ -54,7 +54,17 @@ class MobileManipulator {
                     const sim::ArmVector& q_home);
   ControlOutput Initial() const;
   ControlOutput Step(const ControlInput& in);
+  /// A control tick while the calibration skill has the arm: only the user wrench is estimated;
+  /// the controllers' state (tool goal, IK) stays as it was, the platform command is zero and the
+  /// mode is 3. The caller puts the skill's goal into q_goal.
+  ControlOutput StepCalibration(const ControlInput& in);
+  /// The payload model the user wrench is compensated with (calibration.source: the MJCF's for
+  /// ideal, zero for none and for skill until the calibration succeeds).
   const calibration::PayloadParams& payload() const { return payload_; }
+  void SetPayload(const calibration::PayloadParams& payload) { payload_ = payload; }
+  /// After the calibration skill let go of the arm at `q_rad`: guidance and shunting continue from
+  /// the tool where it is now (hold keeps its own posture).
+  void ResumeAt(const ControlInput& in, const sim::ArmVector& q_rad);
 
  private:
   Wrench EstimateUserWrench_P(const ControlInput& in) const;
@@ -76,7 +86,7 @@ class MobileManipulator {
   std::optional<control::PlatformController> platform_;
   std::optional<control::Intention> intention_;
   std::optional<control::VirtualPreferredPoint> virtual_pref_;
-  Transform X_W_tool_goal_;   ///< where guidance has put the tool, in W (through odometry)
+  Transform X_W_tool_goal_;  ///< where guidance has put the tool, in W (through odometry)
   sim::ArmVector q_goal_;
 };
 

@@ -68,7 +68,10 @@ struct ArmMotionSegment {
   double period_s = 4.0;
 };
 
-enum class EventAction { kCloseGripper, kOpenGripper, kSetGripper, kStop };
+/// kRecalibrate: a mass-only payload re-calibration (the paper's on-line recalibration after a
+/// grasp), keeping the sensor bias of the current payload model; it starts at the next control
+/// tick.
+enum class EventAction { kCloseGripper, kOpenGripper, kSetGripper, kStop, kRecalibrate };
 
 struct Event {
   double at_s = 0.0;
@@ -196,6 +199,33 @@ struct RenderSettings {
   bool text_panel = true;  ///< time, mode, kappa, velocities
 };
 
+/// Where the payload model (sensor bias, gripper + payload mass and centre of gravity) that the
+/// user wrench is compensated with comes from.
+enum class CalibrationSource {
+  kIdeal,  ///< the MJCF's mass properties distal of the sensor and the configured sensor bias
+  kSkill,  ///< the calibration skill, run at the start before the controllers take over
+  kNone,   ///< no compensation (zero bias, zero mass)
+};
+
+/// The payload calibration (skills/calibration_skill.h) and the on-line estimator
+/// (calibration/online_payload_estimator.h).
+struct CalibrationSettings {
+  CalibrationSource source = CalibrationSource::kIdeal;
+  double settle_s = 0.4;    ///< wait at each pose after it is reached
+  double average_s = 0.35;  ///< averaging window per pose
+  /// Full-calibration poses as 7 joint offsets from the start posture each; empty: the default set.
+  std::vector<std::vector<double>> pose_offsets_rad;
+  /// Mass-only (recalibrate) poses, offsets from the posture at the event; empty: the default set.
+  std::vector<std::vector<double>> mass_only_pose_offsets_rad;
+  /// The mass-only job ends at the arm's goal at the event plus these 7 joint offsets (e.g. a lift
+  /// after a grasp), its poses are offsets from there; empty: it ends where the arm was.
+  std::vector<double> recalibrate_home_offset_rad;
+  bool online = false;  ///< the recursive estimator refines the payload while nobody touches it
+  /// For the truth metrics only: a body whose mass is added to the gripper subtree's while it is
+  /// carried (its pose relative to S unchanged over a calibration).
+  std::string payload_body;
+};
+
 struct StabilitySettings {
   double max_kinetic_energy_J = 2000.0;
   double max_penetration_m = 0.05;
@@ -225,6 +255,7 @@ struct Scenario {
   std::vector<PlatformCommandSegment> platform_script;
   std::vector<ArmMotionSegment> arm_script;
   std::vector<Event> events;
+  CalibrationSettings calibration;
   OperatorSettings operator_;
   LoggingSettings logging;
   RenderSettings render;

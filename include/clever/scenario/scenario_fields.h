@@ -31,7 +31,18 @@ struct EnumNames<EventAction> {
         {EventAction::kCloseGripper, "close_gripper"},
         {EventAction::kOpenGripper, "open_gripper"},
         {EventAction::kSetGripper, "set_gripper"},
-        {EventAction::kStop, "stop"}};
+        {EventAction::kStop, "stop"},
+        {EventAction::kRecalibrate, "recalibrate"}};
+    return names;
+  }
+};
+template <>
+struct EnumNames<CalibrationSource> {
+  static const std::vector<std::pair<CalibrationSource, const char*>>& Get() {
+    static const std::vector<std::pair<CalibrationSource, const char*>> names = {
+        {CalibrationSource::kIdeal, "ideal"},
+        {CalibrationSource::kSkill, "skill"},
+        {CalibrationSource::kNone, "none"}};
     return names;
   }
 };
@@ -335,6 +346,29 @@ void VisitFields(V& v, RenderSettings& s) {
 }
 
 template <class V>
+void VisitFields(V& v, CalibrationSettings& s) {
+  v.Field("source", s.source, "",
+          "payload model of the user wrench: ideal (MJCF mass properties + configured bias), skill "
+          "(calibration skill at the start) or none");
+  v.Field("settle_s", s.settle_s, "s", "skill: wait at a pose after reaching it", Range(0, 10));
+  v.Field("average_s", s.average_s, "s", "skill: averaging window per pose", Range(0.01, 10));
+  v.Field("pose_offsets_rad", s.pose_offsets_rad, "rad",
+          "skill: 3 to 8 full-calibration poses, [7 joint offsets] from the start posture each; "
+          "empty: the default set");
+  v.Field(
+      "mass_only_pose_offsets_rad", s.mass_only_pose_offsets_rad, "rad",
+      "recalibrate: 2 to 8 poses, offsets from the posture at the event; empty: the default set");
+  v.Field("recalibrate_home_offset_rad", s.recalibrate_home_offset_rad, "rad",
+          "recalibrate: 7 joint offsets of the posture it ends in (e.g. a lift), from the goal at "
+          "the event; empty: none",
+          Range(-1.5, 1.5));
+  v.Field("online", s.online, "",
+          "recursive estimator refines the payload while no operator segment is active");
+  v.Field("payload_body", s.payload_body, "",
+          "truth metrics: body whose mass is added to the gripper subtree's while carried");
+}
+
+template <class V>
 void VisitFields(V& v, StabilitySettings& s) {
   v.Field("max_kinetic_energy_J", s.max_kinetic_energy_J, "J",
           "fail the run above this kinetic energy", Positive());
@@ -366,6 +400,7 @@ void VisitFields(V& v, Scenario& s) {
   v.Field("platform_script", s.platform_script, "", "open-loop platform commands (mode hold)");
   v.Field("arm_script", s.arm_script, "", "sinusoidal arm goal offsets (mode hold)");
   v.Field("events", s.events, "", "timed events");
+  v.Field("calibration", s.calibration, "", "payload calibration of the F/T sensor (section 3)");
   v.Field("operator", s.operator_, "", "the virtual operator's hand");
   v.Field("logging", s.logging, "", "outputs");
   v.Field("render", s.render, "", "video and still defaults (clever run --video, clever render)");
