@@ -67,10 +67,11 @@ MobileManipulator::MobileManipulator(const scenario::Scenario& s, const sim::Cle
     X_W_tool_goal_ = sim.X_WTcp();
   }
   // Ideal calibration: the payload model is the MJCF's mass properties of everything distal of the
-  // sensor, and the configured sensor bias. With source skill the runner sets the estimate once
-  // the calibration succeeds; until then, as with none, nothing is compensated.
+  // sensor (plus calibration.payload_body, a payload held from the start), and the configured
+  // sensor bias. With source skill the runner sets the estimate once the calibration succeeds;
+  // until then, as with none, nothing is compensated.
   if (s.calibration.source == scenario::CalibrationSource::kIdeal) {
-    const sim::DistalMassTruth truth = sim.DistalMass();
+    const sim::DistalMassTruth truth = sim.DistalMass(s.calibration.payload_body);
     payload_.mass_kg = truth.mass_kg;
     payload_.com_S_m = truth.com_S_m;
     payload_.f_bias_N = s.sensors.ft.bias_force_N;

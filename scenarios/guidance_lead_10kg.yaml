@@ -1,0 +1,42 @@
+# Issue 6: the lead of guidance_lead_across_hall.yaml with a 10 kg payload held in the gripper
+# (models/scenes/payload_10kg.xml, an open floor): the user wrench is the reading minus the payload model
+# (ideal calibration: the MJCF mass properties of gripper and payload), so the operator guides the heavy tool
+# with the same forces as the empty one.
+description: lead the tool 5 m and around a corner carrying a 10 kg payload, platform following
+model: ../models/scenes/payload_10kg.xml
+calibration: {source: ideal, payload_body: payload_10kg}
+duration_s: 60
+seed: 11
+initial: {gripper_opening_m: 0.04}  # the fingers on the payload block, as the keyframe has them
+sensors:
+  ft: {bias_force_N: [3, -2, 4], bias_torque_Nm: [0.1, -0.05, 0.02], noise_force_N: 0.5, noise_torque_Nm: 0.02}
+control:
+  f_c_hz: 4
+  mode: guidance
+  guidance: {v_max_mps: 0.15, omega_max_radps: 0.4, F_max_N: 40, M_max_Nm: 8}
+  platform: {enabled: true, g_P_per_s: 1.0, r_pref_P_m: [0.85, 0.0], v_lin_max_mps: 0.3, v_rot_max_radps: 0.6}
+operator:
+  tremor: {force_std_N: 1.0, torque_std_Nm: 0.05}
+  segments:
+    - start_s: 1
+      duration_s: 58
+      shape: lead
+      waypoints:  # a worker rounds the corner rather than stopping at it
+        - [3.8, 0.0, 0.956, 0.0]
+        - [4.5, 0.4, 0.956, 0.54]
+        - [4.9, 1.2, 0.956, 1.24]
+        - [5.0, 2.2, 0.956, 1.5707963267948966]
+      stiffness_N_per_m: 150
+      damping_Ns_per_m: 40
+      rot_stiffness_Nm_per_rad: 12
+      rot_damping_Nms_per_rad: 2
+      force_limit_N: 55
+      torque_limit_Nm: 8
+      reaction_delay_s: 0.2
+      position_tolerance_m: 0.15
+      yaw_tolerance_rad: 0.3
+expect:
+  - {metric: tcp_path_length_m, op: gt, value: 5.0}
+  - {metric: tcp_max_goal_error_m, op: lt, value: 0.005}
+  - {metric: operator_max_force_N, op: lt, value: 60}
+  - {metric: arm_position_clamps, op: le, value: 0}
