@@ -4,17 +4,6 @@
 
 namespace clever::sim {
 
-namespace {
-Transform FromMj(const mjtNum* pos, const mjtNum* mat) {
-  Transform X;
-  for (int r = 0; r < 3; ++r) {
-    X.p[r] = pos[r];
-    for (int c = 0; c < 3; ++c) X.R(r, c) = mat[3 * r + c];
-  }
-  return X;
-}
-}  // namespace
-
 control::SerialChain BuildArmChain(const CleverSim& sim) {
   const mjModel* m = sim.model();
   DataPtr d(mj_makeData(m));
@@ -33,7 +22,7 @@ control::SerialChain BuildArmChain(const CleverSim& sim) {
     const int j = mj_name2id(m, mjOBJ_JOINT, ("arm_j" + std::to_string(i + 1)).c_str());
     const int body = m->jnt_bodyid[j];
     // The joint frame: the body's orientation, at the joint's anchor.
-    Transform X_P_joint = FromMj(d->xpos + 3 * body, d->xmat + 9 * body);
+    Transform X_P_joint = TransformFromMj(d->xpos + 3 * body, d->xmat + 9 * body);
     X_P_joint.p = Eigen::Vector3d(d->xanchor + 3 * j);
     const Eigen::Vector3d axis_P(d->xaxis + 3 * j);
     control::RevoluteJoint rj;
@@ -45,7 +34,7 @@ control::SerialChain BuildArmChain(const CleverSim& sim) {
     X_P_prev = X_P_joint;
   }
   const int tcp = sim.tcp_site();
-  const Transform X_P_tcp = FromMj(d->site_xpos + 3 * tcp, d->site_xmat + 9 * tcp);
+  const Transform X_P_tcp = TransformFromMj(d->site_xpos + 3 * tcp, d->site_xmat + 9 * tcp);
   return control::SerialChain(joints, X_P_prev.inverse() * X_P_tcp);
 }
 

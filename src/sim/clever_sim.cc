@@ -6,17 +6,6 @@
 
 namespace clever::sim {
 
-namespace {
-Transform FromMj(const mjtNum* pos, const mjtNum* mat) {
-  Transform X;
-  for (int r = 0; r < 3; ++r) {
-    X.p[r] = pos[r];
-    for (int c = 0; c < 3; ++c) X.R(r, c) = mat[3 * r + c];
-  }
-  return X;
-}
-}  // namespace
-
 CleverSim::CleverSim(const std::string& model_path, double timestep_s)
     : model_path_(model_path), model_(LoadModel(model_path)) {
   mjModel* m = model_.get();
@@ -122,13 +111,13 @@ Wrench CleverSim::FtIdeal_S() const {
 }
 
 Transform CleverSim::X_WS() const {
-  return FromMj(data_->site_xpos + 3 * ft_site_, data_->site_xmat + 9 * ft_site_);
+  return TransformFromMj(data_->site_xpos + 3 * ft_site_, data_->site_xmat + 9 * ft_site_);
 }
 Transform CleverSim::X_WTcp() const {
-  return FromMj(data_->site_xpos + 3 * tcp_site_, data_->site_xmat + 9 * tcp_site_);
+  return TransformFromMj(data_->site_xpos + 3 * tcp_site_, data_->site_xmat + 9 * tcp_site_);
 }
 Transform CleverSim::X_WBase() const {
-  return FromMj(data_->xpos + 3 * base_body_, data_->xmat + 9 * base_body_);
+  return TransformFromMj(data_->xpos + 3 * base_body_, data_->xmat + 9 * base_body_);
 }
 
 Pose2 CleverSim::BaseTruePose_W() const {

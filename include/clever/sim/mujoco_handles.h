@@ -5,6 +5,8 @@
 #include <memory>
 #include <string>
 
+#include "clever/core/types.h"
+
 namespace clever::sim {
 
 struct ModelDeleter {
@@ -18,6 +20,16 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
 /// Loads an MJCF (or .mjb) file. Throws clever::InputError naming the file and MuJoCo's message.
 ModelPtr LoadModel(const std::string& path);
+
+/// A MuJoCo position and row-major rotation matrix (xpos/xmat, site_xpos/site_xmat) as a Transform.
+inline Transform TransformFromMj(const mjtNum* pos, const mjtNum* mat) {
+  Transform X;
+  for (int r = 0; r < 3; ++r) {
+    X.p[r] = pos[r];
+    for (int c = 0; c < 3; ++c) X.R(r, c) = mat[3 * r + c];
+  }
+  return X;
+}
 
 /// Resolves a name to an id; throws clever::InputError("model FILE has no TYPE named NAME") when
 /// missing.
