@@ -2,6 +2,11 @@
 function(clever_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
                                            -Wold-style-cast -Wcast-align -Woverloaded-virtual -Werror)
+  if(CLEVER_SANITIZE)
+    # GCC 12's -Wmaybe-uninitialized misfires under -fsanitize (std::variant of vectors in tests):
+    # still reported, not fatal, in the sanitizer build only.
+    target_compile_options(${target} PRIVATE -Wno-error=maybe-uninitialized)
+  endif()
 endfunction()
 
 # One library per layer: every .cc under src/<layer>/ goes into clever_<layer>.
