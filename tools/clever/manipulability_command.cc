@@ -1,5 +1,7 @@
 #include "manipulability_command.h"
 
+#include <array>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -15,16 +17,22 @@ namespace clever::cli {
 CLI::App* AddManipulabilityCommand(CLI::App* app, ManipulabilityOptions* o) {
   auto* cmd = app->add_subcommand("manipulability",
                                   "map the arm's manipulability over the platform's x-y plane at "
-                                  "the home tool height and propose the "
+                                  "the home tool height and orientation and propose the "
                                   "preferred point r_pref (equation 9)");
   cmd->add_option("--model", o->model, "robot model (default models/clever.xml)");
   cmd->add_option("--step", o->step_m, "grid step, m (default 0.05)")
       ->check(CLI::Range(0.005, 0.5));
-  cmd->add_option("--x-min", o->x_min_m,
-                  "grid from x, m, in P (default 0.2); also the smallest x proposed");
+  cmd->add_option("--x-min", o->x_min_m, "grid from x, m, in P (default 0.2)");
   cmd->add_option("--x-max", o->x_max_m, "grid to x, m (default 1.4)");
   cmd->add_option("--y-max", o->y_max_m, "grid over y in [-y-max, y-max], m (default 0.8)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--propose-x-min", o->proposal_x_min_m,
+                  "smallest x proposed, m (default 0.5 = v_lin_max / v_rot_max: keeps r_pref "
+                  "away from the wheel axis, det Phi = r_pref_x)");
+  cmd->add_option("--margin", o->margin_m,
+                  "the proposal's margin, m: every cell within it must be reachable; the score "
+                  "is the smallest manipulability within it (default 0.15)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag(
       "--full,!--planar", o->planar,
       "manipulability of the full 6-D task instead of the planar one (x, y, yaw; default)");
@@ -49,14 +57,20 @@ int RunManipulability(const ManipulabilityOptions& o) {
   p.z_m = X_P_tool.p.z();
   p.A_tool_P = X_P_tool.R;
   p.ik.q_pref_rad = Eigen::VectorXd(q_home);
-  if (o.planar) {
-    // Planar task: x, y and rotation about z; z and the tilt are held by the arm but do not count.
-    p.ik.task_weights << 1, 1, 0, 0, 0, 1;
-  }
+  // The IK holds the whole tool pose (the height and orientation of home), as the guidance's IK
+  // does; the planar task counts only the rows x, y and rotation about z.
+  if (o.planar) p.manipulability_rows = std::array<bool, 6>{true, true, false, false, false, true};
   const control::ManipulabilityMap mapper(chain, p);
   const auto map = mapper.Compute(Eigen::VectorXd(q_home));
-  const auto best = control::ManipulabilityMap::ProposePreferredPoint(map, o.x_min_m);
+  control::ManipulabilityMap::ProposalParams pp;
+  pp.x_min_m = o.proposal_x_min_m;
+  pp.margin_radius_m = o.margin_m;
+  const auto best = control::ManipulabilityMap::ProposePreferredPoint(map, pp);
+  pp.on_axis_only = true;
+  const auto best_on_axis = control::ManipulabilityMap::ProposePreferredPoint(map, pp);
+
   std::string csv = "x_m,y_m,reachable,manipulability\n";
+  int reachable = 0;
   for (const auto& c : map.cells) {
     runner::AppendNumber(csv, c.x_m);
     csv += ',';
@@ -64,6 +78,7 @@ int RunManipulability(const ManipulabilityOptions& o) {
     csv += c.reachable ? ",1," : ",0,";
     runner::AppendNumber(csv, c.manipulability);
     csv += '\n';
+    reachable += c.reachable ? 1 : 0;
   }
   const std::string csv_path = o.out + ".csv";
   const auto parent = std::filesystem::path(csv_path).parent_path();
@@ -71,18 +86,36 @@ int RunManipulability(const ManipulabilityOptions& o) {
   runner::WriteFileAtomically(csv_path, csv);
   std::cout << "manipulability map of " << model << " at tool height " << p.z_m << " m ("
             << (o.planar ? "planar task" : "full task") << "): " << csv_path << "\n";
-  std::cout << "home tool position in P: (" << X_P_tool.p.x() << ", " << X_P_tool.p.y() << ")\n";
-  std::string proposal;
-  if (best) {
-    std::cout << "proposed preferred point r_pref_P_m: [" << best->x_m << ", " << best->y_m
-              << "] (manipulability " << best->manipulability << ")\n";
-    proposal = " --propose " + std::to_string(best->x_m) + "," + std::to_string(best->y_m);
-  } else {
-    std::cout << "no reachable cell with x >= " << o.x_min_m << " m\n";
+  std::cout << "reachable cells: " << reachable << " of " << map.cells.size() << "\n";
+  // The cell nearest the home TCP (the scenarios' r_pref_P_m is the home TCP, [0.85, 0]).
+  const int hx = static_cast<int>(std::lround((X_P_tool.p.x() - p.x_min_m) / p.step_m));
+  const int hy = static_cast<int>(std::lround((X_P_tool.p.y() - p.y_min_m) / p.step_m));
+  std::cout << "home tool position in P: (" << X_P_tool.p.x() << ", " << X_P_tool.p.y() << ")";
+  if (hx >= 0 && hy >= 0 && hx < map.nx && hy < map.ny) {
+    std::cout << ", manipulability at (" << map.at(hx, hy).x_m << ", " << map.at(hx, hy).y_m
+              << "): " << map.at(hx, hy).manipulability;
   }
+  std::cout << "\n";
+  std::string proposal;
+  auto report = [&](const char* what, const auto& point, const char* flag) {
+    if (!point) {
+      std::cout << what << ": none (no cell with x >= " << o.proposal_x_min_m
+                << " m has every cell within " << o.margin_m << " m reachable)\n";
+      return;
+    }
+    std::cout << what << " r_pref_P_m: [" << point->cell.x_m << ", " << point->cell.y_m
+              << "] (manipulability " << point->cell.manipulability << ", smallest within "
+              << o.margin_m << " m: " << point->margin_manipulability << ")\n";
+    proposal += std::string(" ") + flag + " " + std::to_string(point->cell.x_m) + "," +
+                std::to_string(point->cell.y_m);
+  };
+  report("proposed preferred point", best, "--propose");
+  report("best on the platform's axis (y = 0)", best_on_axis, "--axis");
+  proposal += " --margin " + std::to_string(o.margin_m);
   const std::string cmd = "'" + std::string(CLEVER_SOURCE_ROOT) + "/tools/plot-manipulability' '" +
                           csv_path + "' --home " + std::to_string(X_P_tool.p.x()) + "," +
-                          std::to_string(X_P_tool.p.y()) + proposal + " --out '" + o.out + ".png'";
+                          std::to_string(X_P_tool.p.y()) + proposal + " --x-min " +
+                          std::to_string(o.proposal_x_min_m) + " --out '" + o.out + ".png'";
   if (std::system(cmd.c_str()) != 0) {
     std::cerr << "error: tools/plot-manipulability failed\n";
     return 1;
