@@ -38,6 +38,8 @@ using clever::render::Overlay;
 using clever::render::PngWriter;
 using clever::render::Polyline;
 using clever::render::Quality;
+using clever::render::QualityName;
+using clever::render::QualityPreset;
 using clever::render::RenderSettings;
 using clever::render::SceneRenderer;
 using clever::render::VideoEncoder;
@@ -164,7 +166,7 @@ int main(int argc, char** argv) {
   const Overlay overlay = MakeOverlay(data.get(), base);
   std::vector<std::uint8_t> rgb;
 
-  for (Quality q : {Quality::kDraft, Quality::kHigh}) {
+  for (Quality q : {Quality::kDraft, Quality::kHigh, Quality::kBest}) {
     RenderSettings s;
     s.width = width;
     s.height = height;
@@ -172,10 +174,9 @@ int main(int argc, char** argv) {
     s.camera = base >= 0 ? CameraMode::Follow("base") : CameraMode::Top("");
     SceneRenderer renderer(model.get(), s);
     for (int i = 0; i < 5; ++i) renderer.Render(data.get(), overlay, &rgb);
-    const char* name = q == Quality::kDraft ? "Draft" : "High ";
+    const std::string name = QualityName(q);
     if (!still_dir.empty()) {
-      PngWriter stills(still_dir, width, height,
-                       std::string(q == Quality::kDraft ? "draft" : "high") + "_");
+      PngWriter stills(still_dir, width, height, name + "_");
       stills.Write(rgb);
       RenderSettings top = s;
       top.camera = CameraMode::Top(base >= 0 ? "base" : "");
@@ -185,7 +186,7 @@ int main(int argc, char** argv) {
     }
 
     // Bare and pipeline frames alternate, so a machine shared with other work slows both alike.
-    const int n = q == Quality::kHigh ? std::max(1, frames / 3) : frames;
+    const int n = q == Quality::kDraft ? frames : std::max(1, frames / 3);
     Clock::duration bare_time{}, pipeline_time{};
     for (int i = 0; i < n; ++i) {
       auto t0 = Clock::now();
@@ -204,6 +205,9 @@ int main(int argc, char** argv) {
     double encoded = 0.0;
     {
       VideoSettings vs;
+      vs.preset = QualityPreset::For(q).x264_preset;
+      vs.crf = QualityPreset::For(q).x264_crf;
+      vs.threads = QualityPreset::For(q).x264_threads;
       vs.width = width;
       vs.height = height;
       vs.fps = 30;
@@ -219,10 +223,10 @@ int main(int argc, char** argv) {
     std::filesystem::remove(video);
 
     std::printf(
-        "%s  %3d frames: bare mjr_render+readPixels %7.1f fps | pipeline "
+        "%-5s %3d frames: bare mjr_render+readPixels %7.1f fps | pipeline "
         "(updateScene+overlay+render+read+flip) "
         "%7.1f fps, ratio %.2f | + x264 encode %7.1f fps, ratio to bare %.2f\n",
-        name, n, bare, pipeline, pipeline / bare, encoded, encoded / bare);
+        name.c_str(), n, bare, pipeline, pipeline / bare, encoded, encoded / bare);
   }
   return 0;
 }

@@ -91,7 +91,8 @@ void CheckCamera(const mjModel* m, const CameraMode& camera) {
 Quality QualityFromName(const std::string& name) {
   if (name == "draft") return Quality::kDraft;
   if (name == "high") return Quality::kHigh;
-  throw InputError("--quality", 0, "", "'" + name + "': expected draft or high");
+  if (name == "best") return Quality::kBest;
+  throw InputError("--quality", 0, "", "'" + name + "': expected draft, high or best");
 }
 
 std::string ModeName(int mode) {
@@ -137,23 +138,11 @@ OverlayBuilder::OverlayBuilder(const mjModel* m, const OverlaySwitches& switches
   }
 }
 
-void OverlayBuilder::Append(std::vector<Eigen::Vector3d>* trail, const Eigen::Vector3d& p) {
-  if (!trail->empty() && (trail->back() - p).norm() < kMinSpacing_m) return;
-  trail->push_back(p);
-  if (trail->size() > kMaxPoints) {
-    std::vector<Eigen::Vector3d> thin;
-    thin.reserve(trail->size() / 2 + 1);
-    for (std::size_t i = 0; i < trail->size(); i += 2) thin.push_back((*trail)[i]);
-    if (thin.back() != trail->back()) thin.push_back(trail->back());
-    trail->swap(thin);
-  }
-}
-
 void OverlayBuilder::AddTrailPoints(const mjData* d) {
   const double* pb = d->xpos + 3 * base_body_;
   const double* pt = d->site_xpos + 3 * tcp_site_;
-  Append(&platform_trail_W_, Eigen::Vector3d(pb[0], pb[1], kTrailHeight_m));
-  Append(&tcp_trail_W_, Eigen::Vector3d(pt[0], pt[1], kTrailHeight_m));
+  platform_trail_.Append(Eigen::Vector3d(pb[0], pb[1], kTrailHeight_m));
+  tcp_trail_.Append(Eigen::Vector3d(pt[0], pt[1], kTrailHeight_m));
 }
 
 Overlay OverlayBuilder::Build(const mjData* d, const FrameQuantities& q) const {
@@ -195,12 +184,12 @@ Overlay OverlayBuilder::Build(const mjData* d, const FrameQuantities& q) const {
   }
   if (switches_.trails) {
     Polyline platform;
-    platform.points_W = platform_trail_W_;
+    platform.points_W = platform_trail_.points_W();
     platform.points_W.emplace_back(pb[0], pb[1], kTrailHeight_m);
     platform.rgba = kPlatformTrailRgba;
     platform.width_m = 0.02;
     Polyline tcp;
-    tcp.points_W = tcp_trail_W_;
+    tcp.points_W = tcp_trail_.points_W();
     tcp.points_W.emplace_back(p_tcp_W.x(), p_tcp_W.y(), kTrailHeight_m);
     tcp.rgba = kTcpTrailRgba;
     tcp.width_m = 0.02;
@@ -263,6 +252,10 @@ RunRecorder::RunRecorder(const RecorderOptions& options, double timestep_s) : op
     vs.height = r.height;
     vs.fps = video_timing_.rate_num;
     vs.fps_den = video_timing_.rate_den;
+    const QualityPreset preset = QualityPreset::For(r.quality);
+    vs.preset = preset.x264_preset;
+    vs.crf = preset.x264_crf;
+    vs.threads = preset.x264_threads;
     encoder_ = std::make_unique<VideoEncoder>(partial_video_path_, vs);
   }
 }

@@ -51,7 +51,10 @@ CameraMode CameraMode::Top(std::string body_name) {
 }
 
 SceneRenderer::SceneRenderer(const mjModel* model, const RenderSettings& settings)
-    : model_(model), settings_(settings), gl_(settings.width, settings.height) {
+    : model_(model),
+      settings_(settings),
+      gl_(settings.width, settings.height),
+      preset_(QualityPreset::For(settings.quality)) {
   if (model == nullptr) throw InputError("SceneRenderer: the model is null");
   if (settings.max_overlay_geoms < 0) {
     throw InputError("SceneRenderer: max_overlay_geoms is " +
@@ -84,9 +87,25 @@ SceneRenderer::SceneRenderer(const mjModel* model, const RenderSettings& setting
   // later.
   std::unique_ptr<mjModel, ModelDeleter> copy(mj_copyModel(nullptr, model));
   if (!copy) throw std::runtime_error("SceneRenderer: mj_copyModel failed");
-  copy->vis.global.offwidth = std::max(copy->vis.global.offwidth, settings.width);
-  copy->vis.global.offheight = std::max(copy->vis.global.offheight, settings.height);
-  copy->vis.quality.offsamples = settings.quality == Quality::kHigh ? 4 : 0;
+  // Exactly the requested size: a larger buffer (the hall asks for 1920x1080) is cleared whole
+  // every frame, a smaller one would be filled only in its lower-left corner.
+  copy->vis.global.offwidth = settings.width;
+  copy->vis.global.offheight = settings.height;
+  // Multisampling, the shadow map and the tessellation of round geoms are fixed when the context
+  // is made.
+  copy->vis.quality.offsamples = preset_.multisamples;
+  copy->vis.quality.shadowsize = preset_.shadow_map_px;
+  copy->vis.quality.numslices = preset_.slices;
+  copy->vis.quality.numstacks = preset_.stacks;
+  // mjr_makeContext draws each plane geom into a display list as a grid of quads of size[2] (the
+  // hall floor: 0.1 m, 24,000 quads). Lighting is per vertex, so a coarser grid only blurs
+  // spot-light circles on the floor.
+  for (int i = 0; i < copy->ngeom; ++i) {
+    mjtNum* size = copy->geom_size + 3 * i;
+    if (copy->geom_type[i] == mjGEOM_PLANE && size[0] > 0 && size[1] > 0) {
+      size[2] = std::max(size[2], preset_.min_plane_grid_m);
+    }
+  }
   const int font = settings.width >= 1200 ? mjFONTSCALE_150 : mjFONTSCALE_100;
   mjr_makeContext(copy.get(), &context_, font);
   copy.reset();
@@ -108,9 +127,8 @@ SceneRenderer::SceneRenderer(const mjModel* model, const RenderSettings& setting
 
   mjv_makeScene(model, &scene_,
                 model->ngeom + model->nsite + model->njnt + 200 + settings.max_overlay_geoms);
-  const bool high = settings.quality == Quality::kHigh;
-  scene_.flags[mjRND_SHADOW] = high ? 1 : 0;
-  scene_.flags[mjRND_REFLECTION] = high ? 1 : 0;
+  scene_.flags[mjRND_SHADOW] = preset_.shadows ? 1 : 0;
+  scene_.flags[mjRND_REFLECTION] = preset_.reflections ? 1 : 0;
   rows_bottom_up_.resize(static_cast<std::size_t>(settings.width) *
                          static_cast<std::size_t>(settings.height) * 3);
 }

@@ -80,6 +80,8 @@ VideoEncoder::VideoEncoder(std::string path, const VideoSettings& settings)
                                    "yuv420p",
                                    "-crf",
                                    std::to_string(settings.crf),
+                                   "-threads",
+                                   std::to_string(settings.threads),
                                    "-f",
                                    "mp4",
                                    partial_path_};
@@ -143,11 +145,66 @@ VideoEncoder::VideoEncoder(std::string path, const VideoSettings& settings)
                              "': " + std::strerror(child_errno) +
                              (child_errno == ENOENT ? " (is ffmpeg installed and in PATH?)" : ""));
   }
+  if (settings_.max_queued_frames < 1) settings_.max_queued_frames = 1;
+  writer_ = std::thread([this] { WriterLoop(); });
+}
+
+void VideoEncoder::WriterLoop() {
+  for (;;) {
+    std::vector<std::uint8_t> frame;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      queue_changed_.wait(lock, [this] { return closing_ || !queue_.empty(); });
+      if (queue_.empty()) return;  // closing, everything sent
+      frame.swap(queue_.front());
+      queue_.pop_front();
+    }
+    queue_changed_.notify_all();
+    const std::uint8_t* p = frame.data();
+    std::size_t left = frame.size();
+    bool ok = true;
+    while (left > 0) {
+      const ssize_t n = send(pipe_fd_, p, left, MSG_NOSIGNAL);
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        ok = false;
+        break;
+      }
+      p += n;
+      left -= static_cast<std::size_t>(n);
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!ok) {
+        send_failed_ = true;
+        queue_.clear();
+      } else {
+        ++frames_sent_;
+        spare_.push_back(std::move(frame));
+      }
+    }
+    queue_changed_.notify_all();
+    if (!ok) return;
+  }
+}
+
+bool VideoEncoder::StopWriter() {
+  if (writer_.joinable()) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      closing_ = true;
+    }
+    queue_changed_.notify_all();
+    writer_.join();
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  return !send_failed_;
 }
 
 VideoEncoder::~VideoEncoder() {
   if (finished_) return;
-  if (pid_ > 0) kill(pid_, SIGTERM);
+  if (pid_ > 0) kill(pid_, SIGTERM);  // a send blocked on a full socket then fails with EPIPE
+  StopWriter();
   CloseAndWait();
   std::remove(partial_path_.c_str());
   std::remove(log_path_.c_str());
@@ -186,24 +243,45 @@ void VideoEncoder::AddFrame(const std::vector<std::uint8_t>& rgb_top_down) {
                      " RGB");
   }
   if (finished_ || pipe_fd_ < 0) throw RunError("VideoEncoder::AddFrame after Finish()");
-  const std::uint8_t* p = rgb_top_down.data();
-  std::size_t left = expected;
-  while (left > 0) {
-    const ssize_t n = send(pipe_fd_, p, left, MSG_NOSIGNAL);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int status = CloseAndWait();
-      ThrowFfmpegFailed("stopped at frame " + std::to_string(frames_), status);
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    queue_changed_.wait(lock, [this] {
+      return send_failed_ || static_cast<int>(queue_.size()) < settings_.max_queued_frames;
+    });
+    if (!send_failed_) {
+      std::vector<std::uint8_t> frame;
+      if (!spare_.empty()) {
+        frame.swap(spare_.back());
+        spare_.pop_back();
+      }
+      frame.assign(rgb_top_down.begin(), rgb_top_down.end());
+      queue_.push_back(std::move(frame));
     }
-    p += n;
-    left -= static_cast<std::size_t>(n);
   }
+  bool failed;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    failed = send_failed_;
+  }
+  if (failed) {
+    const int sent = frames_sent_;
+    StopWriter();
+    const int status = CloseAndWait();
+    ThrowFfmpegFailed("stopped at frame " + std::to_string(sent), status);
+  }
+  queue_changed_.notify_all();
   ++frames_;
 }
 
 void VideoEncoder::Finish() {
   if (finished_) return;
+  const bool all_sent = StopWriter();
   const int status = CloseAndWait();
+  if (!all_sent && WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+    ThrowFfmpegFailed("stopped reading after " + std::to_string(frames_sent_) + " of " +
+                          std::to_string(frames_) + " frames",
+                      status);
+  }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ThrowFfmpegFailed("failed", status);
   finished_ = true;
   if (std::rename(partial_path_.c_str(), path_.c_str()) != 0) {

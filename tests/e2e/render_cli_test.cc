@@ -155,11 +155,14 @@ TEST_F(RenderCli, BadRenderingOptionsExitTwoWithAMessageAndRunNothing) {
       {"--video " + Out("v.mp4") + " --camera nosuch", "unknown camera 'nosuch'"},
       {"--video " + Out("v.mp4") + " --fps 0", "--fps"},
       {"--video " + Out("v.mp4") + " --fps -5", "--fps"},
-      {"--video " + Out("v.mp4") + " --quality ultra", "expected draft or high"},
+      {"--video " + Out("v.mp4") + " --quality ultra", "expected draft, high or best"},
       {"--video " + Out("v.mp4") + " --no-overlay sparkles", "arrows, preferred, trails or text"},
       {"--frames " + Out("f") + " --every 0", "--every"},
       {"--every 1", "needs --frames"},
       {"--size 320x240", "without --video"},
+      {"--video " + Out("v.mp4") + " --no-video", "--no-video"},
+      {"--set render.quality=ultra", "render.quality"},
+      {"--set output.plot=maybe", "output.plot"},
   };
   for (const Case& c : cases) {
     const auto r = RunClever("run " + kShort + " --out " + Out("run") + " " + c.args);
@@ -173,6 +176,38 @@ TEST_F(RenderCli, BadRenderingOptionsExitTwoWithAMessageAndRunNothing) {
   EXPECT_THAT(r.output, HasSubstr("no_such_run"));
   const auto nothing = RunClever("render " + Out("no_such_run"));
   EXPECT_EQ(nothing.exit_code, 2) << nothing.output;
+}
+
+TEST_F(RenderCli, RunWithPlotDrawsThePathsWrenchesAndKappaIntoTheRunDirectory) {
+  const auto r = RunClever("run " + kShort + " --out " + Out("run") + " --plot");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* name : {"plot_xy", "plot_wrench", "plot_kappa"}) {
+    for (const char* ext : {".png", ".svg"}) {
+      const fs::path p = dir_ / "run" / (std::string(name) + ext);
+      ASSERT_TRUE(fs::exists(p)) << p;
+      EXPECT_GT(fs::file_size(p), 1000u) << p;
+    }
+  }
+  EXPECT_FALSE(fs::exists(Out("run/video.mp4"))) << "--plot alone renders no video";
+}
+
+TEST_F(RenderCli, TheScenariosOutputSectionMakesVideoAndPlotsUnlessTheCommandLineSaysNo) {
+  const std::string wanted = " --set output.video=true --set output.plot=true --size 160x120";
+  const auto r = RunClever("run " + kShort + " --out " + Out("run") + wanted);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(ProbeStream(Out("run/video.mp4")), HasSubstr("h264,160,120,yuv420p,1000/33,61"));
+  EXPECT_TRUE(fs::exists(Out("run/plot_xy.png")));
+
+  const auto no =
+      RunClever("run " + kShort + " --out " + Out("no") + wanted + " --no-video --no-plot");
+  ASSERT_EQ(no.exit_code, 2) << "--size without a video is refused\n" << no.output;
+  const auto none = RunClever("run " + kShort + " --out " + Out("none") +
+                              " --set output.video=true --set output.plot=true --no-video "
+                              "--no-plot");
+  ASSERT_EQ(none.exit_code, 0) << none.output;
+  EXPECT_TRUE(fs::exists(Out("none/trajectory.csv")));
+  EXPECT_FALSE(fs::exists(Out("none/video.mp4")));
+  EXPECT_FALSE(fs::exists(Out("none/plot_xy.png")));
 }
 
 // A run that fails (here: kinetic energy above 0.5 J once the platform drives at 1 s) keeps the

@@ -138,28 +138,14 @@ TEST_F(PlatformScene, TrailsFollowThePlatformAndTheTcpOnTheFloorAndSkipStandstil
   ASSERT_EQ(o.polylines.size(), 2u);
   const auto& platform = o.polylines[0].points_W;
   const auto& tcp = o.polylines[1].points_W;
-  // Points 2 cm apart are all kept (the minimum spacing is 1 cm), plus the current position.
-  EXPECT_EQ(platform.size(), 52u);
+  // A straight drive is its two ends (the trail is simplified), plus the current position.
+  EXPECT_EQ(platform.size(), 3u);
   EXPECT_NEAR(platform.front().x(), 0.0, 1e-12);
   EXPECT_NEAR(platform.back().x(), 1.0, 1e-12);
   EXPECT_NEAR(tcp.back().x(), 1.5, 1e-12);
   for (const auto& p : tcp) EXPECT_DOUBLE_EQ(p.z(), OverlayBuilder::kTrailHeight_m);
   EXPECT_TRUE(o.arrows.empty()) << "no quantities, no arrows";
   EXPECT_TRUE(o.markers.empty());
-}
-
-TEST_F(PlatformScene, ALongTrailIsThinnedNotDropped) {
-  OverlayBuilder builder(model_.get(), OverlaySwitches{});
-  for (int i = 0; i < 4000; ++i) {
-    MoveTo(0.02 * i, 0.0);
-    builder.AddTrailPoints(data_.get());
-  }
-  const Overlay o = builder.Build(data_.get(), FrameQuantities{});
-  const auto& platform = o.polylines[0].points_W;
-  EXPECT_LE(platform.size(), OverlayBuilder::kMaxPoints + 2);
-  EXPECT_GT(platform.size(), OverlayBuilder::kMaxPoints / 2);
-  EXPECT_NEAR(platform.front().x(), 0.0, 1e-12);
-  EXPECT_NEAR(platform.back().x(), 0.02 * 3999, 1e-9);
 }
 
 TEST_F(PlatformScene, SwitchedOffOverlaysAreNotBuilt) {

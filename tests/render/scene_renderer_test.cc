@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "clever/core/error.h"
+#include "clever/render/run_recorder.h"
 #include "inline_model.h"
 
 namespace clever::render {
@@ -90,6 +91,41 @@ TEST_F(RedBoxScene,
   EXPECT_TRUE(IsRed(At(rgb, 640, 320, 240)));
   const Pixel bottom_right = At(rgb, 640, 635, 475);
   EXPECT_GT(bottom_right.r + bottom_right.g + bottom_right.b, 60);
+}
+
+TEST_F(RedBoxScene, ARenderSmallerThanTheModelsOffscreenBufferMakesABufferOfExactlyThatSize) {
+  // A larger buffer would be cleared whole every frame for nothing.
+  SceneRenderer renderer(model_.get(), FrontCamera(160, 120));
+  EXPECT_EQ(renderer.buffer_width(), 160);
+  EXPECT_EQ(renderer.buffer_height(), 120);
+  std::vector<std::uint8_t> rgb;
+  renderer.Render(data_.get(), Overlay{}, &rgb);
+  EXPECT_TRUE(IsRed(At(rgb, 160, 80, 60)));
+}
+
+TEST_F(RedBoxScene, EveryQualityPresetRendersTheSameSceneWithTheBoxInTheCentre) {
+  for (Quality q : {Quality::kDraft, Quality::kHigh, Quality::kBest}) {
+    SceneRenderer renderer(model_.get(), FrontCamera(160, 120, q));
+    std::vector<std::uint8_t> rgb;
+    renderer.Render(data_.get(), Overlay{}, &rgb);
+    EXPECT_TRUE(IsRed(At(rgb, 160, 80, 60))) << QualityName(q);
+    const Pixel corner = At(rgb, 160, 155, 115);
+    EXPECT_GT(corner.r + corner.g + corner.b, 60) << QualityName(q) << ": the floor is lit";
+  }
+}
+
+TEST(QualityPreset, DraftIsTheCheapestAndOnlyBestMultisamples) {
+  const QualityPreset draft = QualityPreset::For(Quality::kDraft);
+  const QualityPreset high = QualityPreset::For(Quality::kHigh);
+  const QualityPreset best = QualityPreset::For(Quality::kBest);
+  EXPECT_FALSE(draft.shadows || draft.reflections || draft.multisamples > 0);
+  EXPECT_TRUE(high.shadows && high.reflections);
+  EXPECT_EQ(high.multisamples, 0);
+  EXPECT_TRUE(best.shadows && best.reflections && best.multisamples == 4);
+  EXPECT_LT(draft.slices, high.slices);
+  EXPECT_LE(high.slices, best.slices);
+  EXPECT_GE(draft.min_plane_grid_m, high.min_plane_grid_m);
+  EXPECT_EQ(QualityFromName(QualityName(Quality::kBest)), Quality::kBest);
 }
 
 TEST_F(RedBoxScene, AnArrowDrawnAcrossTheSkyShowsItsColourThere) {

@@ -18,6 +18,7 @@
 #include "kappa_map_command.h"
 #include "manipulability_command.h"
 #include "render_commands.h"
+#include "run_plots.h"
 #include "sweep_command.h"
 
 namespace fs = std::filesystem;
@@ -105,8 +106,14 @@ int main(int argc, char** argv) {
   run->add_option("--out", run_out, "output directory (default runs/<scenario>/)");
   run->add_option("--set", run_sets, "override a scenario key: key.path=value (repeatable)");
   run->add_flag("--quiet", run_quiet, "print only failures");
+  // 0: as the scenario's output.plot says; 1: --plot; -1: --no-plot.
+  int run_plot = 0;
+  run->add_flag_function(
+      "--plot,!--no-plot", [&run_plot](std::int64_t n) { run_plot = n > 0 ? 1 : -1; },
+      "draw the run's plots (tools/plot) into the output directory, or not, whatever the "
+      "scenario's output.plot says");
   cli::VideoCliOptions run_video;
-  cli::AddVideoOptions(run, &run_video);
+  cli::AddVideoOptions(run, &run_video, /*for_run=*/true);
 
   // render
   cli::RenderCliOptions render_opts;
@@ -179,8 +186,19 @@ int main(int argc, char** argv) {
       const cli::RecordingPtr recording = cli::AttachRecording(run_video, s, &opt);
       const runner::RunResult r = runner::Run(s, opt);
       if (!run_quiet || !r.passed) PrintResult(s, r, out);
-      const int code = r.passed ? kExitOk : kExitFailed;
-      return recording ? cli::ReportRecording(*recording, r, run_quiet, code) : code;
+      int code = r.passed ? kExitOk : kExitFailed;
+      if (recording) code = cli::ReportRecording(*recording, r, run_quiet, code);
+      const bool plot = run_plot == 0 ? s.output.plot : run_plot > 0;
+      if (plot && fs::exists(fs::path(out) / "trajectory.csv")) {
+        try {
+          const std::string written = cli::PlotRun(out);
+          if (!run_quiet) std::cout << "  plots: " << written << " (and .svg)\n";
+        } catch (const std::exception& e) {
+          std::cerr << "error: plots: " << e.what() << "\n";
+          code = kExitFailed;
+        }
+      }
+      return code;
     }
     if (*render_cmd) {
       return cli::RunRenderCommand(render_opts);

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <regex>
 
@@ -33,6 +34,18 @@ std::string Fixed(double v, int digits) {
 namespace {
 
 /// The scenario's render: section with the command line's overrides; checks what needs no model.
+render::Quality QualityOf(scenario::RenderQuality q) {
+  switch (q) {
+    case scenario::RenderQuality::kHigh:
+      return render::Quality::kHigh;
+    case scenario::RenderQuality::kBest:
+      return render::Quality::kBest;
+    case scenario::RenderQuality::kDraft:
+      break;
+  }
+  return render::Quality::kDraft;
+}
+
 render::RecorderOptions MakeRecorderOptions(const scenario::RenderSettings& yaml,
                                             const VideoCliOptions& cli) {
   render::RecorderOptions o;
@@ -68,7 +81,8 @@ render::RecorderOptions MakeRecorderOptions(const scenario::RenderSettings& yaml
                          ": expected an even width in [16, 3840] and an even height in [16, 2160]"
                          " (H.264 in yuv420p needs even sizes)");
   }
-  o.render.quality = render::QualityFromName(cli.quality.empty() ? yaml.quality : cli.quality);
+  o.render.quality =
+      cli.quality.empty() ? QualityOf(yaml.quality) : render::QualityFromName(cli.quality);
   o.render.camera = render::CameraFromName(cli.camera.empty() ? yaml.camera : cli.camera);
   o.overlays.arrows = yaml.wrench_arrows;
   o.overlays.preferred = yaml.preferred_point;
@@ -138,8 +152,12 @@ class Recording {
 
 void RecordingDeleter::operator()(Recording* r) const { delete r; }
 
-void AddVideoOptions(CLI::App* command, VideoCliOptions* o) {
+void AddVideoOptions(CLI::App* command, VideoCliOptions* o, bool for_run) {
   command->add_option("--video", o->video, "render while running: write an H.264 MP4 here");
+  if (for_run) {
+    command->add_flag("--no-video", o->no_video,
+                      "no video, even when the scenario's output.video asks for one");
+  }
   command->add_option("--fps", o->fps,
                       "video frames per second (default render.fps, 30); the nearest whole "
                       "number of physics ticks a frame is used and reported");
@@ -147,7 +165,8 @@ void AddVideoOptions(CLI::App* command, VideoCliOptions* o) {
   command->add_option("--camera", o->camera,
                       "follow, top or a camera of the model (default render.camera, follow)");
   command->add_option("--quality", o->quality,
-                      "draft (no shadows, reflections, multisampling) or high");
+                      "draft (fast: no shadows, reflections, multisampling), high (shadows, "
+                      "reflections) or best (also 4x multisampling; slow)");
   command
       ->add_option("--no-overlay", o->no_overlay,
                    "switch an overlay off: arrows, preferred, trails, text (repeatable, or "
@@ -157,8 +176,14 @@ void AddVideoOptions(CLI::App* command, VideoCliOptions* o) {
   command->add_option("--every", o->every_s, "with --frames: a still every SECONDS (default 1)");
 }
 
-RecordingPtr AttachRecording(const VideoCliOptions& cli, const scenario::Scenario& s,
+RecordingPtr AttachRecording(const VideoCliOptions& given, const scenario::Scenario& s,
                              runner::RunOptions* options) {
+  if (given.no_video && !given.video.empty())
+    throw InputError("--no-video", 0, "", "given together with --video FILE");
+  VideoCliOptions cli = given;
+  if (cli.video.empty() && !cli.no_video && s.output.video) {
+    cli.video = (std::filesystem::path(options->out_dir) / "video.mp4").string();
+  }
   if (cli.video.empty() && cli.frames_dir.empty()) {
     if (!std::isnan(cli.every_s)) throw InputError("--every", 0, "", "needs --frames DIR");
     if (!std::isnan(cli.every_s) || !std::isnan(cli.fps) || !cli.size.empty() ||
@@ -233,10 +258,14 @@ int RunRenderCommand(const RenderCliOptions& o) {
 class Recording {};
 void RecordingDeleter::operator()(Recording* r) const { delete r; }
 
-void AddVideoOptions(CLI::App*, VideoCliOptions*) {}
+void AddVideoOptions(CLI::App*, VideoCliOptions*, bool) {}
 
-RecordingPtr AttachRecording(const VideoCliOptions&, const scenario::Scenario&,
+RecordingPtr AttachRecording(const VideoCliOptions& cli, const scenario::Scenario& s,
                              runner::RunOptions*) {
+  if (s.output.video && !cli.no_video) {
+    throw InputError(s.source_file, 0, "output.video",
+                     "this clever was built without the renderer (CLEVER_WITH_RENDER off)");
+  }
   return nullptr;
 }
 

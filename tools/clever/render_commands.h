@@ -24,10 +24,12 @@ struct VideoCliOptions {
   std::string camera;
   std::string quality;
   std::vector<std::string> no_overlay;
+  bool no_video = false;  ///< `run --no-video`: not even the scenario's output.video
 };
 
-/// Adds --video, --fps, --size, --camera, --quality, --no-overlay, --frames, --every.
-void AddVideoOptions(CLI::App* command, VideoCliOptions* options);
+/// Adds --video, --fps, --size, --camera, --quality, --no-overlay, --frames, --every; with
+/// `for_run`, also --no-video.
+void AddVideoOptions(CLI::App* command, VideoCliOptions* options, bool for_run = false);
 
 class Recording;
 struct RecordingDeleter {
@@ -35,8 +37,9 @@ struct RecordingDeleter {
 };
 using RecordingPtr = std::unique_ptr<Recording, RecordingDeleter>;
 
-/// When --video or --frames was given: checks the options against the scenario and its model
-/// (exits 2 through clever::InputError), starts the encoder and sets options->on_frame,
+/// When --video or --frames was given, or the scenario's output.video asks for
+/// `options->out_dir`/video.mp4 (and not --no-video): checks the options against the scenario and
+/// its model (exits 2 through clever::InputError), starts the encoder and sets options->on_frame,
 /// frame_period_ticks and on_finish. Otherwise returns null and changes nothing.
 RecordingPtr AttachRecording(const VideoCliOptions& cli, const scenario::Scenario& s,
                              runner::RunOptions* options);

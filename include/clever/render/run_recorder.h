@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "clever/render/floor_trail.h"
 #include "clever/render/overlay.h"
 #include "clever/render/png_writer.h"
 #include "clever/render/scene_renderer.h"
@@ -38,7 +39,7 @@ FrameTiming FrameTimingForPeriod(std::int64_t period_ticks, double timestep_s);
 CameraMode CameraFromName(const std::string& name);
 /// Throws clever::InputError naming the model's cameras when `camera` is not in `m`.
 void CheckCamera(const mjModel* m, const CameraMode& camera);
-/// "draft" or "high"; throws clever::InputError otherwise.
+/// "draft", "high" or "best"; throws clever::InputError otherwise.
 Quality QualityFromName(const std::string& name);
 
 /// What the overlays show besides the model's state, all in W except user_force_P.
@@ -75,24 +76,20 @@ class OverlayBuilder {
   /// Throws clever::InputError when the model has no body `base` or site `tcp`.
   OverlayBuilder(const mjModel* m, const OverlaySwitches& switches);
 
-  /// Extends the trails with the current platform and TCP positions on the floor (points closer
-  /// than min_spacing_m to the last one are skipped; a trail longer than max_points is thinned to
-  /// every other point).
+  /// Extends the trails with the current platform and TCP positions on the floor (FloorTrail:
+  /// simplified within 2 mm, at most 1500 points).
   void AddTrailPoints(const mjData* d);
   Overlay Build(const mjData* d, const FrameQuantities& q) const;
 
   static constexpr double kArrowScale_m_per_N = 0.02;  ///< 25 N: a 0.5 m arrow
   static constexpr double kTrailHeight_m = 0.005;
-  static constexpr double kMinSpacing_m = 0.01;
-  static constexpr std::size_t kMaxPoints = 1500;
 
  private:
-  static void Append(std::vector<Eigen::Vector3d>* trail, const Eigen::Vector3d& p);
   OverlaySwitches switches_;
   int base_body_ = -1;
   int tcp_site_ = -1;
-  std::vector<Eigen::Vector3d> platform_trail_W_;
-  std::vector<Eigen::Vector3d> tcp_trail_W_;
+  FloorTrail platform_trail_;
+  FloorTrail tcp_trail_;
 };
 
 struct RecorderOptions {

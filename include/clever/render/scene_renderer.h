@@ -8,12 +8,9 @@
 
 #include "clever/render/offscreen_context.h"
 #include "clever/render/overlay.h"
+#include "clever/render/quality_preset.h"
 
 namespace clever::render {
-
-/// Draft: no shadows, no reflections, no multisampling (about 7x faster on llvmpipe).
-/// High: shadows, reflections, 4x multisampling.
-enum class Quality { kDraft, kHigh };
 
 /// Where the camera is. Build one with Named(), Follow() or Top().
 struct CameraMode {
@@ -48,9 +45,10 @@ struct RenderSettings {
 /// Owns the MuJoCo visualisation state (mjvScene, mjrContext, mjvOption, mjvCamera) and an
 /// OffscreenContext for one model. The model must outlive the renderer.
 ///
-/// The model's `<visual><global offwidth offheight/>` may be smaller than the requested size: the
-/// renderer then builds its off-screen buffer from a copy of the model whose offwidth/offheight are
-/// raised to the requested size (MuJoCo 2.2 would otherwise fill only the lower-left corner).
+/// The model's `<visual><global offwidth offheight/>` may differ from the requested size: the
+/// renderer builds its off-screen buffer from a copy of the model whose offwidth/offheight are
+/// set to the requested size (MuJoCo 2.2 would fill only the lower-left corner of a smaller one,
+/// and clear all of a larger one every frame).
 class SceneRenderer {
  public:
   /// Throws clever::InputError for a bad size or an unknown camera or body name.
@@ -90,6 +88,7 @@ class SceneRenderer {
   mjvOption option_;
   mjvCamera camera_;
   mjvPerturb perturb_;
+  QualityPreset preset_;
   std::vector<std::uint8_t> rows_bottom_up_;
 };
 

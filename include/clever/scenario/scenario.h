@@ -186,17 +186,27 @@ struct LoggingSettings {
   double state_rate_hz = 30.0;
 };
 
+/// Rendering quality presets (render/quality_preset.h says what each turns on).
+enum class RenderQuality { kDraft, kHigh, kBest };
+
 /// Defaults for `clever run --video/--frames` and `clever render`; the command line overrides them.
 struct RenderSettings {
   std::string camera = "follow";  ///< a camera of the model, follow or top
   int width = 640;
   int height = 480;
   double fps = 30.0;
-  std::string quality = "draft";  ///< draft or high
-  bool wrench_arrows = true;      ///< operator and estimated user wrench at the TCP
+  RenderQuality quality = RenderQuality::kDraft;
+  bool wrench_arrows = true;  ///< operator and estimated user wrench at the TCP
   bool preferred_point = true;
   bool trails = true;      ///< platform reference point and TCP on the floor
   bool text_panel = true;  ///< time, mode, kappa, velocities
+};
+
+/// What `clever run` makes besides the trajectory and summary (the command line overrides it:
+/// --plot/--no-plot, --video FILE/--no-video). Sweeps and `clever check` make neither.
+struct OutputSettings {
+  bool plot = false;   ///< tools/plot RUN_DIR: x-y paths, wrenches, kappa and velocities (PNG, SVG)
+  bool video = false;  ///< RUN_DIR/video.mp4 with the render: settings
 };
 
 /// Where the payload model (sensor bias, gripper + payload mass and centre of gravity) that the
@@ -259,6 +269,7 @@ struct Scenario {
   OperatorSettings operator_;
   LoggingSettings logging;
   RenderSettings render;
+  OutputSettings output;
   StabilitySettings stability;
   std::vector<Expectation> expect;
 

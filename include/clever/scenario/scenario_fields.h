@@ -47,6 +47,16 @@ struct EnumNames<CalibrationSource> {
   }
 };
 template <>
+struct EnumNames<RenderQuality> {
+  static const std::vector<std::pair<RenderQuality, const char*>>& Get() {
+    static const std::vector<std::pair<RenderQuality, const char*>> names = {
+        {RenderQuality::kDraft, "draft"},
+        {RenderQuality::kHigh, "high"},
+        {RenderQuality::kBest, "best"}};
+    return names;
+  }
+};
+template <>
 struct EnumNames<LimitPolicyChoice> {
   static const std::vector<std::pair<LimitPolicyChoice, const char*>>& Get() {
     static const std::vector<std::pair<LimitPolicyChoice, const char*>> names = {
@@ -337,12 +347,21 @@ void VisitFields(V& v, RenderSettings& s) {
   v.Field("width", s.width, "px", "frame width (even)", Range(16, 3840));
   v.Field("height", s.height, "px", "frame height (even)", Range(16, 2160));
   v.Field("fps", s.fps, "1/s", "video frame rate", Range(1, 120));
-  v.Field("quality", s.quality, "", "draft (no shadows, reflections, multisampling) or high");
+  v.Field("quality", s.quality, "",
+          "draft (fast: no shadows, reflections, multisampling), high (shadows, reflections) or "
+          "best (also 4x multisampling; slow)");
   v.Field("wrench_arrows", s.wrench_arrows, "",
           "draw operator and estimated user wrench at the TCP");
   v.Field("preferred_point", s.preferred_point, "", "draw the preferred point");
   v.Field("trails", s.trails, "", "draw trails of the platform reference point and the TCP");
   v.Field("text_panel", s.text_panel, "", "draw time, mode, kappa and velocities");
+}
+
+template <class V>
+void VisitFields(V& v, OutputSettings& s) {
+  v.Field("plot", s.plot, "",
+          "draw the run's plots (tools/plot: x-y paths, wrenches, kappa) into the run directory");
+  v.Field("video", s.video, "", "render RUN_DIR/video.mp4 with the render: settings");
 }
 
 template <class V>
@@ -404,6 +423,8 @@ void VisitFields(V& v, Scenario& s) {
   v.Field("operator", s.operator_, "", "the virtual operator's hand");
   v.Field("logging", s.logging, "", "outputs");
   v.Field("render", s.render, "", "video and still defaults (clever run --video, clever render)");
+  v.Field("output", s.output, "",
+          "plots and video made by `clever run` (--plot/--no-plot, --video/--no-video override)");
   v.Field("stability", s.stability, "", "physics stability watch");
   v.Field("expect", s.expect, "", "assertions on summary metrics; the run passes when all hold");
 }
