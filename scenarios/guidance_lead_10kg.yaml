@@ -1,7 +1,8 @@
 # Issue 6: the lead of guidance_lead_across_hall.yaml with a 10 kg payload held in the gripper
 # (models/scenes/payload_10kg.xml, an open floor): the user wrench is the reading minus the payload model
 # (ideal calibration: the MJCF mass properties of gripper and payload), so the operator guides the heavy tool
-# with the same forces as the empty one.
+# with the same forces as the empty one. The servos are given the payload model as load data
+# (arm_bridge.load_feed_forward), so the arm does not sag under the 10 kg.
 description: lead the tool 5 m and around a corner carrying a 10 kg payload, platform following
 model: ../models/scenes/payload_10kg.xml
 calibration: {source: ideal, payload_body: payload_10kg}

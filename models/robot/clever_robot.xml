@@ -239,11 +239,14 @@
   </contact>
 
   <actuator>
-    <!-- Wheel velocity servos, ctrl in rad/s. 12 rad/s x 0.10 m = 1.2 m/s. kv dt / I = 20 x 0.001 / 0.1125
-         = 0.18 (I = armature 0.1 + wheel 0.0125 kg m^2), well inside the explicit-Euler stability bound. -->
-    <velocity name="wheel_left_vel" joint="wheel_left_joint" kv="20" ctrllimited="true" ctrlrange="-12 12"
+    <!-- Wheel velocity servos, ctrl in rad/s. 12 rad/s x 0.10 m = 1.2 m/s. kv dt / I = 60 x 0.001 / 0.1125
+         = 0.53 (I = armature 0.1 + wheel 0.0125 kg m^2), inside the explicit-Euler stability bound (2).
+         kv = 20 let the operator's push (40 N at the TCP, about 34 N m about the platform's vertical axis)
+         turn the platform 4.7 mrad more than commanded in one 0.25 s control period, which moved the tool
+         5 mm from where guidance put it (guidance_lead_10kg.yaml); 60 keeps it below 2.5 mm. -->
+    <velocity name="wheel_left_vel" joint="wheel_left_joint" kv="60" ctrllimited="true" ctrlrange="-12 12"
               forcelimited="true" forcerange="-30 30"/>
-    <velocity name="wheel_right_vel" joint="wheel_right_joint" kv="20" ctrllimited="true" ctrlrange="-12 12"
+    <velocity name="wheel_right_vel" joint="wheel_right_joint" kv="60" ctrllimited="true" ctrlrange="-12 12"
               forcelimited="true" forcerange="-30 30"/>
     <!-- Arm position servos, ctrl = goal joint angle (rad). Gravity is fed forward by the adapter
          (qfrc_applied = qfrc_bias on arm dofs), so kp sets the stiffness against external loads:

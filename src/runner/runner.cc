@@ -208,6 +208,17 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
 
   auto op = BuildOperator(s, dt);
   MobileManipulator controller(s, sim, q_init);
+  // The arm's servos are given the payload model as load data, less the arm's own distal bodies
+  // (whose weight they already feed forward).
+  const sim::DistalMassTruth arm_own_distal = sim.DistalMass("");
+  const auto give_load_data = [&](const calibration::PayloadParams& p) {
+    if (!s.arm_bridge.load_feed_forward) return;
+    sim::DistalMassTruth total;
+    total.mass_kg = p.mass_kg;
+    total.com_S_m = p.com_S_m;
+    sim.SetCarriedLoad(sim::LoadBeyond(total, arm_own_distal));
+  };
+  give_load_data(controller.payload());
 
   sim::StabilityParams stp;
   stp.max_kinetic_energy_J = s.stability.max_kinetic_energy_J;
@@ -468,6 +479,7 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
           rec.truth = sim.DistalMass(rec.payload_carried ? cs.payload_body : "");
           if (!full) ++recalibrations;
           controller.SetPayload(rep.result.estimate);
+          give_load_data(rep.result.estimate);
           if (cs.online) {
             if (online) {
               online->Reset(rep.result.estimate);
@@ -479,7 +491,10 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
       } else {
         if (cs.online && !online && cs.source != scenario::CalibrationSource::kSkill)
           online.emplace(opp, controller.payload());
-        if (online) controller.SetPayload(online->Estimate());
+        if (online) {
+          controller.SetPayload(online->Estimate());
+          give_load_data(online->Estimate());
+        }
         ctrl_out = controller.Step(in);
         if (!op->active()) {
           user_max_force_no_contact_N =

@@ -191,6 +191,24 @@ void CleverSim::SetWheelVelocities(double left_radps, double right_radps) {
   data_->ctrl[wheel_right_act_] = right_radps;
 }
 
+DistalMassTruth LoadBeyond(const DistalMassTruth& total, const DistalMassTruth& own) {
+  DistalMassTruth load;
+  const double m = total.mass_kg - own.mass_kg;
+  if (!(m >= 1e-3)) return load;
+  load.mass_kg = m;
+  load.com_S_m = (total.mass_kg * total.com_S_m - own.mass_kg * own.com_S_m) / m;
+  return load;
+}
+
+void CleverSim::SetCarriedLoad(const DistalMassTruth& load_S) {
+  if (!(load_S.mass_kg >= 0) || !std::isfinite(load_S.mass_kg) || !load_S.com_S_m.allFinite()) {
+    throw InputError("CleverSim::SetCarriedLoad: mass " + std::to_string(load_S.mass_kg) +
+                     " kg: expected a finite mass >= 0 and a finite centre of gravity");
+  }
+  carried_load_S_ = load_S;
+  load_jacp_.assign(static_cast<std::size_t>(3 * model_->nv), 0.0);
+}
+
 void CleverSim::SetGripperOpening(double per_finger_m) { data_->ctrl[gripper_act_] = per_finger_m; }
 
 void CleverSim::SetTcpWrench_W(const Eigen::Vector3d& force_W_N,
@@ -203,12 +221,24 @@ void CleverSim::Step() {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
   // The arm's servos hold position like geared modules with gravity compensation: feed forward the
-  // bias forces (gravity, Coriolis) of the arm dofs, computed by the last step.
   // bias forces (gravity, Coriolis) of the arm dofs, computed by the last step, and the damping
   // force of the commanded joint velocity (velocity feed-forward).
   for (int i = 0; i < kArmDof; ++i) {
     const int dof = arm_dof_adr_[i];
     d->qfrc_applied[dof] = d->qfrc_bias[dof] + m->dof_damping[dof] * arm_qd_ref_[i];
+  }
+  if (carried_load_S_.mass_kg > 0) {
+    // The carried load's weight, held up at its centre of gravity: tau = J_p(c)^T (-m g).
+    const Eigen::Vector3d c_W = X_WS() * carried_load_S_.com_S_m;
+    const mjtNum point[3] = {c_W.x(), c_W.y(), c_W.z()};
+    mj_jac(m, d, load_jacp_.data(), nullptr, point, gripper_body_);
+    for (int i = 0; i < kArmDof; ++i) {
+      const int dof = arm_dof_adr_[i];
+      for (int r = 0; r < 3; ++r) {
+        d->qfrc_applied[dof] -=
+            carried_load_S_.mass_kg * m->opt.gravity[r] * load_jacp_[r * m->nv + dof];
+      }
+    }
   }
   // xfrc_applied acts at the body's centre of mass: move the hand's moment from the TCP there.
   const Eigen::Vector3d p_tcp(d->site_xpos + 3 * tcp_site_);

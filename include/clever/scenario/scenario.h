@@ -42,6 +42,9 @@ struct ArmBridgeSettings {
   double qd_max_radps = 1.0;
   double limit_margin_rad = 0.01;
   LimitPolicyChoice limit_policy = LimitPolicyChoice::kClamp;
+  /// The servos feed forward the weight of the payload model beyond the arm's own bodies (load
+  /// data, as industrial arms are given).
+  bool load_feed_forward = true;
 };
 
 struct PlatformSettings {

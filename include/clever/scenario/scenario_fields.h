@@ -152,6 +152,8 @@ void VisitFields(V& v, ArmBridgeSettings& s) {
   v.Field("limit_margin_rad", s.limit_margin_rad, "rad",
           "goals are kept this far inside joint limits", Range(0, 0.5));
   v.Field("limit_policy", s.limit_policy, "", "clamp or refuse a goal beyond the limits");
+  v.Field("load_feed_forward", s.load_feed_forward, "",
+          "the servos feed forward the weight of the payload model beyond the arm's own bodies");
 }
 
 template <class V>

@@ -35,6 +35,11 @@ struct DistalMassTruth {
   Eigen::Vector3d com_S_m = Eigen::Vector3d::Zero();  ///< centre of gravity in the sensor frame
 };
 
+/// What a payload model (`total`: all that is distal of the sensor) carries beyond the arm's own
+/// distal bodies (`own`): the difference of the two masses at their combined centre of gravity.
+/// A difference below 1 g (no payload, or a calibration a little light) is no load.
+DistalMassTruth LoadBeyond(const DistalMassTruth& total, const DistalMassTruth& own);
+
 class CleverSim {
  public:
   /// Loads the model file and resolves the robot's names. `timestep_s` overrides the model's option
@@ -78,6 +83,12 @@ class CleverSim {
   void SetArmGoalVelocity(const ArmVector& qd_radps) { arm_qd_ref_ = qd_radps; }
   void SetWheelVelocities(double left_radps, double right_radps);
   void SetGripperOpening(double per_finger_m);
+  /// The servos' load data: mass and centre of gravity (in S) of what the gripper carries beyond
+  /// the arm's own bodies, whose weight is already fed forward. Its weight is fed forward too, as
+  /// an industrial arm does with the load data it is given (here: the payload model the user wrench
+  /// is compensated with). A mass of 0 (the default) feeds nothing forward.
+  void SetCarriedLoad(const DistalMassTruth& load_S);
+  const DistalMassTruth& carried_load() const { return carried_load_S_; }
   /// A hand's wrench at the TCP: force in W, moment in W about the TCP.
   void SetTcpWrench_W(const Eigen::Vector3d& force_W_N, const Eigen::Vector3d& moment_W_Nm);
   /// An extra world-frame force on a named body at its centre of mass (events, disturbances).
@@ -108,6 +119,8 @@ class CleverSim {
   int home_key_ = -1;
 
   ArmVector arm_qd_ref_ = ArmVector::Zero();
+  DistalMassTruth carried_load_S_;
+  std::vector<mjtNum> load_jacp_;  ///< 3 x nv, reused by Step()
   Eigen::Vector3d tcp_force_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d tcp_moment_W_ = Eigen::Vector3d::Zero();
 };
