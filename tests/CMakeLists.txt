@@ -33,6 +33,25 @@ if(TARGET e2e_tests)
   target_compile_definitions(e2e_tests PRIVATE CLEVER_EXE="$<TARGET_FILE:clever>")
   target_link_libraries(e2e_tests PRIVATE nlohmann_json::nlohmann_json)
 endif()
+# Every shipped scenario with an `expect:` section runs as its own test and passes when `clever run`
+# exits 0 (every expectation held). The zigzag scenarios run in e2e/zigzag_test.cc, bench_60s.yaml
+# is a benchmark. Editing a scenario reconfigures, so a new `expect:` is picked up.
+if(TARGET clever)
+  set(_covered_elsewhere zigzag_classic zigzag_shunting bench_60s)
+  file(GLOB _scenarios CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/scenarios/*.yaml")
+  foreach(_scenario IN LISTS _scenarios)
+    get_filename_component(_name "${_scenario}" NAME_WLE)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_scenario}")
+    file(READ "${_scenario}" _content)
+    if(_name IN_LIST _covered_elsewhere OR NOT _content MATCHES "(^|\n)expect:")
+      continue()
+    endif()
+    add_test(NAME scenario.${_name}
+             COMMAND $<TARGET_FILE:clever> run ${_scenario} --quiet --no-video --no-plot --out
+                     ${PROJECT_BINARY_DIR}/scenario_runs/${_name})
+    set_tests_properties(scenario.${_name} PROPERTIES LABELS "e2e;scenario_run" TIMEOUT 600)
+  endforeach()
+endif()
 # A sweep end to end through a one-node Slurm and GNU parallel; skips (77) when not root or when
 # Slurm cannot start.
 if(TARGET clever)

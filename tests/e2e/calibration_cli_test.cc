@@ -2,45 +2,33 @@
 // summary metrics against the MJCF's truth, the determinism of a calibration run, and a refused
 // pose set failing the run (exit 1) with the skill's message in summary.json.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
+
+#include "cli_util.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kSource = CLEVER_SOURCE_DIR;
+using ::clever::test::ReadFile;
+const std::string kSource = ::clever::test::kSourceDir;
 
-int RunClever(const std::string& args) {
-  const int status =
-      std::system((std::string(CLEVER_EXE) + " " + args + " > /dev/null 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+/// The exit code of `clever ARGS`; its output is not kept.
+int RunClever(const std::string& args) { return ::clever::test::RunClever(args).exit_code; }
 
 nlohmann::json Summary(const fs::path& dir) {
   std::ifstream in(dir / "summary.json");
   return nlohmann::json::parse(in);
 }
 
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 class CalibrationCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::temp_directory_path() / ("clever_calibration_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
+    dir_ = ::clever::test::SuiteTempDir("clever_calibration_");
     gripper_rc_ = RunClever("run " + kSource + "/scenarios/calibration.yaml --out " +
                             (dir_ / "gripper").string());
     payload_rc_ = RunClever("run " + kSource + "/scenarios/calibration_payload_5kg.yaml --out " +

@@ -2,66 +2,33 @@
 // trajectories and the message of every bad-input class.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
+
+#include "cli_util.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using ::clever::test::ReadFile;
+using ::clever::test::RunClever;
 using ::testing::HasSubstr;
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult RunClever(const std::string& args) {
-  const std::string cmd = std::string(CLEVER_EXE) + " " + args + " 2>&1";
-  CommandResult r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-const std::string kSource = CLEVER_SOURCE_DIR;
+const std::string kSource = ::clever::test::kSourceDir;
 const std::string kDemo = kSource + "/scenarios/demo_push.yaml";
 
-class Cli : public ::testing::Test {
+class Cli : public ::clever::test::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("clever_e2e_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Out(const std::string& name) const { return (dir_ / name).string(); }
+  Cli() : TempDirTest("clever_e2e_") {}
   std::string WriteScenario(const std::string& body) const {
     const std::string path = Out("s.yaml");
     std::ofstream(path) << body;
     return path;
   }
-  fs::path dir_;
 };
 
 TEST_F(Cli, RunWritesCompleteOutputsAndExitsZeroWhenExpectationsHold) {

@@ -1,6 +1,4 @@
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -8,21 +6,20 @@
 #include <sstream>
 #include <string>
 
+#include "cli_util.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
 TEST(KappaMap, WritesTheGridAndThePictureOfTheForceTorqueSymbols) {
-  const fs::path dir = fs::temp_directory_path() / ("clever_kappa_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = ::clever::test::SuiteTempDir("clever_kappa_");
   const std::string prefix = (dir / "k").string();
   // A 5 x 5 grid over F_y, M_z in [-10, 10] x [-5, 5]: the corner (10, -5) has F_y M_z = -50 =
   // epsilon.
-  const std::string cmd = std::string(CLEVER_EXE) +
-                          " kappa-map --fy-max 10 --mz-max 5 --n 5 --out " + prefix +
-                          " > /dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  const auto r =
+      ::clever::test::RunClever("kappa-map --fy-max 10 --mz-max 5 --n 5 --out " + prefix);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_GT(fs::file_size(prefix + ".png"), 1000u);
   std::ifstream in(prefix + ".csv");
   std::string line;

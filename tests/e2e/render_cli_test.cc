@@ -3,38 +3,18 @@
 // video). Short scenarios (2 s), draft quality, 320x240.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <string>
+
+#include "cli_util.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using ::clever::test::RunClever;
+using ::clever::test::Shell;
 using ::testing::HasSubstr;
-
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult Shell(const std::string& cmd) {
-  CommandResult r;
-  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-CommandResult RunClever(const std::string& args) {
-  return Shell(std::string(CLEVER_EXE) + " " + args);
-}
 
 const std::string kDemo = std::string(CLEVER_SOURCE_DIR) + "/scenarios/demo_push.yaml";
 const std::string kShort = kDemo + " --set duration_s=2 --set expect=[] --quiet";
@@ -53,18 +33,9 @@ double ProbeDuration(const std::string& path) {
       Shell("ffprobe -v error -show_entries format=duration -of csv=p=0 '" + path + "'").output);
 }
 
-class RenderCli : public ::testing::Test {
+class RenderCli : public ::clever::test::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("clever_render_e2e_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Out(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
+  RenderCli() : TempDirTest("clever_render_e2e_") {}
 };
 
 // 2 s at 30 fps and a 1 ms timestep: a frame every round(33.3) = 33 ticks, at ticks 0, 33, ...,

@@ -7,7 +7,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -17,35 +16,15 @@
 #include <string>
 #include <thread>
 
+#include "cli_util.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+using ::clever::test::ReadFile;
+using ::clever::test::RunClever;
 using ::testing::HasSubstr;
 using ::testing::Not;
-
-struct Result {
-  int exit_code = -1;
-  std::string output;
-};
-
-Result Clever(const std::string& args) {
-  const std::string cmd = std::string(CLEVER_EXE) + " " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string Read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 /// results.csv without its last column (wall_time_s, the only one that differs between runs).
 std::string WithoutWallTime(const std::string& csv) {
@@ -55,16 +34,13 @@ std::string WithoutWallTime(const std::string& csv) {
   return out;
 }
 
-const std::string kSource = CLEVER_SOURCE_DIR;
+const std::string kSource = ::clever::test::kSourceDir;
 
-class SweepCli : public ::testing::Test {
+class SweepCli : public ::clever::test::TempDirTest {
  protected:
+  SweepCli() : TempDirTest("clever_sweep_e2e_") {}
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("clever_sweep_e2e_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    TempDirTest::SetUp();
     std::ofstream(dir_ / "base.yaml")
         << "model: " << kSource << "/models/clever.xml\nduration_s: 1\nseed: 3\n"
         << "sensors: {ft: {noise_force_N: 0.5}}\n"
@@ -72,7 +48,6 @@ class SweepCli : public ::testing::Test {
         << "    - {start_s: 0.2, duration_s: 0.6, frame: platform, shape: constant, "
            "force_N: [0, 10, 0]}\n";
   }
-  void TearDown() override { fs::remove_all(dir_); }
   /// A 2 x 2 sweep (4 variants) of the base scenario; `noise` is the list of noise values.
   std::string Sweep(const std::string& noise = "[0, 1]", const std::string& extra = "") const {
     const std::string p = (dir_ / "small.sweep.yaml").string();
@@ -83,12 +58,10 @@ class SweepCli : public ::testing::Test {
                      << "  - {key: sensors.ft.noise_force_N, values: " << noise << "}\n";
     return p;
   }
-  std::string Out(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
 };
 
 TEST_F(SweepCli, RunsEveryVariantIntoItsOwnDirectoryAndCollectsOneTable) {
-  const auto r = Clever("sweep " + Sweep() + " --jobs 2 --out " + Out("s"));
+  const auto r = RunClever("sweep " + Sweep() + " --jobs 2 --out " + Out("s"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("4 variants: 4 ran now, 0 already finished, 0 failed"));
   for (int i = 0; i < 4; ++i) {
@@ -97,27 +70,27 @@ TEST_F(SweepCli, RunsEveryVariantIntoItsOwnDirectoryAndCollectsOneTable) {
          {"variant.json", "summary.json", "trajectory.csv", "scenario.resolved.yaml", "log.txt"})
       EXPECT_TRUE(fs::exists(v / f)) << v / f;
   }
-  EXPECT_THAT(Read(dir_ / "s" / "variant_0003" / "scenario.resolved.yaml"),
+  EXPECT_THAT(ReadFile(dir_ / "s" / "variant_0003" / "scenario.resolved.yaml"),
               HasSubstr("noise_force_N: 1\n"));
-  const std::string csv = Read(dir_ / "s" / "results.csv");
+  const std::string csv = ReadFile(dir_ / "s" / "results.csv");
   EXPECT_THAT(csv, HasSubstr("variant,operator.segments.0.force_N.1,sensors.ft.noise_force_N,"
                              "repeat,finished,complete,passed,operator_max_force_N,"
                              "user_max_force_N,wall_time_s\n"));
   EXPECT_THAT(csv, HasSubstr("\nvariant_0002,15,0,0,true,true,true,15.000000000000002,"));
   // collect on its own writes the same table.
   fs::remove(dir_ / "s" / "results.csv");
-  const auto c = Clever("sweep collect " + Out("s"));
+  const auto c = RunClever("sweep collect " + Out("s"));
   ASSERT_EQ(c.exit_code, 0) << c.output;
-  EXPECT_EQ(Read(dir_ / "s" / "results.csv"), csv);
-  EXPECT_THAT(Read(dir_ / "s" / "results.json"), HasSubstr("\"sensors.ft.noise_force_N\": 1"));
+  EXPECT_EQ(ReadFile(dir_ / "s" / "results.csv"), csv);
+  EXPECT_THAT(ReadFile(dir_ / "s" / "results.json"), HasSubstr("\"sensors.ft.noise_force_N\": 1"));
 }
 
 TEST_F(SweepCli, ARerunSkipsCompleteVariantsAndRedoesTheRest) {
-  ASSERT_EQ(Clever("sweep " + Sweep() + " --jobs 2 --out " + Out("s")).exit_code, 0);
+  ASSERT_EQ(RunClever("sweep " + Sweep() + " --jobs 2 --out " + Out("s")).exit_code, 0);
   const fs::path kept = dir_ / "s" / "variant_0000" / "summary.json";
   const auto mtime = fs::last_write_time(kept);
   fs::remove(dir_ / "s" / "variant_0002" / "summary.json");  // as if it had not finished
-  const auto r = Clever("sweep " + Sweep() + " --jobs 2 --out " + Out("s"));
+  const auto r = RunClever("sweep " + Sweep() + " --jobs 2 --out " + Out("s"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("3 already finished, 1 to run"));
   EXPECT_THAT(r.output, HasSubstr("variant_0002 passed"));
@@ -128,7 +101,7 @@ TEST_F(SweepCli, ARerunSkipsCompleteVariantsAndRedoesTheRest) {
 
 TEST_F(SweepCli, AFailingVariantIsReportedWithItsErrorAndTheOthersFinish) {
   // A noise of 1000 N is beyond the key's bound of 100: that run exits 2.
-  const auto r = Clever("sweep " + Sweep("[0, 1000]") + " --jobs 2 --out " + Out("s"));
+  const auto r = RunClever("sweep " + Sweep("[0, 1000]") + " --jobs 2 --out " + Out("s"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_THAT(r.output, HasSubstr("variant_0001: FAILED: exit 2: error: --set "
                                   "sensors.ft.noise_force_N=1000"));
@@ -138,10 +111,10 @@ TEST_F(SweepCli, AFailingVariantIsReportedWithItsErrorAndTheOthersFinish) {
   EXPECT_TRUE(fs::exists(dir_ / "s" / "variant_0000" / "summary.json"));
   EXPECT_TRUE(fs::exists(dir_ / "s" / "variant_0002" / "summary.json"));
   EXPECT_FALSE(fs::exists(dir_ / "s" / "variant_0003" / "summary.json"));
-  EXPECT_THAT(Read(dir_ / "s" / "variant_0003" / "log.txt"), HasSubstr("out of range"));
-  const std::string csv = Read(dir_ / "s" / "results.csv");
+  EXPECT_THAT(ReadFile(dir_ / "s" / "variant_0003" / "log.txt"), HasSubstr("out of range"));
+  const std::string csv = ReadFile(dir_ / "s" / "results.csv");
   EXPECT_THAT(csv, HasSubstr("\nvariant_0003,15,1000,0,false,false,false,,,\n"));
-  EXPECT_EQ(Clever("sweep collect " + Out("s")).exit_code, 1);
+  EXPECT_EQ(RunClever("sweep collect " + Out("s")).exit_code, 1);
 }
 
 TEST_F(SweepCli, SigintStopsCleanlyAndTheRerunCompletesOnlyWhatIsMissing) {
@@ -162,20 +135,20 @@ TEST_F(SweepCli, SigintStopsCleanlyAndTheRerunCompletesOnlyWhatIsMissing) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (!fs::exists(first) && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ASSERT_TRUE(fs::exists(first)) << Read(log);
+  ASSERT_TRUE(fs::exists(first)) << ReadFile(log);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // variant_0001 is running
   kill(pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status)) << Read(log);
-  EXPECT_EQ(WEXITSTATUS(status), 130) << Read(log);
-  const std::string out = Read(log);
+  ASSERT_TRUE(WIFEXITED(status)) << ReadFile(log);
+  EXPECT_EQ(WEXITSTATUS(status), 130) << ReadFile(log);
+  const std::string out = ReadFile(log);
   EXPECT_THAT(out, HasSubstr("interrupted"));
   EXPECT_FALSE(fs::exists(dir_ / "s" / "variant_0001" / "summary.json")) << out;
   EXPECT_FALSE(fs::exists(dir_ / "s" / "variant_0003" / "summary.json")) << out;
 
   const auto mtime = fs::last_write_time(first);
-  const auto r = Clever("sweep " + sweep + " --jobs 2 --out " + Out("s"));
+  const auto r = RunClever("sweep " + sweep + " --jobs 2 --out " + Out("s"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("1 already finished, 3 to run"));
   EXPECT_EQ(fs::last_write_time(first), mtime);
@@ -184,35 +157,35 @@ TEST_F(SweepCli, SigintStopsCleanlyAndTheRerunCompletesOnlyWhatIsMissing) {
 }
 
 TEST_F(SweepCli, OneAndTwoJobsCollectIdenticalResults) {
-  ASSERT_EQ(Clever("sweep " + Sweep() + " --jobs 1 --out " + Out("j1")).exit_code, 0);
-  ASSERT_EQ(Clever("sweep " + Sweep() + " --jobs 2 --out " + Out("j2")).exit_code, 0);
-  const std::string a = WithoutWallTime(Read(dir_ / "j1" / "results.csv"));
-  EXPECT_EQ(a, WithoutWallTime(Read(dir_ / "j2" / "results.csv")));
+  ASSERT_EQ(RunClever("sweep " + Sweep() + " --jobs 1 --out " + Out("j1")).exit_code, 0);
+  ASSERT_EQ(RunClever("sweep " + Sweep() + " --jobs 2 --out " + Out("j2")).exit_code, 0);
+  const std::string a = WithoutWallTime(ReadFile(dir_ / "j1" / "results.csv"));
+  EXPECT_EQ(a, WithoutWallTime(ReadFile(dir_ / "j2" / "results.csv")));
   EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 5);
-  EXPECT_EQ(Read(dir_ / "j1" / "variant_0001" / "trajectory.csv"),
-            Read(dir_ / "j2" / "variant_0001" / "trajectory.csv"));
+  EXPECT_EQ(ReadFile(dir_ / "j1" / "variant_0001" / "trajectory.csv"),
+            ReadFile(dir_ / "j2" / "variant_0001" / "trajectory.csv"));
 }
 
 TEST_F(SweepCli, BadSweepFileExitsTwoWithFileLineAndKey) {
   const std::string p = (dir_ / "bad.yaml").string();
   std::ofstream(p) << "base: base.yaml\nparameters:\n  - {key: control.f_c_hz, values: [4]}\n"
                    << "repats: 2\n";
-  const auto r = Clever("sweep " + p + " --out " + Out("s"));
+  const auto r = RunClever("sweep " + p + " --out " + Out("s"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_THAT(r.output, HasSubstr(p + ":4: key 'repats': unknown key (did you mean 'repeats'?)"));
   EXPECT_FALSE(fs::exists(dir_ / "s"));
-  const auto c = Clever("sweep collect " + Out("nothing"));
+  const auto c = RunClever("sweep collect " + Out("nothing"));
   EXPECT_EQ(c.exit_code, 2) << c.output;
   EXPECT_THAT(c.output, HasSubstr("not a sweep directory"));
 }
 
 TEST_F(SweepCli, EmitWritesTheSameCommandLinesForSlurmAndParallel) {
-  const auto r = Clever("sweep " + Sweep() + " --emit slurm --jobs 2 --out " + Out("s"));
+  const auto r = RunClever("sweep " + Sweep() + " --emit slurm --jobs 2 --out " + Out("s"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const std::string sbatch = Read(dir_ / "s" / "sweep.sbatch");
+  const std::string sbatch = ReadFile(dir_ / "s" / "sweep.sbatch");
   EXPECT_THAT(sbatch, HasSubstr("#SBATCH --array=0-3%2\n"));
   EXPECT_THAT(sbatch, HasSubstr("%A_%a.out"));
-  const std::string jobs = Read(dir_ / "s" / "jobs.txt");
+  const std::string jobs = ReadFile(dir_ / "s" / "jobs.txt");
   EXPECT_THAT(
       jobs, HasSubstr(std::string(" run ") + (dir_ / "base.yaml").string() + " --out " + Out("s") +
                       "/variant_0003 --quiet --set "
@@ -221,29 +194,30 @@ TEST_F(SweepCli, EmitWritesTheSameCommandLinesForSlurmAndParallel) {
   EXPECT_FALSE(fs::exists(dir_ / "s" / "variant_0000" / "summary.json"));  // nothing ran
   // The job list runs as is, and collect works on its outputs.
   ASSERT_EQ(std::system(("bash -e " + Out("s") + "/jobs.txt > /dev/null 2>&1").c_str()), 0);
-  ASSERT_EQ(Clever("sweep " + Sweep() + " --jobs 2 --out " + Out("local")).exit_code, 0);
-  ASSERT_EQ(Clever("sweep collect " + Out("s")).exit_code, 0);
-  EXPECT_EQ(WithoutWallTime(Read(dir_ / "s" / "results.csv")),
-            WithoutWallTime(Read(dir_ / "local" / "results.csv")));
-  const auto p = Clever("sweep " + Sweep() + " --emit parallel --out " + Out("p"));
+  ASSERT_EQ(RunClever("sweep " + Sweep() + " --jobs 2 --out " + Out("local")).exit_code, 0);
+  ASSERT_EQ(RunClever("sweep collect " + Out("s")).exit_code, 0);
+  EXPECT_EQ(WithoutWallTime(ReadFile(dir_ / "s" / "results.csv")),
+            WithoutWallTime(ReadFile(dir_ / "local" / "results.csv")));
+  const auto p = RunClever("sweep " + Sweep() + " --emit parallel --out " + Out("p"));
   ASSERT_EQ(p.exit_code, 0) << p.output;
   EXPECT_THAT(p.output, HasSubstr("parallel --jobs"));
 }
 
 TEST_F(SweepCli, CollectPlotsAMetricOverOneOrTwoParameters) {
-  ASSERT_EQ(Clever("sweep " + Sweep() + " --jobs 2 --out " + Out("s")).exit_code, 0);
-  auto r = Clever("sweep collect " + Out("s") +
-                  " --plot operator_max_force_N --x operator.segments.0.force_N.1");
+  ASSERT_EQ(RunClever("sweep " + Sweep() + " --jobs 2 --out " + Out("s")).exit_code, 0);
+  auto r = RunClever("sweep collect " + Out("s") +
+                     " --plot operator_max_force_N --x operator.segments.0.force_N.1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(
       fs::exists(dir_ / "s" / "plot_operator_max_force_N_over_operator.segments.0.force_N.1.png"));
-  r = Clever("sweep collect " + Out("s") +
-             " --plot user_max_force_N --x operator.segments.0.force_N.1 --y "
-             "sensors.ft.noise_force_N --plot-out " +
-             Out("heat.png"));
+  r = RunClever("sweep collect " + Out("s") +
+                " --plot user_max_force_N --x operator.segments.0.force_N.1 --y "
+                "sensors.ft.noise_force_N --plot-out " +
+                Out("heat.png"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir_ / "heat.png"));
-  r = Clever("sweep collect " + Out("s") + " --plot user_max_forc_N --x sensors.ft.noise_force_N");
+  r = RunClever("sweep collect " + Out("s") +
+                " --plot user_max_forc_N --x sensors.ft.noise_force_N");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("did you mean 'user_max_force_N'"));
 }

@@ -1,25 +1,21 @@
 // The paper's experiment (section 4.7): the same sideways displacement with classic force guidance
 // (Figure 9) and with the movable preferred point (Figure 10).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli_util.h"
+
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kSource = CLEVER_SOURCE_DIR;
+const std::string kSource = ::clever::test::kSourceDir;
 
-int RunClever(const std::string& args) {
-  const int status =
-      std::system((std::string(CLEVER_EXE) + " " + args + " > /dev/null 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+/// The exit code of `clever ARGS`; its output is not kept.
+int RunClever(const std::string& args) { return ::clever::test::RunClever(args).exit_code; }
 
 nlohmann::json Metrics(const fs::path& dir) {
   std::ifstream in(dir / "summary.json");
@@ -29,8 +25,7 @@ nlohmann::json Metrics(const fs::path& dir) {
 class Zigzag : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::temp_directory_path() / ("clever_zigzag_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
+    dir_ = ::clever::test::SuiteTempDir("clever_zigzag_");
     classic_rc_ = RunClever("run " + kSource + "/scenarios/zigzag_classic.yaml --out " +
                             (dir_ / "classic").string());
     shunting_rc_ = RunClever("run " + kSource + "/scenarios/zigzag_shunting.yaml --out " +

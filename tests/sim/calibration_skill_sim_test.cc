@@ -24,6 +24,7 @@
 #include "clever/sim/arm_bridge.h"
 #include "clever/sim/clever_sim.h"
 #include "clever/skills/calibration_skill.h"
+#include "mujoco_fixture.h"
 
 namespace clever {
 namespace {
@@ -32,32 +33,10 @@ using skills::ArmVector;
 using skills::CalibrationOutcome;
 using skills::CalibrationSkill;
 using skills::CalibrationSkillParams;
+using test::ModelPath;
 
-std::string ModelPath(const std::string& rel) {
-  return std::string(CLEVER_SOURCE_DIR) + "/models/" + rel;
-}
-
-std::vector<std::string>& Warnings() {
-  static std::vector<std::string> w;
-  return w;
-}
-void RecordWarning(const char* msg) { Warnings().emplace_back(msg); }
-
-class CalibrationSim : public ::testing::Test {
- protected:
-  void SetUp() override {
-    Warnings().clear();
-    previous_ = mju_user_warning;
-    mju_user_warning = RecordWarning;
-  }
-  void TearDown() override {
-    mju_user_warning = previous_;
-    for (const auto& w : Warnings()) ADD_FAILURE() << "MuJoCo warning: " << w;
-  }
-
- private:
-  void (*previous_)(const char*) = nullptr;
-};
+// Any MuJoCo warning fails the test.
+class CalibrationSim : public test::MujocoTest {};
 
 // The sensor as the issue states it: bias of several N, 0.5 N / 0.02 N m noise per axis and sample.
 sensors::FtSensorModel::Params NoisySensor(double lowpass_hz) {

@@ -16,7 +16,11 @@
 #include <string>
 #include <vector>
 
+#include "mujoco_fixture.h"
+
 namespace {
+
+using ::clever::test::ModelPath;
 
 struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
@@ -30,29 +34,9 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 constexpr double kGravity = 9.81;
 constexpr int kArmDofs = 7;
 
-std::string ModelPath(const std::string& rel) {
-  return std::string(CLEVER_SOURCE_DIR) + "/models/" + rel;
-}
-
-// Warnings MuJoCo reports through mju_user_warning while a test runs.
-std::vector<std::string>& Warnings() {
-  static std::vector<std::string> w;
-  return w;
-}
-void RecordWarning(const char* msg) { Warnings().emplace_back(msg); }
-
-class ModelTest : public ::testing::Test {
+// Any MuJoCo warning fails the test (MujocoTest).
+class ModelTest : public ::clever::test::MujocoTest {
  protected:
-  void SetUp() override {
-    Warnings().clear();
-    previous_ = mju_user_warning;
-    mju_user_warning = RecordWarning;
-  }
-  void TearDown() override {
-    mju_user_warning = previous_;
-    for (const auto& w : Warnings()) ADD_FAILURE() << "MuJoCo warning: " << w;
-  }
-
   static ModelPtr Load(const std::string& path) {
     std::array<char, 1000> err{};
     ModelPtr m(mj_loadXML(path.c_str(), nullptr, err.data(), static_cast<int>(err.size())));
@@ -78,9 +62,6 @@ class ModelTest : public ::testing::Test {
     for (int i = 0; i < mjNWARNING; ++i)
       EXPECT_EQ(d->warning[i].number, 0) << "warning index " << i;
   }
-
- private:
-  void (*previous_)(const char*) = nullptr;
 };
 
 int Id(const mjModel* m, mjtObj type, const char* name) { return mj_name2id(m, type, name); }
