@@ -33,6 +33,10 @@ operator:
       reaction_delay_s: 0.2
       position_tolerance_m: 0.15
       yaw_tolerance_rad: 0.3
+# The run draws its plots (paths with the platform outline, wrenches, kappa and velocities) and a
+# top-down video into the output directory; --no-plot / --no-video leave them out.
+output: {plot: true, video: true}
+render: {camera: top, quality: draft}
 expect:
   - {metric: tcp_path_length_m, op: gt, value: 5.0}
   - {metric: tcp_max_goal_error_m, op: lt, value: 0.005}
