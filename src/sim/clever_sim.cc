@@ -35,6 +35,10 @@ CleverSim::CleverSim(const std::string& model_path, double timestep_s)
   finger_right_force_adr_ = m->sensor_adr[RequireId(m, mjOBJ_SENSOR, "finger_right_force", f)];
   for (int i = 0; i < kArmDof; ++i) {
     const int j = RequireId(m, mjOBJ_JOINT, "arm_j" + std::to_string(i + 1), f);
+    if (m->jnt_type[j] != mjJNT_HINGE) {
+      throw InputError(f, 0, "arm_j" + std::to_string(i + 1), "expected a hinge joint");
+    }
+    arm_jnt_[i] = j;
     arm_qpos_adr_[i] = m->jnt_qposadr[j];
     arm_dof_adr_[i] = m->jnt_dofadr[j];
     arm_act_[i] = RequireId(m, mjOBJ_ACTUATOR, "arm_a" + std::to_string(i + 1), f);
@@ -206,7 +210,6 @@ void CleverSim::SetCarriedLoad(const DistalMassTruth& load_S) {
                      " kg: expected a finite mass >= 0 and a finite centre of gravity");
   }
   carried_load_S_ = load_S;
-  load_jacp_.assign(static_cast<std::size_t>(3 * model_->nv), 0.0);
 }
 
 void CleverSim::SetGripperOpening(double per_finger_m) { data_->ctrl[gripper_act_] = per_finger_m; }
@@ -228,16 +231,17 @@ void CleverSim::Step() {
     d->qfrc_applied[dof] = d->qfrc_bias[dof] + m->dof_damping[dof] * arm_qd_ref_[i];
   }
   if (carried_load_S_.mass_kg > 0) {
-    // The carried load's weight, held up at its centre of gravity: tau = J_p(c)^T (-m g).
+    // The carried load's weight, held up at its centre of gravity c: each arm joint (a hinge, an
+    // ancestor of the gripper) gives tau = (axis x (c - anchor)) . (-m g).
     const Eigen::Vector3d c_W = X_WS() * carried_load_S_.com_S_m;
-    const mjtNum point[3] = {c_W.x(), c_W.y(), c_W.z()};
-    mj_jac(m, d, load_jacp_.data(), nullptr, point, gripper_body_);
+    const Eigen::Vector3d support_W =
+        -carried_load_S_.mass_kg * Eigen::Vector3d(m->opt.gravity[0], m->opt.gravity[1],
+                                                   m->opt.gravity[2]);
     for (int i = 0; i < kArmDof; ++i) {
-      const int dof = arm_dof_adr_[i];
-      for (int r = 0; r < 3; ++r) {
-        d->qfrc_applied[dof] -=
-            carried_load_S_.mass_kg * m->opt.gravity[r] * load_jacp_[r * m->nv + dof];
-      }
+      const int j = arm_jnt_[i];
+      const Eigen::Vector3d axis(d->xaxis + 3 * j);
+      const Eigen::Vector3d anchor(d->xanchor + 3 * j);
+      d->qfrc_applied[arm_dof_adr_[i]] += axis.cross(c_W - anchor).dot(support_W);
     }
   }
   // xfrc_applied acts at the body's centre of mass: move the hand's moment from the TCP there.
@@ -250,6 +254,12 @@ void CleverSim::Step() {
     xf[3 + i] = moment_com[i];
   }
   mj_step(m, d);
+  // mj_step leaves positions (xpos, xmat, site_xpos) of the state before its integration; recompute
+  // them for the state after it, so that every reading
+  // (qpos, body and site poses, the logged TCP, the rendered scene) is of the same instant. Sensor
+  // data and bias forces stay those of the step (the F/T reading is one tick old, as a sampled
+  // sensor's is). The next mj_step recomputes everything, so the physics is unchanged.
+  mj_kinematics(m, d);
 }
 
 }  // namespace clever::sim

@@ -45,11 +45,9 @@ int Col(const runner::CsvTable& t, const std::string& name) {
 }
 
 // The state file at 30 Hz and trajectory rows at 30 Hz: both every 33 ticks, at the same ticks.
-// The platform's true pose (columns base_true_x/y, from qpos) is reproduced exactly. The TCP
-// columns come from MuJoCo's site positions after mj_step, which are those of the state before
-// the step's integration (mj_step does not recompute kinematics at its end), so they lag the
-// recorded state by one tick: about 0.3 mm at 0.3 m/s. The next test pins that down exactly.
-TEST(Replay, ReplayingTheStateFileReproducesTheRecordedPlatformPoses) {
+// The platform's true pose (columns base_true_x/y, from qpos) and the TCP (from the site, whose
+// position the adapter recomputes after each mj_step) are reproduced exactly.
+TEST(Replay, ReplayingTheStateFileReproducesTheRecordedPlatformAndTcpPoses) {
   TempDir dir("clever_replay_traj");
   const std::string run_dir = dir.File("run");
   RecordDemo(run_dir);
@@ -80,12 +78,12 @@ TEST(Replay, ReplayingTheStateFileReproducesTheRecordedPlatformPoses) {
   }
   EXPECT_GT(moved, 0.2) << "the platform drove: the comparison is not of a still scene";
   EXPECT_LT(max_base, 1e-9);
-  EXPECT_LT(max_tcp, 1e-3) << "one tick of TCP motion at most";
+  EXPECT_LT(max_tcp, 1e-9) << "the logged TCP is of the same instant as the logged state";
 }
 
-// With a state every tick, each trajectory row's TCP is exactly the replayed TCP one tick before
-// the row's time (see above), and its platform pose exactly the replayed one at the row's time.
-TEST(Replay, ReplayingEveryTickReproducesTheRecordedTcpOneTickEarlier) {
+// With a state every tick, each trajectory row's TCP and platform pose are exactly the replayed
+// ones at the row's time.
+TEST(Replay, ReplayingEveryTickReproducesTheRecordedTcpAtTheSameTick) {
   TempDir dir("clever_replay_tick");
   const std::string run_dir = dir.File("run");
   RecordDemo(run_dir, {"duration_s=2", "logging.state_rate_hz=1000"});
@@ -106,7 +104,6 @@ TEST(Replay, ReplayingEveryTickReproducesTheRecordedTcpOneTickEarlier) {
     ASSERT_EQ(run.Load(k), k);
     max_base = std::max({max_base, std::abs(run.data()->xpos[3 * base] - row[bx]),
                          std::abs(run.data()->xpos[3 * base + 1] - row[by])});
-    run.Load(std::max(0L, k - 1));  // tick 0: logged after mj_forward of the initial state
     for (std::size_t c = 0; c < 3; ++c) {
       max_tcp = std::max(
           max_tcp, std::abs(run.data()->site_xpos[3 * tcp + static_cast<int>(c)] - row[tx + c]));

@@ -94,7 +94,8 @@ class CleverSim {
   /// An extra world-frame force on a named body at its centre of mass (events, disturbances).
   int BodyId(const std::string& name) const;
 
-  /// One physics step: gravity feed-forward of the arm servos, the operator wrench, then mj_step.
+  /// One physics step: gravity feed-forward of the arm servos, the operator wrench, then mj_step;
+  /// then the kinematics of the new state, so body and site poses are of the same instant as qpos.
   void Step();
 
   int ArmQposAdr(int joint) const { return arm_qpos_adr_[joint]; }
@@ -115,12 +116,11 @@ class CleverSim {
   int wheel_left_enc_adr_ = -1, wheel_right_enc_adr_ = -1;
   int wheel_left_act_ = -1, wheel_right_act_ = -1, gripper_act_ = -1;
   int finger_left_qpos_adr_ = -1, finger_left_force_adr_ = -1, finger_right_force_adr_ = -1;
-  std::array<int, kArmDof> arm_qpos_adr_{}, arm_dof_adr_{}, arm_act_{};
+  std::array<int, kArmDof> arm_jnt_{}, arm_qpos_adr_{}, arm_dof_adr_{}, arm_act_{};
   int home_key_ = -1;
 
   ArmVector arm_qd_ref_ = ArmVector::Zero();
   DistalMassTruth carried_load_S_;
-  std::vector<mjtNum> load_jacp_;  ///< 3 x nv, reused by Step()
   Eigen::Vector3d tcp_force_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d tcp_moment_W_ = Eigen::Vector3d::Zero();
 };
