@@ -235,8 +235,8 @@ void CleverSim::Step() {
     // ancestor of the gripper) gives tau = (axis x (c - anchor)) . (-m g).
     const Eigen::Vector3d c_W = X_WS() * carried_load_S_.com_S_m;
     const Eigen::Vector3d support_W =
-        -carried_load_S_.mass_kg * Eigen::Vector3d(m->opt.gravity[0], m->opt.gravity[1],
-                                                   m->opt.gravity[2]);
+        -carried_load_S_.mass_kg *
+        Eigen::Vector3d(m->opt.gravity[0], m->opt.gravity[1], m->opt.gravity[2]);
     for (int i = 0; i < kArmDof; ++i) {
       const int j = arm_jnt_[i];
       const Eigen::Vector3d axis(d->xaxis + 3 * j);
