@@ -146,7 +146,15 @@ VideoEncoder::VideoEncoder(std::string path, const VideoSettings& settings)
                              (child_errno == ENOENT ? " (is ffmpeg installed and in PATH?)" : ""));
   }
   if (settings_.max_queued_frames < 1) settings_.max_queued_frames = 1;
-  writer_ = std::thread([this] { WriterLoop(); });
+  try {
+    writer_ = std::thread([this] { WriterLoop(); });
+  } catch (...) {
+    kill(pid_, SIGKILL);
+    CloseAndWait();
+    std::remove(partial_path_.c_str());
+    std::remove(log_path_.c_str());
+    throw;
+  }
 }
 
 void VideoEncoder::WriterLoop() {
@@ -203,7 +211,10 @@ bool VideoEncoder::StopWriter() {
 
 VideoEncoder::~VideoEncoder() {
   if (finished_) return;
-  if (pid_ > 0) kill(pid_, SIGTERM);  // a send blocked on a full socket then fails with EPIPE
+  // The file is thrown away: wake a send blocked on a full socket at once (EPIPE) and stop ffmpeg
+  // without letting it flush what it holds.
+  if (pipe_fd_ >= 0) shutdown(pipe_fd_, SHUT_RDWR);
+  if (pid_ > 0) kill(pid_, SIGKILL);
   StopWriter();
   CloseAndWait();
   std::remove(partial_path_.c_str());
@@ -264,7 +275,11 @@ void VideoEncoder::AddFrame(const std::vector<std::uint8_t>& rgb_top_down) {
     failed = send_failed_;
   }
   if (failed) {
-    const int sent = frames_sent_;
+    int sent;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      sent = frames_sent_;
+    }
     StopWriter();
     const int status = CloseAndWait();
     ThrowFfmpegFailed("stopped at frame " + std::to_string(sent), status);

@@ -295,8 +295,10 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
   if (options.write_outputs) {
     fs::create_directories(options.out_dir);
     // Outputs of an earlier run in the same directory must not pass for this run's.
-    for (const char* f : {"trajectory.csv", "trajectory.partial.csv", "summary.json",
-                          "scenario.resolved.yaml", "state.bin"}) {
+    for (const char* f :
+         {"trajectory.csv", "trajectory.partial.csv", "summary.json", "scenario.resolved.yaml",
+          "state.bin", "video.mp4", "plot_xy.png", "plot_xy.svg", "plot_wrench.png",
+          "plot_wrench.svg", "plot_kappa.png", "plot_kappa.svg"}) {
       fs::remove(fs::path(options.out_dir) / f);
     }
     WriteFileAtomically((fs::path(options.out_dir) / "scenario.resolved.yaml").string(),

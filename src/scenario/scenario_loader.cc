@@ -65,6 +65,12 @@ void CheckScenario(const Scenario& s, const YAML::Node& root, const SourceInfo& 
               "equation 10 "
               "is singular there (det = x); put it ahead of the axis, e.g. [0.8, 0]");
   }
+  c.Require(s.render.width % 2 == 0, "render.width",
+            "expected an even width (H.264 in yuv420p needs even sizes), got " +
+                std::to_string(s.render.width));
+  c.Require(s.render.height % 2 == 0, "render.height",
+            "expected an even height (H.264 in yuv420p needs even sizes), got " +
+                std::to_string(s.render.height));
   c.Require(s.sensors.ft.lowpass_cutoff_hz < 0.5 / s.timestep_s, "sensors.ft.lowpass_cutoff_hz",
             "must be below the Nyquist frequency of the physics rate (" +
                 std::to_string(0.5 / s.timestep_s) + " Hz)");

@@ -260,6 +260,7 @@ void CleverSim::Step() {
   // data and bias forces stay those of the step (the F/T reading is one tick old, as a sampled
   // sensor's is). The next mj_step recomputes everything, so the physics is unchanged.
   mj_kinematics(m, d);
+  mj_camlight(m, d);  // cameras on the robot (the pan/tilt head) render from the same instant
 }
 
 }  // namespace clever::sim

@@ -53,7 +53,9 @@ std::string SweepPlan::VariantDir(const Variant& v) const {
 }
 
 std::vector<std::string> SweepPlan::Command(const Variant& v) const {
-  std::vector<std::string> argv = {exe, "run", base_path, "--out", VariantDir(v), "--quiet"};
+  // Variants make their trajectory and summary only, whatever the scenario's output: section asks.
+  std::vector<std::string> argv = {exe,           "run",     base_path,    "--out",
+                                   VariantDir(v), "--quiet", "--no-video", "--no-plot"};
   for (const auto& s : v.sets) {
     argv.emplace_back("--set");
     argv.push_back(s);

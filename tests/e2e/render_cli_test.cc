@@ -134,6 +134,7 @@ TEST_F(RenderCli, BadRenderingOptionsExitTwoWithAMessageAndRunNothing) {
       {"--video " + Out("v.mp4") + " --no-video", "--no-video"},
       {"--set render.quality=ultra", "render.quality"},
       {"--set output.plot=maybe", "output.plot"},
+      {"--set output.video=true --set render.width=321", "render.width"},
   };
   for (const Case& c : cases) {
     const auto r = RunClever("run " + kShort + " --out " + Out("run") + " " + c.args);

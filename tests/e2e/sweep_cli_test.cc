@@ -188,7 +188,7 @@ TEST_F(SweepCli, EmitWritesTheSameCommandLinesForSlurmAndParallel) {
   const std::string jobs = ReadFile(dir_ / "s" / "jobs.txt");
   EXPECT_THAT(
       jobs, HasSubstr(std::string(" run ") + (dir_ / "base.yaml").string() + " --out " + Out("s") +
-                      "/variant_0003 --quiet --set "
+                      "/variant_0003 --quiet --no-video --no-plot --set "
                       "operator.segments.0.force_N.1=15 --set "
                       "sensors.ft.noise_force_N=1\n"));
   EXPECT_FALSE(fs::exists(dir_ / "s" / "variant_0000" / "summary.json"));  // nothing ran

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -124,6 +125,66 @@ TEST(VideoEncoder, AFailingFfmpegIsReportedWithItsMessageAndLeavesNoFile) {
   }
   EXPECT_FALSE(fs::exists(path));
   EXPECT_FALSE(fs::exists(path + ".partial"));
+}
+
+/// A stand-in for ffmpeg: a shell script with the given body, made executable.
+std::string FakeFfmpeg(const TempDir& dir, const std::string& name, const std::string& body) {
+  const std::string path = dir.File(name);
+  {
+    std::ofstream out(path);
+    out << "#!/bin/sh\n" << body << "\n";
+  }
+  fs::permissions(path, fs::perms::owner_all);
+  return path;
+}
+
+TEST(VideoEncoder, AnFfmpegThatDiesMidStreamIsReportedWithItsMessageAndLeavesNoFile) {
+  TempDir dir("clever_video_dies");
+  const std::string path = dir.File("dies.mp4");
+  VideoSettings s = Small();
+  // Reads two frames' worth, then fails.
+  s.ffmpeg =
+      FakeFfmpeg(dir, "ffmpeg", "head -c 18432 > /dev/null; echo 'fake: gave up' >&2; exit 3");
+  try {
+    VideoEncoder video(path, s);
+    for (int i = 0; i < 2000; ++i) video.AddFrame(Frame(64, 48, i));
+    video.Finish();
+    FAIL() << "expected RunError";
+  } catch (const RunError& e) {
+    EXPECT_NE(std::string(e.what()).find("fake: gave up"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_FALSE(fs::exists(path + ".partial"));
+}
+
+TEST(VideoEncoder, AnFfmpegThatStopsReadingButExitsZeroIsAnErrorNotAShortVideo) {
+  TempDir dir("clever_video_short");
+  const std::string path = dir.File("short.mp4");
+  VideoSettings s = Small();
+  s.ffmpeg = FakeFfmpeg(dir, "ffmpeg", "head -c 18432 > /dev/null; exit 0");
+  EXPECT_THROW(
+      {
+        VideoEncoder video(path, s);
+        for (int i = 0; i < 2000; ++i) video.AddFrame(Frame(64, 48, i));
+        video.Finish();
+      },
+      RunError);
+  EXPECT_FALSE(fs::exists(path));
+}
+
+TEST(VideoEncoder, DestroyingItWhileFfmpegIgnoresSigtermAndReadsNothingReturns) {
+  TempDir dir("clever_video_stuck");
+  VideoSettings s;
+  s.width = 640;
+  s.height = 480;
+  s.ffmpeg = FakeFfmpeg(dir, "ffmpeg", "trap '' TERM; exec sleep 60");
+  {
+    VideoEncoder video(dir.File("stuck.mp4"), s);
+    // Fills the queue and the socket: the writer thread is blocked in send() when this returns.
+    for (int i = 0; i < s.max_queued_frames + 1; ++i) video.AddFrame(Frame(640, 480, i));
+  }  // the destructor must not wait for the stuck ffmpeg (a hang here times the test out)
+  EXPECT_FALSE(fs::exists(dir.File("stuck.mp4")));
+  EXPECT_FALSE(fs::exists(dir.File("stuck.mp4.partial")));
 }
 
 }  // namespace

@@ -254,7 +254,7 @@ TEST_F(SweepFiles, EmittedSlurmScriptIsAThrottledArrayOverTheJobList) {
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_EQ(lines[2], ShellLine(plan.Command(plan.variants[2])));
   EXPECT_EQ(lines[2], "/opt/clever run " + plan.base_path + " --out " + plan.out_dir +
-                          "/variant_0002 --quiet --set control.f_c_hz=4");
+                          "/variant_0002 --quiet --no-video --no-plot --set control.f_c_hz=4");
 }
 
 TEST(ShellQuote, QuotesOnlyWhatNeedsIt) {

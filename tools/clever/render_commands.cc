@@ -258,7 +258,11 @@ int RunRenderCommand(const RenderCliOptions& o) {
 class Recording {};
 void RecordingDeleter::operator()(Recording* r) const { delete r; }
 
-void AddVideoOptions(CLI::App*, VideoCliOptions*, bool) {}
+void AddVideoOptions(CLI::App* command, VideoCliOptions* o, bool for_run) {
+  // Accepted without the renderer, so scripts (and the scenario tests) can always say it.
+  if (for_run)
+    command->add_flag("--no-video", o->no_video, "no video (this build has no renderer)");
+}
 
 RecordingPtr AttachRecording(const VideoCliOptions& cli, const scenario::Scenario& s,
                              runner::RunOptions*) {

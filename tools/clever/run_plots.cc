@@ -32,7 +32,10 @@ std::string PlotRun(const std::string& run_dir) {
   posix_spawn_file_actions_destroy(&actions);
   if (e != 0) throw std::runtime_error("cannot run " + tool + ": " + std::strerror(e));
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) {
+      throw std::runtime_error("waiting for " + tool + ": " + std::strerror(errno));
+    }
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     throw std::runtime_error(tool + " " + run_dir + " failed (" +

@@ -8,9 +8,11 @@ namespace clever::render {
 
 /// Points of a path, simplified as they arrive: a point is dropped when the kept polyline passes
 /// within `tolerance_m` of it (so a straight stretch is two points, a curve keeps a point every
-/// few centimetres). Each kept point costs a draw call per frame (about 3.6 us under llvmpipe;
-/// 3,000 trail segments took 10 ms a frame before simplification, measured in docs/rendering.md),
-/// so the trail's cost follows its shape, not the run's length.
+/// few centimetres). Points closer than `min_spacing_m` to the last one are skipped unchecked, so
+/// the path lies within about min_spacing_m + tolerance_m of the polyline. Each kept point costs a
+/// draw call per frame (about 3.6 us under llvmpipe; 3,000 trail segments took 10 ms a frame before
+/// simplification, measured in docs/rendering.md), so the trail's cost follows its shape, not the
+/// run's length.
 class FloorTrail {
  public:
   struct Params {

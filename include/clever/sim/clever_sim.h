@@ -95,7 +95,10 @@ class CleverSim {
   int BodyId(const std::string& name) const;
 
   /// One physics step: gravity feed-forward of the arm servos, the operator wrench, then mj_step;
-  /// then the kinematics of the new state, so body and site poses are of the same instant as qpos.
+  /// then the kinematics (and cameras, lights) of the new state, so body, site and camera poses are
+  /// of the same instant as qpos. Sensor data (F/T, wheel encoders, finger forces) and velocities
+  /// from MuJoCo's com-based quantities (TcpLinearVelocity_W) stay those of the step's start: one
+  /// tick (1 ms) old, as a sampled sensor's reading is.
   void Step();
 
   int ArmQposAdr(int joint) const { return arm_qpos_adr_[joint]; }
