@@ -6,6 +6,7 @@ QualityPreset QualityPreset::For(Quality quality) {
   QualityPreset p;
   switch (quality) {
     case Quality::kDraft:
+      p.shadow_map_px = 256;  // no shadows are drawn, but MuJoCo allocates the map regardless
       p.slices = 12;
       p.stacks = 6;
       p.min_plane_grid_m = 1.0;
