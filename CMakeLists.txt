@@ -11,6 +11,7 @@ endif()
 
 option(CLEVER_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(CLEVER_BUILD_BENCH "Build the benchmarks" ON)
+option(CLEVER_BUILD_E2E "Build the end-to-end tests (the clever CLI, the shipped scenarios)" ON)
 option(CLEVER_WITH_RENDER "Build the OSMesa off-screen renderer" ON)
 option(CLEVER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 

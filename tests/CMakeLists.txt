@@ -27,7 +27,9 @@ if(CLEVER_WITH_RENDER)
   clever_add_layer_tests(render    clever::render clever::runner)
 endif()
 # End-to-end tests drive the `clever` executable.
-clever_add_layer_tests(e2e         clever::runner)
+if(CLEVER_BUILD_E2E)
+  clever_add_layer_tests(e2e         clever::runner)
+endif()
 if(TARGET e2e_tests)
   add_dependencies(e2e_tests clever)
   target_compile_definitions(e2e_tests PRIVATE CLEVER_EXE="$<TARGET_FILE:clever>")
@@ -36,7 +38,7 @@ endif()
 # Every shipped scenario with an `expect:` section runs as its own test and passes when `clever run`
 # exits 0 (every expectation held). The zigzag scenarios run in e2e/zigzag_test.cc, bench_60s.yaml
 # is a benchmark. Editing a scenario reconfigures, so a new `expect:` is picked up.
-if(TARGET clever)
+if(TARGET clever AND CLEVER_BUILD_E2E)
   set(_covered_elsewhere zigzag_classic zigzag_shunting bench_60s)
   file(GLOB _scenarios CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/scenarios/*.yaml")
   foreach(_scenario IN LISTS _scenarios)
