@@ -5,6 +5,14 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# A compiler cache where Debian's ccache is installed (tools/install-deps installs it): rebuilds of an unchanged
+# tree, a fresh clone's CI run included, then cost seconds instead of minutes.
+find_program(CLEVER_CCACHE ccache)
+if(CLEVER_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CLEVER_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CLEVER_CCACHE})
+endif()
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
