@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "clever/core/error.h"
+#include "clever/sim/clever_sim.h"
 
 namespace clever::render {
 namespace fs = std::filesystem;
@@ -113,7 +114,7 @@ FrameQuantities QuantitiesFrom(const runner::FrameContext& f) {
   q.t_s = f.t_s;
   if (f.control != nullptr) {
     q.has_control = true;
-    q.mode = f.control->mode;
+    q.mode = static_cast<int>(f.control->mode);
     q.kappa = f.control->kappa;
     q.v_lin_mps = f.control->v_lin_mps;
     q.v_rot_radps = f.control->v_rot_radps;
@@ -270,7 +271,7 @@ std::int64_t RunRecorder::callback_period_ticks() const {
 void RunRecorder::OnFrame(const runner::FrameContext& f) {
   const bool video = encoder_ && f.tick % video_timing_.period_ticks == 0;
   const bool still = stills_ && f.tick % still_timing_.period_ticks == 0;
-  AddState(f.model, f.data, QuantitiesFrom(f), video, still);
+  AddState(f.sim->model(), f.sim->data(), QuantitiesFrom(f), video, still);
 }
 
 void RunRecorder::AddState(const mjModel* m, const mjData* d, const FrameQuantities& q,

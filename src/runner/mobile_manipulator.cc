@@ -117,16 +117,20 @@ ControlOutput MobileManipulator::Step(const ControlInput& in) {
   return out;
 }
 
-ControlOutput MobileManipulator::StepCalibration(const ControlInput& in) {
+ControlOutput MobileManipulator::EstimateOnly(const ControlInput& in) {
   ControlOutput out = last_;
   out.user_P = EstimateUserWrench_P(in);
-  out.mode = 3;
   out.v_lin_mps = 0.0;
   out.v_rot_radps = 0.0;
   out.kappa = 0.0;
   out.ik_clamped = false;
   out.ik_step_limited = false;
   out.platform_singular = false;
+  out.law_input_rejected = false;
+  out.admittance_saturated = false;
+  out.odometry_jump = false;
+  out.pref_offset_clamped = false;
+  out.platform_saturated = false;
   // The TCP goal as in hold: where the TCP is relative to the platform, seen through odometry.
   const Transform X_PT = sim_.X_WBase().inverse() * sim_.X_WTcp();
   out.tcp_goal_W = PlatformTransform(in.p_W) * X_PT.p;
@@ -143,16 +147,20 @@ void MobileManipulator::ResumeAt(const ControlInput& in, const sim::ArmVector& q
 
 void MobileManipulator::StepGuidance(const ControlInput& in, ControlOutput& out) {
   const bool shunting = s_.control.mode == scenario::ControlMode::kShunting;
-  out.mode = shunting ? 2 : 1;
+  out.mode = shunting ? Mode::kShunting : Mode::kGuidance;
   const double T = 1.0 / s_.control.f_c_hz;
   const Wrench& F = out.user_P;
 
   // Intention (equation 15): kappa near 1 asks for a posture change, and the tool motion is scaled
   // by 1 - kappa.
   out.kappa = shunting ? intention_->Kappa(F.force_N.y(), F.torque_Nm.z()) : 0.0;
+  out.pref_offset_clamped = false;
+  out.law_input_rejected = false;
   if (shunting) {
     const auto r = virtual_pref_->Step(out.kappa, F.force_N.y());  // equation 16
     out.pref_offset_y_m = r.delta_r_pref_y_m;
+    out.pref_offset_clamped = r.clamped;
+    out.law_input_rejected = r.input_rejected;
   }
 
   // The tool goal in P as the platform stands now (odometry), then one guidance step (equations
@@ -164,10 +172,16 @@ void MobileManipulator::StepGuidance(const ControlInput& in, ControlOutput& out)
     goal_P.r_P = X_P_goal.p;
     goal_P.A_P = X_P_goal.R;
   }
+  out.admittance_saturated = false;
   if (admittance_) {
-    goal_P = admittance_->Step(goal_P, F, 1.0 - out.kappa).next;
+    const auto r = admittance_->Step(goal_P, F, 1.0 - out.kappa);
+    goal_P = r.next;
+    out.admittance_saturated = r.saturated;
+    out.law_input_rejected |= r.status != control::Admittance::Status::kOk;
   } else {
-    goal_P = guidance_->Step(goal_P, F, 1.0 - out.kappa).next;
+    const auto r = guidance_->Step(goal_P, F, 1.0 - out.kappa);
+    goal_P = r.next;
+    out.law_input_rejected |= r.status != control::ForceGuidance::Status::kOk;
   }
   // Where guidance put the tool, in W: it stays there while the platform moves.
   X_W_tool_goal_ = X_WP_now * Transform{goal_P.A_P, goal_P.r_P};
@@ -182,7 +196,9 @@ void MobileManipulator::StepGuidance(const ControlInput& in, ControlOutput& out)
     out.v_lin_mps = pr.v_lin_mps;
     out.v_rot_radps = pr.v_rot_radps;
     out.platform_singular = pr.status != control::PlatformController::Status::kOk;
+    out.platform_saturated = pr.saturated;
   } else {
+    out.platform_saturated = false;
     out.v_lin_mps = 0.0;
     out.v_rot_radps = 0.0;
   }
@@ -200,12 +216,15 @@ void MobileManipulator::StepGuidance(const ControlInput& in, ControlOutput& out)
     p_next.phi_rad = WrapAngle(in.p_W.phi_rad + dphi);
   }
   const auto comp = compensation_->Step(goal_P.r_P.head<2>(), in.p_W, p_next);
+  out.odometry_jump = comp.status == control::PlatformCompensation::Status::kOdometryJump;
+  out.law_input_rejected |= comp.status == control::PlatformCompensation::Status::kNonFiniteInput;
   const control::TcpPose arm_goal_P = control::PlatformCompensation::Apply(comp, goal_P);
 
   // Inverse kinematics to the goal configuration for the 4 Hz bridge.
   const auto ik = ik_->Solve(Transform{arm_goal_P.A_P, arm_goal_P.r_P}, Eigen::VectorXd(q_goal_));
   out.ik_clamped = ik.clamped_to_reach;
   out.ik_step_limited = ik.step_limited;
+  out.law_input_rejected |= ik.status != control::DlsIk::Status::kOk;
   q_goal_ = ik.q;
   if (ik.clamped_to_reach) {
     // Never wind up beyond the reachable: the goal becomes what the arm can reach.
@@ -221,7 +240,7 @@ void MobileManipulator::StepGuidance(const ControlInput& in, ControlOutput& out)
 }
 
 void MobileManipulator::StepHold(const ControlInput& in, ControlOutput& out) const {
-  out.mode = 0;
+  out.mode = Mode::kHold;
   // Arm: home posture plus the scripted joint motions.
   out.q_goal = q_home_;
   // Windows are whole physics ticks [start, start + duration), compared as integers.

@@ -99,6 +99,8 @@ void CleverSim::Reset(const Pose2& base_pose_W, const ArmVector* arm_q_rad) {
   tcp_force_W_.setZero();
   tcp_moment_W_.setZero();
   mj_forward(m, d);
+  wheel_rate_cmd_radps_ = {0.0, 0.0};
+  wheel_angle_ref_rad_ = WheelEncoders_rad();
 }
 
 std::array<double, 2> CleverSim::WheelEncoders_rad() const {
@@ -191,8 +193,14 @@ void CleverSim::SetArmGoal(const ArmVector& q_rad) {
 }
 
 void CleverSim::SetWheelVelocities(double left_radps, double right_radps) {
+  wheel_servo_ = false;
   data_->ctrl[wheel_left_act_] = left_radps;
   data_->ctrl[wheel_right_act_] = right_radps;
+}
+
+void CleverSim::SetWheelRateCommand(double left_radps, double right_radps) {
+  wheel_servo_ = true;
+  wheel_rate_cmd_radps_ = {left_radps, right_radps};
 }
 
 DistalMassTruth LoadBeyond(const DistalMassTruth& total, const DistalMassTruth& own) {
@@ -223,6 +231,15 @@ void CleverSim::SetTcpWrench_W(const Eigen::Vector3d& force_W_N,
 void CleverSim::Step() {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
+  if (wheel_servo_) {
+    const auto enc = WheelEncoders_rad();
+    for (int i = 0; i < 2; ++i) {
+      const std::size_t w = static_cast<std::size_t>(i);
+      wheel_angle_ref_rad_[w] += wheel_rate_cmd_radps_[w] * m->opt.timestep;
+      d->ctrl[i == 0 ? wheel_left_act_ : wheel_right_act_] =
+          wheel_rate_cmd_radps_[w] + kWheelPositionGain_per_s * (wheel_angle_ref_rad_[w] - enc[w]);
+    }
+  }
   // The arm's servos hold position like geared modules with gravity compensation: feed forward the
   // bias forces (gravity, Coriolis) of the arm dofs, computed by the last step, and the damping
   // force of the commanded joint velocity (velocity feed-forward).

@@ -17,6 +17,7 @@
 #include "clever/scenario/scenario_loader.h"
 #include "kappa_map_command.h"
 #include "manipulability_command.h"
+#include "progress_line.h"
 #include "render_commands.h"
 #include "run_plots.h"
 #include "sweep_command.h"
@@ -184,7 +185,12 @@ int main(int argc, char** argv) {
       opt.out_dir = out;
       opt.quiet = run_quiet;
       const cli::RecordingPtr recording = cli::AttachRecording(run_video, s, &opt);
+      cli::ProgressLine progress(!run_quiet);
+      opt.on_progress = [&progress](double t_s, double duration_s) {
+        progress.Update(t_s, duration_s);
+      };
       const runner::RunResult r = runner::Run(s, opt);
+      progress.Clear();
       if (!run_quiet || !r.passed) PrintResult(s, r, out);
       int code = r.passed ? kExitOk : kExitFailed;
       if (recording) code = cli::ReportRecording(*recording, r, run_quiet, code);

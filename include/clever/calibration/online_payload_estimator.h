@@ -90,7 +90,7 @@ class OnlinePayloadEstimator {
   OnlinePayloadEstimator(const Params& params, const PayloadParams& start);
 
   /// Adds one sample unless refused (see the file comment). Never throws.
-  OnlineUpdateResult Update(const OnlinePayloadSample& sample, bool contact_possible);
+  [[nodiscard]] OnlineUpdateResult Update(const OnlinePayloadSample& sample, bool contact_possible);
 
   /// Back to the initial covariance, keeping the estimate: call it after a grasp or release changes
   /// the payload.

@@ -62,7 +62,7 @@ class Admittance {
   /// One control period: from the measured TCP pose and the user wrench in P (moment about the TCP)
   /// to the next TCP pose. `scale` in [0, 1] multiplies the wrench (the 1 - kappa of section 4.6).
   /// Rotations are applied about the axes of P (`A_next = Exp(Δθ_P) A_P`).
-  Result Step(const TcpPose& current, const Wrench& user_P, double scale = 1.0);
+  [[nodiscard]] Result Step(const TcpPose& current, const Wrench& user_P, double scale = 1.0);
 
   void Reset() { state_ = State{}; }
   const State& state() const { return state_; }

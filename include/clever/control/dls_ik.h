@@ -74,7 +74,7 @@ class DlsIk {
   DlsIk(const SerialChain& chain, const Params& params);
 
   /// Solves toward `X_base_target` (tip pose in the chain's base frame) from `q_start`.
-  Result Solve(const Transform& X_base_target, const Eigen::VectorXd& q_start) const;
+  [[nodiscard]] Result Solve(const Transform& X_base_target, const Eigen::VectorXd& q_start) const;
 
   const SerialChain& chain() const { return chain_; }
   const Params& params() const { return params_; }

@@ -49,7 +49,7 @@ class ForceGuidance {
   /// kappa) of section 4.6, clamped to [0, 1]. Disabled axes (Params::axes) do not move. The
   /// platform compensation offsets of equations 6-8 are added afterwards
   /// (PlatformCompensation::Apply).
-  Result Step(const TcpPose& current, const Wrench& user_P, double scale = 1.0) const;
+  [[nodiscard]] Result Step(const TcpPose& current, const Wrench& user_P, double scale = 1.0) const;
 
   const Params& params() const { return params_; }
 

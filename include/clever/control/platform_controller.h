@@ -49,7 +49,7 @@ class PlatformController {
 
   /// Equations 13-14: `(v_lin, v_rot) = Φ^-1 (W ṙ + g_P (W r - W r_pref))`, then scaled by
   /// `min(1, v_lin_max/|v_lin|, v_rot_max/|v_rot|)` so the direction of the command is kept.
-  Result Step(const Input& input) const;
+  [[nodiscard]] Result Step(const Input& input) const;
 
   /// Φ of equations 10-11 for heading `phi_rad` and preferred point `r_pref_P`: maps (v_lin, v_rot)
   /// to the W velocity of the preferred point. det Φ = r_pref_x.

@@ -37,7 +37,7 @@ class VirtualPreferredPoint {
 
   /// Equation 16: `Δr(t + 1/f_c) = Δr(t) + kappa h sign(F_y) e^(1 - F_max/|F_y|)`, clamped to
   /// ±offset_limit_m. kappa is clamped to [0, 1].
-  Result Step(double kappa, double F_y_N);
+  [[nodiscard]] Result Step(double kappa, double F_y_N);
 
   void Reset() { state_ = State{}; }
   const State& state() const { return state_; }

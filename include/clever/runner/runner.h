@@ -1,9 +1,9 @@
 #pragma once
-/// One scenario run: the explicit loop of the testbed. Per physics tick: run the controllers that
-/// are due (integer tick counts, never float time), write actuators and the operator's wrench,
-/// mj_step, check stability, update the sensor models, log.
-#include <mujoco/mujoco.h>
-
+/// One scenario run: the explicit loop of the testbed. Per physics tick: events, the controllers and
+/// skills that are due (integer tick counts, never float time), the operator's wrench and the
+/// servo setpoints, mj_step, the stability check, the sensor models, the records. The parts it is
+/// built from: run_components (set-up), skill.h (the skill interface), trajectory_row_maker,
+/// run_summary, expectations.
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -11,17 +11,15 @@
 #include <vector>
 
 #include "clever/core/types.h"
-#include "clever/runner/mobile_manipulator.h"
+#include "clever/runner/control_io.h"
+#include "clever/runner/expectations.h"
 #include "clever/scenario/scenario.h"
 
-namespace clever::runner {
+namespace clever::sim {
+class CleverSim;
+}  // namespace clever::sim
 
-struct ExpectationResult {
-  scenario::Expectation expectation;
-  double value = 0.0;
-  bool found = false;  ///< the metric exists
-  bool passed = false;
-};
+namespace clever::runner {
 
 struct RunResult {
   bool complete = false;  ///< ran to the end without a stability failure
@@ -35,13 +33,12 @@ struct RunResult {
   std::vector<std::string> warnings;
 };
 
-/// What a frame consumer (video, stills) sees at a frame tick: the simulation state after the step
-/// and the controllers' and operator's quantities for overlays. Valid only during the callback.
+/// What a frame consumer (video, stills) sees at a frame tick: the simulation after the step and
+/// the controllers' and operator's quantities for overlays. Valid only during the callback.
 struct FrameContext {
   std::int64_t tick = 0;
   double t_s = 0.0;
-  const mjModel* model = nullptr;
-  const mjData* data = nullptr;
+  const sim::CleverSim* sim = nullptr;  ///< the physics adapter (model and data of this instant)
   const ControlOutput* control =
       nullptr;        ///< the last control tick's output (mode, kappa, user wrench, goals)
   Wrench operator_W;  ///< what the operator applied: force in W, moment about the TCP
@@ -56,15 +53,13 @@ struct RunOptions {
   /// set.
   std::function<void(const FrameContext&)> on_frame;
   std::int64_t frame_period_ticks = 0;
+  /// Called at every control tick with the simulated time and the scenario's duration (progress).
+  std::function<void(double t_s, double duration_s)> on_progress;
   /// Called once when the run ends (complete or not), e.g. to finish or discard a video.
   std::function<void(bool complete)> on_finish;
 };
 
 /// Runs the scenario. Bad models or names throw clever::InputError before anything is written.
 RunResult Run(const scenario::Scenario& s, const RunOptions& options);
-
-/// Compares metrics with the scenario's expectations.
-std::vector<ExpectationResult> EvaluateExpectations(
-    const std::vector<scenario::Expectation>& expect, const std::map<std::string, double>& metrics);
 
 }  // namespace clever::runner

@@ -32,7 +32,7 @@ class ArmBridge {
   ArmBridge(ArmBridgeParams params, const Vector7& q_start);
 
   /// A new goal at physics tick `now_tick`, to be reached `interval_ticks` later.
-  ArmCommandResult Command(const Vector7& q_goal, std::int64_t now_tick,
+  [[nodiscard]] ArmCommandResult Command(const Vector7& q_goal, std::int64_t now_tick,
                            std::int64_t interval_ticks);
   /// The servo setpoint for physics tick `tick` (holds the goal after the interval).
   Vector7 Setpoint(std::int64_t tick) const;

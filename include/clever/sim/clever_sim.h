@@ -81,7 +81,14 @@ class CleverSim {
   /// Velocity feed-forward of the arm servos: the joints' viscous damping does not resist the
   /// commanded motion (a servo's velocity loop tracks the reference velocity). Zero holds still.
   void SetArmGoalVelocity(const ArmVector& qd_radps) { arm_qd_ref_ = qd_radps; }
+  /// Raw wheel velocity setpoints of the drives' velocity actuators (turns the wheel servo off).
   void SetWheelVelocities(double left_radps, double right_radps);
+  /// The wheel servo: each drive follows the integrated wheel angle of its commanded rate (velocity
+  /// feed-forward plus a position loop of gain kWheelPositionGain_per_s on the encoder), so a
+  /// standing platform holds its place against a push like a braked drive. Held until changed;
+  /// applied at every Step(). Reset() puts the reference at the encoders' readings.
+  void SetWheelRateCommand(double left_radps, double right_radps);
+  static constexpr double kWheelPositionGain_per_s = 20.0;
   void SetGripperOpening(double per_finger_m);
   /// The servos' load data: mass and centre of gravity (in S) of what the gripper carries beyond
   /// the arm's own bodies, whose weight is already fed forward. Its weight is fed forward too, as
@@ -94,7 +101,8 @@ class CleverSim {
   /// An extra world-frame force on a named body at its centre of mass (events, disturbances).
   int BodyId(const std::string& name) const;
 
-  /// One physics step: gravity feed-forward of the arm servos, the operator wrench, then mj_step;
+  /// One physics step: the wheel servo, gravity feed-forward of the arm servos, the operator
+  /// wrench, then mj_step;
   /// then the kinematics (and cameras, lights) of the new state, so body, site and camera poses are
   /// of the same instant as qpos. Sensor data (F/T, wheel encoders, finger forces) and velocities
   /// from MuJoCo's com-based quantities (TcpLinearVelocity_W) stay those of the step's start: one
@@ -123,6 +131,9 @@ class CleverSim {
   int home_key_ = -1;
 
   ArmVector arm_qd_ref_ = ArmVector::Zero();
+  bool wheel_servo_ = false;
+  std::array<double, 2> wheel_rate_cmd_radps_{};  ///< left, right
+  std::array<double, 2> wheel_angle_ref_rad_{};
   DistalMassTruth carried_load_S_;
   Eigen::Vector3d tcp_force_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d tcp_moment_W_ = Eigen::Vector3d::Zero();

@@ -24,7 +24,7 @@ class StabilityMonitor {
  public:
   StabilityMonitor(const mjModel* m, StabilityParams params);
   /// Call after every mj_step. Returns the first failure; once failed it stays failed.
-  const StabilityStatus& Check(const mjData* d);
+  [[nodiscard]] const StabilityStatus& Check(const mjData* d);
   const StabilityStatus& status() const { return status_; }
 
  private:

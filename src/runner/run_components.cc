@@ -1,0 +1,116 @@
+#include "run_components.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "clever/core/rng.h"
+#include "clever/runner/calibration_coordinator.h"
+#include "clever/runner/operator_builder.h"
+
+namespace clever::runner {
+
+namespace {
+
+std::int64_t ToTicks(double t_s, double dt_s) {
+  return static_cast<std::int64_t>(std::llround(t_s / dt_s));
+}
+
+sim::ArmVector InitialArm(const scenario::Scenario& s, const sim::CleverSim& sim) {
+  sim::ArmVector q = sim.HomeArmQ();
+  if (!s.initial.arm_q_rad.empty()) {
+    for (int i = 0; i < sim::kArmDof; ++i) q[i] = s.initial.arm_q_rad[static_cast<std::size_t>(i)];
+  }
+  return q;
+}
+
+}  // namespace
+
+RunClock RunClock::FromScenario(const scenario::Scenario& s) {
+  RunClock c;
+  c.dt_s = s.timestep_s;
+  c.control_ticks = ToTicks(1.0 / s.control.f_c_hz, c.dt_s);
+  c.total_ticks = ToTicks(s.duration_s, c.dt_s);
+  c.log_ticks = s.logging.rate_hz > 0
+                    ? std::max<std::int64_t>(1, ToTicks(1.0 / s.logging.rate_hz, c.dt_s))
+                    : c.control_ticks;
+  c.state_ticks = std::max<std::int64_t>(1, ToTicks(1.0 / s.logging.state_rate_hz, c.dt_s));
+  return c;
+}
+
+RunComponents::RunComponents(const scenario::Scenario& scen)
+    : s(scen), clock(RunClock::FromScenario(scen)), sim(scen.model_path, scen.timestep_s) {
+  const double dt = clock.dt_s;
+  q_init = InitialArm(s, sim);
+  base_init_W = Pose2{s.initial.base_x_m, s.initial.base_y_m, s.initial.base_yaw_rad};
+  sim.Reset(base_init_W, &q_init);
+  sim.SetGripperOpening(s.initial.gripper_opening_m);
+  sim.SetWheelRateCommand(0.0, 0.0);  // the wheel servo holds the platform from the first tick
+
+  const auto& geo = sim.geometry();
+  sim::ArmBridgeParams abp;
+  abp.q_min_rad = geo.q_min_rad;
+  abp.q_max_rad = geo.q_max_rad;
+  abp.qd_max_radps = s.arm_bridge.qd_max_radps;
+  abp.limit_margin_rad = s.arm_bridge.limit_margin_rad;
+  abp.policy = s.arm_bridge.limit_policy == scenario::LimitPolicyChoice::kClamp
+                   ? sim::LimitPolicy::kClamp
+                   : sim::LimitPolicy::kRefuse;
+  abp.tick_period_s = dt;
+  arm_bridge = std::make_unique<sim::ArmBridge>(abp, q_init);
+
+  sensors::WheelKinematics::Params wkp;
+  wkp.wheel_radius_m = geo.wheel_radius_m;
+  wkp.track_m = geo.track_m;
+  wheels = std::make_unique<sensors::WheelKinematics>(wkp);
+  sensors::PlatformVelocityLimiter::Params plp;
+  plp.max_v_lin_mps = s.platform.max_v_lin_mps;
+  plp.max_v_rot_radps = s.platform.max_v_rot_radps;
+  plp.max_a_lin_mps2 = s.platform.max_a_lin_mps2;
+  plp.max_a_rot_radps2 = s.platform.max_a_rot_radps2;
+  plp.tick_period_s = static_cast<double>(clock.control_ticks) * dt;
+  limiter = std::make_unique<sensors::PlatformVelocityLimiter>(plp);
+
+  sensors::WheelOdometry::Params odp;
+  odp.wheel_radius_m = geo.wheel_radius_m;
+  odp.track_m = geo.track_m;
+  odp.left_scale = s.sensors.odometry.left_scale;
+  odp.right_scale = s.sensors.odometry.right_scale;
+  odp.encoder_resolution_rad = s.sensors.odometry.encoder_resolution_rad;
+  odp.update_period_s = dt;
+  odometry = std::make_unique<sensors::WheelOdometry>(odp, base_init_W);
+  const auto enc = sim.WheelEncoders_rad();
+  odometry->Update(enc[0], enc[1]);  // latch the initial encoder readings
+
+  sensors::FtSensorModel::Params ftp = s.sensors.ft;
+  ftp.sample_rate_hz = 1.0 / dt;
+  ftp.Validate();
+  ft_sensor = std::make_unique<sensors::FtSensorModel>(ftp, Rng(s.seed, "ft_noise"));
+
+  op = BuildOperator(s, dt);
+  controller = std::make_unique<MobileManipulator>(s, sim, q_init);
+  // The arm's servos are given the payload model as load data, less the arm's own distal bodies
+  // (whose weight they already feed forward).
+  arm_own_distal_ = sim.DistalMass("");
+  SetPayloadModel(controller->payload());
+
+  sim::StabilityParams stp;
+  stp.max_kinetic_energy_J = s.stability.max_kinetic_energy_J;
+  stp.max_penetration_m = s.stability.max_penetration_m;
+  monitor = std::make_unique<sim::StabilityMonitor>(sim.model(), stp);
+
+  std::vector<std::unique_ptr<Skill>> list;
+  list.push_back(std::make_unique<CalibrationCoordinator>(s, sim, q_init));
+  skills = std::make_unique<SkillScheduler>(std::move(list));
+  for (const auto& e : s.events) events.push_back({ToTicks(e.at_s, dt), e});
+}
+
+void RunComponents::SetPayloadModel(const calibration::PayloadParams& payload) {
+  controller->SetPayload(payload);
+  if (!s.arm_bridge.load_feed_forward) return;
+  sim::DistalMassTruth total;
+  total.mass_kg = payload.mass_kg;
+  total.com_S_m = payload.com_S_m;
+  sim.SetCarriedLoad(sim::LoadBeyond(total, arm_own_distal_));
+}
+
+}  // namespace clever::runner

@@ -1,0 +1,70 @@
+#pragma once
+/// Everything one run is made of, built from a scenario: the physics adapter, the sensor models,
+/// the bridges, the operator, the controllers and the skills, with the run's tick counts. Building
+/// it is where bad input fails (clever::InputError), before any output is written.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "clever/operator/virtual_operator.h"
+#include "clever/runner/mobile_manipulator.h"
+#include "clever/runner/skill_scheduler.h"
+#include "clever/scenario/scenario.h"
+#include "clever/sensors/ft_sensor_model.h"
+#include "clever/sensors/platform_velocity_limiter.h"
+#include "clever/sensors/wheel_kinematics.h"
+#include "clever/sensors/wheel_odometry.h"
+#include "clever/sim/arm_bridge.h"
+#include "clever/sim/clever_sim.h"
+#include "clever/sim/stability_monitor.h"
+
+namespace clever::runner {
+
+/// The run's rates as whole physics ticks (never float times).
+struct RunClock {
+  double dt_s = 0.001;
+  std::int64_t control_ticks = 250;  ///< one control period, 1/f_c
+  std::int64_t total_ticks = 0;
+  std::int64_t log_ticks = 250;    ///< trajectory rows
+  std::int64_t state_ticks = 33;   ///< state file records
+  double t_s(std::int64_t tick) const { return static_cast<double>(tick) * dt_s; }
+  static RunClock FromScenario(const scenario::Scenario& s);
+};
+
+/// A scenario event as the tick it is due at.
+struct TickEvent {
+  std::int64_t tick = 0;
+  scenario::Event event;
+};
+
+class RunComponents final : public SkillHost {
+ public:
+  explicit RunComponents(const scenario::Scenario& s);
+  RunComponents(const RunComponents&) = delete;
+  RunComponents& operator=(const RunComponents&) = delete;
+
+  // SkillHost: the payload model goes to the controllers and, as load data, to the arm servos.
+  void SetPayloadModel(const calibration::PayloadParams& payload) override;
+  const calibration::PayloadParams& payload_model() const override { return controller->payload(); }
+
+  const scenario::Scenario& s;
+  const RunClock clock;
+  sim::CleverSim sim;
+  sim::ArmVector q_init;
+  Pose2 base_init_W;
+  std::unique_ptr<sim::ArmBridge> arm_bridge;
+  std::unique_ptr<sensors::WheelKinematics> wheels;
+  std::unique_ptr<sensors::PlatformVelocityLimiter> limiter;
+  std::unique_ptr<sensors::WheelOdometry> odometry;
+  std::unique_ptr<sensors::FtSensorModel> ft_sensor;
+  std::unique_ptr<op::VirtualOperator> op;
+  std::unique_ptr<MobileManipulator> controller;
+  std::unique_ptr<sim::StabilityMonitor> monitor;
+  std::unique_ptr<SkillScheduler> skills;
+  std::vector<TickEvent> events;
+
+ private:
+  sim::DistalMassTruth arm_own_distal_;  ///< the arm's own bodies distal of the sensor
+};
+
+}  // namespace clever::runner
