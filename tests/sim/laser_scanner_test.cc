@@ -121,6 +121,42 @@ TEST_F(LaserScannerTest, AWallAtAKnownDistanceGivesTheRangeOfEachBeamInBothFrame
   EXPECT_GT(valid, 200);
 }
 
+TEST_F(LaserScannerTest, AVerticalFanMeetsTheWallAboveAndTheFloorBelow) {
+  ModelPtr m = LoadXmlString(WallScene(2));
+  DataPtr d(mj_makeData(m.get()));
+  mj_forward(m.get(), d.get());
+  LaserRangeModel::Params p = NoiseFree();
+  p.plane = sensors::ScanPlane::kXZ;  // as for a sweep by the pan joint; + angle = up
+  LaserScanner scanner(m.get(), "laser", p, 1);
+  ScanLine line;
+  scanner.Scan(d.get(), &line);
+  const int wall = mj_name2id(m.get(), mjOBJ_GEOM, "wall");
+  const int floor = mj_name2id(m.get(), mjOBJ_GEOM, "floor");
+  const double x_L = 0.5 + 0.35 * std::cos(kYaw);
+  int on_wall = 0, on_floor = 0;
+  for (std::size_t i = 0; i < line.range_m.size(); ++i) {
+    const double a = line.angle_rad[i];
+    SCOPED_TRACE("beam " + std::to_string(i));
+    if (std::cos(a) < 1e-6) continue;  // straight up or down
+    // The beam heads along the platform's x (30 deg in W): it meets x = 2 at this range.
+    // Exact to rounding (measured residuals below 1e-15 m): 1e-14.
+    const double r_wall = (2.0 - x_L) / (std::cos(a) * std::cos(kYaw));
+    const double z_wall = 0.3 + r_wall * std::sin(a);
+    const double r_floor = a < 0.0 ? 0.3 / std::sin(-a) : -1.0;
+    if (r_floor > 0.0 && r_floor < r_wall) {
+      EXPECT_EQ(line.geom_id[i], floor);
+      EXPECT_NEAR(line.range_m[i], r_floor, 1e-14);
+      ++on_floor;
+    } else if (z_wall <= 2.0) {
+      EXPECT_EQ(line.geom_id[i], wall);
+      EXPECT_NEAR(line.range_m[i], r_wall, 1e-14);
+      ++on_wall;
+    }
+  }
+  EXPECT_GT(on_wall, 50);
+  EXPECT_GT(on_floor, 50);
+}
+
 TEST_F(LaserScannerTest, TheRobotsOwnGeomsAreNotSeenButTheSameGeomInAnotherGroupIs) {
   for (const int group : {2, 0}) {
     SCOPED_TRACE("obstacle in group " + std::to_string(group));
