@@ -6,6 +6,7 @@ clever_add_layer(calibration DEPS clever::core)
 clever_add_layer(sensors     DEPS clever::core)
 clever_add_layer(operator    DEPS clever::core)
 clever_add_layer(skills      DEPS clever::core clever::calibration)
+clever_add_layer(perception  DEPS clever::core nanoflann::nanoflann)
 clever_add_layer(sim         DEPS clever::core clever::sensors clever::control mujoco::mujoco)
 clever_add_layer(scenario    DEPS clever::core clever::control clever::sensors clever::operator yaml-cpp)
 clever_add_layer(runner      DEPS clever::sim clever::control clever::calibration clever::skills clever::operator

@@ -1,0 +1,56 @@
+#pragma once
+/// A kd-tree over a cloud (nanoflann, single precision), built once per scene and reused by every
+/// alignment against it. It keeps its own copy of the points (and normals, when the cloud has them)
+/// so the cloud may go away; indices are those of the cloud it was built from.
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "clever/perception/point_cloud.h"
+
+namespace clever::perception {
+
+class KdTree {
+ public:
+  struct Params {
+    /// Points per leaf: smaller is a deeper tree and fewer distance evaluations per query.
+    int leaf_max_size = 10;
+  };
+
+  /// Throws clever::InputError on an empty cloud or a leaf size below 1.
+  explicit KdTree(const PointCloud& cloud);
+  KdTree(const PointCloud& cloud, const Params& params);
+  ~KdTree();
+  KdTree(KdTree&&) noexcept;
+  KdTree& operator=(KdTree&&) noexcept;
+  KdTree(const KdTree&) = delete;
+  KdTree& operator=(const KdTree&) = delete;
+
+  /// The nearest point to `q` strictly closer than sqrt(max_dist2_m2): true and its index and
+  /// squared distance, or false when there is none. No allocation.
+  [[nodiscard]] bool NearestWithin(const Eigen::Vector3f& q, float max_dist2_m2,
+                                   std::uint32_t* index, float* dist2_m2) const;
+  /// The k nearest points (fewer when the cloud is smaller), closest first. `indices` and
+  /// `dist2_m2` are resized to the count found.
+  void Nearest(const Eigen::Vector3f& q, int k, std::vector<std::uint32_t>* indices,
+               std::vector<float>* dist2_m2) const;
+
+  /// Attaches normals (one per point, as from EstimateNormals) for point-to-plane ICP;
+  /// clever::InputError on a size mismatch.
+  void SetNormals(const std::vector<Eigen::Vector3d>& normals);
+
+  std::size_t size() const;
+  const std::string& frame() const;
+  bool has_normals() const;
+  Eigen::Map<const Eigen::Vector3f> point(std::uint32_t i) const;
+  /// Only when has_normals().
+  Eigen::Map<const Eigen::Vector3f> normal(std::uint32_t i) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace clever::perception

@@ -1,0 +1,219 @@
+#include "clever/perception/icp.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "clever/core/error.h"
+#include "clever/perception/pose_error.h"
+
+namespace clever::perception {
+namespace {
+
+constexpr std::uint32_t kNoMatch = std::numeric_limits<std::uint32_t>::max();
+
+void Require(bool ok, const char* field, double value, const char* expected) {
+  if (ok) return;
+  std::ostringstream msg;
+  msg << "icp: " << field << " = " << value << " (expected " << expected << ")";
+  throw InputError(msg.str());
+}
+
+}  // namespace
+
+const char* ToString(IcpStatus status) {
+  switch (status) {
+    case IcpStatus::kConverged:
+      return "converged";
+    case IcpStatus::kMaxIterations:
+      return "max_iterations";
+    case IcpStatus::kTooFewCorrespondences:
+      return "too_few_correspondences";
+    case IcpStatus::kDegenerate:
+      return "degenerate";
+    case IcpStatus::kInvalidInput:
+      return "invalid_input";
+  }
+  return "unknown";
+}
+
+void IcpParams::Validate() const {
+  Require(max_iterations >= 1, "max_iterations", max_iterations, ">= 1");
+  Require(std::isfinite(max_correspondence_distance_m) && max_correspondence_distance_m > 0.0,
+          "max_correspondence_distance_m", max_correspondence_distance_m, "> 0");
+  Require(trim_fraction > 0.0 && trim_fraction <= 1.0, "trim_fraction", trim_fraction, "in (0, 1]");
+  Require(min_correspondences >= 6, "min_correspondences", min_correspondences, ">= 6");
+  Require(max_normal_angle_rad > 0.0 && max_normal_angle_rad <= kPi, "max_normal_angle_rad",
+          max_normal_angle_rad, "in (0, pi]");
+  Require(translation_tolerance_m >= 0.0, "translation_tolerance_m", translation_tolerance_m,
+          ">= 0");
+  Require(rotation_tolerance_rad >= 0.0, "rotation_tolerance_rad", rotation_tolerance_rad, ">= 0");
+  Require(relative_mse_tolerance >= 0.0, "relative_mse_tolerance", relative_mse_tolerance, ">= 0");
+}
+
+Icp::Icp(const IcpParams& params) : params_(params) { params_.Validate(); }
+
+std::size_t Icp::FindMatches(const KdTree& scene, const PointCloud& model, const Transform& X_SM) {
+  const Eigen::Matrix3f R = X_SM.R.cast<float>();
+  const Eigen::Vector3f p = X_SM.p.cast<float>();
+  const auto max_d2 = static_cast<float>(params_.max_correspondence_distance_m *
+                                         params_.max_correspondence_distance_m);
+  const bool check_normals =
+      model.has_normals() && scene.has_normals() && params_.max_normal_angle_rad < kPi;
+  const auto min_cos = static_cast<float>(std::cos(params_.max_normal_angle_rad));
+  std::size_t found = 0;
+  for (std::size_t i = 0; i < model_f_.size(); ++i) {
+    const Eigen::Vector3f q_S = R * model_f_[i] + p;
+    float bound = max_d2;
+    if (params_.bound_search_by_last_match && last_match_[i] != kNoMatch) {
+      // Slightly above the distance to the last match so that point itself still qualifies.
+      const float d2 = (scene.point(last_match_[i]) - q_S).squaredNorm();
+      bound = std::min(max_d2, d2 * (1.0f + 1e-5f) + 1e-12f);
+    }
+    std::uint32_t j = 0;
+    float d2 = 0.0f;
+    if (scene.NearestWithin(q_S, bound, &j, &d2)) {
+      last_match_[i] = j;
+      if (check_normals && std::abs(scene.normal(j).dot(R * model_normals_f_[i])) < min_cos) {
+        continue;
+      }
+      matches_[found++] = Match{d2, static_cast<std::uint32_t>(i), j};
+    } else {
+      last_match_[i] = kNoMatch;
+    }
+  }
+  return found;
+}
+
+bool Icp::SolvePointToPoint(const KdTree& scene, const PointCloud& model, std::size_t kept,
+                            Transform* X_SM) const {
+  const auto& m = model.points();
+  Eigen::Vector3d c_M = Eigen::Vector3d::Zero();
+  Eigen::Vector3d c_S = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < kept; ++k) {
+    c_M += m[matches_[k].model];
+    c_S += scene.point(matches_[k].scene).cast<double>();
+  }
+  c_M /= static_cast<double>(kept);
+  c_S /= static_cast<double>(kept);
+  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+  for (std::size_t k = 0; k < kept; ++k) {
+    H += (m[matches_[k].model] - c_M) *
+         (scene.point(matches_[k].scene).cast<double>() - c_S).transpose();
+  }
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::Vector3d sigma = svd.singularValues();
+  // Rank 2 (a planar patch) still fixes the rotation; rank 1 (a line) does not.
+  if (!(sigma(1) > 1e-9 * sigma(0))) return false;
+  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+  D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
+  X_SM->R = svd.matrixV() * D * svd.matrixU().transpose();
+  X_SM->p = c_S - X_SM->R * c_M;
+  return X_SM->R.allFinite() && X_SM->p.allFinite();
+}
+
+bool Icp::SolvePointToPlane(const KdTree& scene, const PointCloud& model, std::size_t kept,
+                            Transform* X_SM) const {
+  // Linearised about the current transform: q = X_SM m, residual n.(q + w x q + v - s).
+  const auto& m = model.points();
+  Eigen::Matrix<double, 6, 6> AtA = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> Atb = Eigen::Matrix<double, 6, 1>::Zero();
+  for (std::size_t k = 0; k < kept; ++k) {
+    const Eigen::Vector3d q = *X_SM * m[matches_[k].model];
+    const Eigen::Vector3d s = scene.point(matches_[k].scene).cast<double>();
+    const Eigen::Vector3d n = scene.normal(matches_[k].scene).cast<double>();
+    Eigen::Matrix<double, 6, 1> a;
+    a << q.cross(n), n;
+    AtA.selfadjointView<Eigen::Lower>().rankUpdate(a);
+    Atb += a * n.dot(s - q);
+  }
+  AtA = AtA.selfadjointView<Eigen::Lower>();
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(AtA);
+  if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-12)) return false;
+  const Eigen::Matrix<double, 6, 1> delta = ldlt.solve(Atb);
+  const Eigen::Vector3d w = delta.head<3>();
+  const double angle = w.norm();
+  const Eigen::Matrix3d dR = angle > 0.0 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix()
+                                         : Eigen::Matrix3d::Identity();
+  X_SM->R = dR * X_SM->R;
+  X_SM->p = dR * X_SM->p + delta.tail<3>();
+  // Keep R orthonormal against round-off over many steps.
+  X_SM->R = Eigen::Quaterniond(X_SM->R).normalized().toRotationMatrix();
+  return X_SM->R.allFinite() && X_SM->p.allFinite();
+}
+
+IcpResult Icp::Align(const KdTree& scene, const PointCloud& model, const Transform& X_SM_init) {
+  IcpResult result;
+  result.X_SM = X_SM_init;
+  if (model.empty() || model.size() >= kNoMatch ||
+      (params_.metric == IcpMetric::kPointToPlane && !scene.has_normals())) {
+    result.status = IcpStatus::kInvalidInput;
+    return result;
+  }
+  const std::size_t n = model.size();
+  model_f_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) model_f_[i] = model.points()[i].cast<float>();
+  model_normals_f_.resize(model.has_normals() ? n : 0);
+  for (std::size_t i = 0; i < model_normals_f_.size(); ++i) {
+    model_normals_f_[i] = model.normals()[i].cast<float>();
+  }
+  matches_.resize(n);
+  last_match_.assign(n, kNoMatch);
+  const auto max_keep =
+      static_cast<std::size_t>(std::ceil(params_.trim_fraction * static_cast<double>(n) - 1e-9));
+
+  Transform X_SM = X_SM_init;
+  Transform X_SM_prev = X_SM_init;
+  double mse_prev = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < params_.max_iterations; ++k) {
+    const std::size_t found = FindMatches(scene, model, X_SM);
+    const std::size_t kept = std::min(found, max_keep);
+    result.iterations = k + 1;
+    result.X_SM = X_SM;
+    result.correspondences = static_cast<int>(kept);
+    result.inlier_fraction = static_cast<double>(kept) / static_cast<double>(n);
+    if (kept < static_cast<std::size_t>(params_.min_correspondences)) {
+      result.status = IcpStatus::kTooFewCorrespondences;
+      result.mse_m2 = 0.0;
+      return result;
+    }
+    if (kept < found) {
+      std::nth_element(matches_.begin(), matches_.begin() + static_cast<std::ptrdiff_t>(kept - 1),
+                       matches_.begin() + static_cast<std::ptrdiff_t>(found),
+                       [](const Match& a, const Match& b) { return a.dist2_m2 < b.dist2_m2; });
+    }
+    double sum_d2 = 0.0;
+    for (std::size_t i = 0; i < kept; ++i) sum_d2 += matches_[i].dist2_m2;
+    const double mse = sum_d2 / static_cast<double>(kept);
+    result.mse_m2 = mse;
+    if (k > 0) {
+      const PoseError step = ComputePoseError(X_SM, X_SM_prev);
+      const bool still = step.translation_m < params_.translation_tolerance_m &&
+                         step.rotation_rad < params_.rotation_tolerance_rad;
+      const bool flat = std::abs(mse - mse_prev) <= params_.relative_mse_tolerance * mse_prev &&
+                        params_.relative_mse_tolerance > 0.0;
+      if (still || flat) {
+        result.status = IcpStatus::kConverged;
+        return result;
+      }
+    }
+    if (k + 1 == params_.max_iterations) break;
+    X_SM_prev = X_SM;
+    mse_prev = mse;
+    const bool solved = params_.metric == IcpMetric::kPointToPoint
+                            ? SolvePointToPoint(scene, model, kept, &X_SM)
+                            : SolvePointToPlane(scene, model, kept, &X_SM);
+    if (!solved) {
+      result.status = IcpStatus::kDegenerate;
+      return result;
+    }
+  }
+  result.status = IcpStatus::kMaxIterations;
+  return result;
+}
+
+}  // namespace clever::perception

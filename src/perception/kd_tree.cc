@@ -1,0 +1,134 @@
+#include "clever/perception/kd_tree.h"
+
+#include <limits>
+#include <nanoflann.hpp>
+#include <utility>
+
+#include "clever/core/error.h"
+
+namespace clever::perception {
+namespace {
+
+// nanoflann's dataset interface over packed xyz floats.
+struct PackedPoints {
+  std::vector<float> xyz;
+  std::size_t kdtree_get_point_count() const { return xyz.size() / 3; }
+  float kdtree_get_pt(std::uint32_t i, std::size_t d) const { return xyz[3 * i + d]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box& /*bb*/) const {
+    return false;
+  }
+};
+
+using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PackedPoints>,
+                                                 PackedPoints, 3, std::uint32_t>;
+
+// One nearest neighbour within a bound: the bound prunes the search from the start.
+class NearestWithinSet {
+ public:
+  explicit NearestWithinSet(float bound) : worst_(bound) {}
+  std::size_t size() const { return found_ ? 1 : 0; }
+  bool full() const { return true; }
+  bool addPoint(float dist, std::uint32_t index) {
+    if (dist < worst_) {
+      worst_ = dist;
+      index_ = index;
+      found_ = true;
+    }
+    return true;
+  }
+  float worstDist() const { return worst_; }
+  bool found() const { return found_; }
+  std::uint32_t index() const { return index_; }
+
+ private:
+  float worst_;
+  std::uint32_t index_ = 0;
+  bool found_ = false;
+};
+
+std::vector<float> Pack(const std::vector<Eigen::Vector3d>& v) {
+  std::vector<float> out;
+  out.reserve(3 * v.size());
+  for (const auto& p : v) {
+    out.push_back(static_cast<float>(p.x()));
+    out.push_back(static_cast<float>(p.y()));
+    out.push_back(static_cast<float>(p.z()));
+  }
+  return out;
+}
+
+}  // namespace
+
+struct KdTree::Impl {
+  std::string frame;
+  PackedPoints points;
+  std::vector<float> normals;
+  std::unique_ptr<Tree> tree;
+};
+
+KdTree::KdTree(const PointCloud& cloud) : KdTree(cloud, Params{}) {}
+
+KdTree::KdTree(const PointCloud& cloud, const Params& params) : impl_(std::make_unique<Impl>()) {
+  if (cloud.empty()) throw InputError("kd-tree: the cloud (frame " + cloud.frame() + ") is empty");
+  if (cloud.size() > std::numeric_limits<std::uint32_t>::max()) {
+    throw InputError("kd-tree: more than 2^32 points");
+  }
+  if (params.leaf_max_size < 1) {
+    throw InputError("kd-tree: leaf_max_size " + std::to_string(params.leaf_max_size) +
+                     " (expected at least 1)");
+  }
+  impl_->frame = cloud.frame();
+  impl_->points.xyz = Pack(cloud.points());
+  if (cloud.has_normals()) impl_->normals = Pack(cloud.normals());
+  impl_->tree = std::make_unique<Tree>(
+      3, impl_->points,
+      nanoflann::KDTreeSingleIndexAdaptorParams(static_cast<std::size_t>(params.leaf_max_size)));
+}
+
+KdTree::~KdTree() = default;
+KdTree::KdTree(KdTree&&) noexcept = default;
+KdTree& KdTree::operator=(KdTree&&) noexcept = default;
+
+bool KdTree::NearestWithin(const Eigen::Vector3f& q, float max_dist2_m2, std::uint32_t* index,
+                           float* dist2_m2) const {
+  NearestWithinSet result(max_dist2_m2);
+  impl_->tree->findNeighbors(result, q.data(), nanoflann::SearchParams(0, 0.0f, false));
+  if (!result.found()) return false;
+  *index = result.index();
+  *dist2_m2 = result.worstDist();
+  return true;
+}
+
+void KdTree::Nearest(const Eigen::Vector3f& q, int k, std::vector<std::uint32_t>* indices,
+                     std::vector<float>* dist2_m2) const {
+  const std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(std::max(k, 0)), size());
+  indices->resize(n);
+  dist2_m2->resize(n);
+  if (n == 0) return;
+  nanoflann::KNNResultSet<float, std::uint32_t> result(n);
+  result.init(indices->data(), dist2_m2->data());
+  impl_->tree->findNeighbors(result, q.data(), nanoflann::SearchParams());
+}
+
+void KdTree::SetNormals(const std::vector<Eigen::Vector3d>& normals) {
+  if (normals.size() != size()) {
+    throw InputError("kd-tree: " + std::to_string(normals.size()) + " normals for " +
+                     std::to_string(size()) + " points");
+  }
+  impl_->normals = Pack(normals);
+}
+
+std::size_t KdTree::size() const { return impl_->points.kdtree_get_point_count(); }
+const std::string& KdTree::frame() const { return impl_->frame; }
+bool KdTree::has_normals() const { return !impl_->normals.empty(); }
+
+Eigen::Map<const Eigen::Vector3f> KdTree::point(std::uint32_t i) const {
+  return Eigen::Map<const Eigen::Vector3f>(impl_->points.xyz.data() + 3 * std::size_t{i});
+}
+
+Eigen::Map<const Eigen::Vector3f> KdTree::normal(std::uint32_t i) const {
+  return Eigen::Map<const Eigen::Vector3f>(impl_->normals.data() + 3 * std::size_t{i});
+}
+
+}  // namespace clever::perception
