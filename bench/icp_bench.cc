@@ -1,6 +1,7 @@
 // ICP of a 2,000-point cup model against a 30,000-point scene (a table with three cups, scanner
-// range noise 5 mm at 1 sigma as the SICK LMS200 data sheet gives), single thread, from initial
-// guesses 3 cm and 15 degrees off the middle cup's true pose (eight directions, one per call).
+// range noise 5 mm at 1 sigma as the SICK LMS200 data sheet gives), single thread, 30
+// correspondence searches per alignment, from initial guesses 3 cm and 15 degrees off the middle
+// cup's true pose (eight directions, one per call).
 //   build/bench/icp_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Counters: max_err_mm / max_err_deg over the eight starts of the last pass through them.
 #include <benchmark/benchmark.h>
@@ -12,6 +13,8 @@
 #include "clever/core/rng.h"
 #include "clever/perception/icp.h"
 #include "clever/perception/kd_tree.h"
+#include "clever/perception/normal_estimation.h"
+#include "clever/perception/plane_segmentation.h"
 #include "clever/perception/pose_error.h"
 #include "clever/perception/synthetic_shapes.h"
 
@@ -22,8 +25,20 @@ using clever::Transform;
 
 constexpr double kDeg = clever::kPi / 180.0;
 
+void AttachNormals(PointCloud* cloud, const Eigen::Vector3d& viewpoint) {
+  const KdTree tree(*cloud);
+  NormalEstimationParams np;
+  np.k = 20;
+  np.viewpoint = viewpoint;
+  cloud->SetNormals(EstimateNormals(*cloud, tree, np));
+}
+
+// The scene of tests/perception/cup_scene.h (seed 1): the full scan (about 30,000 points, table
+// included) and its foreground (table plane removed by RANSAC), both with PCA normals; the model
+// cut from a scan of the middle cup above the table.
 struct Fixture {
   TableScene scene;
+  PointCloud foreground_W;
   PointCloud model_O;
   std::vector<Transform> starts;
 };
@@ -31,24 +46,30 @@ struct Fixture {
 const Fixture& GetFixture() {
   static const Fixture f = [] {
     Fixture out;
-    clever::Rng rng(7, "icp_bench");
+    clever::Rng rng(1, "cup_scene");
     TableSceneParams params;
     params.density_per_m2 = 4.75e4;  // about 30,000 points in view
-    const CupShape cup;
-    out.scene = MakeTableScene(params, cup,
+    out.scene = MakeTableScene(params, CupShape{},
                                {{-0.25, 0.05, -1.0}, {0.0, 0.0, -1.2}, {0.25, -0.05, -1.6}}, rng);
-    out.model_O = ScanModel(cup, out.scene.X_WO[1], params.p_scanner_W, params.range_sigma_m, 0.01,
-                            2000, rng);
+    PlaneSegmentationParams pp;
+    pp.viewpoint = params.p_scanner_W;
+    clever::Rng ransac(1, "ransac");
+    out.foreground_W =
+        out.scene.scene_W.Select(SegmentPlane(out.scene.scene_W, pp, ransac).outliers);
+    AttachNormals(&out.scene.scene_W, params.p_scanner_W);
+    AttachNormals(&out.foreground_W, params.p_scanner_W);
+    const Transform& X_WO = out.scene.X_WO[1];
+    out.model_O = ScanModel(CupShape{}, X_WO, params.p_scanner_W, params.range_sigma_m,
+                            pp.distance_threshold_m, 2000, rng);
+    AttachNormals(&out.model_O, X_WO.inverse() * params.p_scanner_W);
     const Eigen::Vector3d dirs[8] = {{1, 0, 0}, {0, 1, 0},  {-1, 0, 0}, {0, -1, 0},
                                      {1, 1, 0}, {1, -1, 1}, {-1, 1, 1}, {-1, -1, -1}};
     const Eigen::Vector3d axes[8] = {{0, 0, 1}, {0, 0, -1}, {1, 0, 0},  {0, 1, 0},
                                      {1, 1, 1}, {0, 1, 1},  {1, 0, -1}, {-1, 1, 0}};
     for (int i = 0; i < 8; ++i) {
-      Transform offset_W;  // about the cup's origin
-      offset_W.R = Eigen::AngleAxisd(15.0 * kDeg, axes[i].normalized()).toRotationMatrix();
-      offset_W.p = 0.03 * dirs[i].normalized();
-      const Transform& X = out.scene.X_WO[1];
-      out.starts.push_back({offset_W.R * X.R, X.p + offset_W.p});
+      const Eigen::Matrix3d R =
+          Eigen::AngleAxisd(15.0 * kDeg, axes[i].normalized()).toRotationMatrix();
+      out.starts.push_back({R * X_WO.R, X_WO.p + 0.03 * dirs[i].normalized()});
     }
     return out;
   }();
@@ -68,18 +89,21 @@ void BM_KdTreeBuild30k(benchmark::State& state) {
 BENCHMARK(BM_KdTreeBuild30k)->Arg(10)->Unit(benchmark::kMillisecond);
 
 // 30 correspondence searches every call (convergence criteria off).
-void RunIcp(benchmark::State& state, IcpParams params) {
+void RunIcp(benchmark::State& state, IcpParams params, bool foreground) {
   const Fixture& f = GetFixture();
   KdTree::Params tp;
   tp.leaf_max_size = static_cast<int>(state.range(0));
-  const KdTree tree(f.scene.scene_W, tp);
+  const PointCloud& scene = foreground ? f.foreground_W : f.scene.scene_W;
+  const KdTree tree(scene, tp);
+  PointCloud model = f.model_O;
+  if (params.metric == IcpMetric::kPointToPoint) model = PointCloud("O", f.model_O.points());
   Icp icp(params);
   std::size_t k = 0;
   double max_err_m = 0.0;
   double max_err_rad = 0.0;
   int iterations = 0;
   for (auto _ : state) {
-    const IcpResult r = icp.Align(tree, f.model_O, f.starts[k % f.starts.size()]);
+    const IcpResult r = icp.Align(tree, model, f.starts[k % f.starts.size()]);
     benchmark::DoNotOptimize(r);
     const PoseError e = ComputePoseError(r.X_SM, f.scene.X_WO[1]);
     max_err_m = std::max(max_err_m, e.translation_m);
@@ -90,12 +114,13 @@ void RunIcp(benchmark::State& state, IcpParams params) {
   state.counters["max_err_mm"] = 1e3 * max_err_m;
   state.counters["max_err_deg"] = max_err_rad / kDeg;
   state.counters["max_iters"] = iterations;
-  state.counters["model_points"] = static_cast<double>(f.model_O.size());
-  state.counters["scene_points"] = static_cast<double>(f.scene.scene_W.size());
+  state.counters["model_points"] = static_cast<double>(model.size());
+  state.counters["scene_points"] = static_cast<double>(scene.size());
 }
 
-IcpParams ThirtyIterations() {
+IcpParams ThirtyIterations(IcpMetric metric) {
   IcpParams p;
+  p.metric = metric;
   p.max_iterations = 30;
   p.translation_tolerance_m = 0.0;
   p.rotation_tolerance_rad = 0.0;
@@ -103,18 +128,41 @@ IcpParams ThirtyIterations() {
   return p;
 }
 
-void BM_Icp30PointToPoint(benchmark::State& state) { RunIcp(state, ThirtyIterations()); }
-BENCHMARK(BM_Icp30PointToPoint)->Arg(5)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond);
-
-void BM_Icp30PointToPointUnboundedSearch(benchmark::State& state) {
-  IcpParams p = ThirtyIterations();
-  p.bound_search_by_last_match = false;
-  RunIcp(state, p);
+// The speed case: 2,000 model points against the 30,000-point scan.
+void BM_Icp30PointToPointFullScan(benchmark::State& state) {
+  RunIcp(state, ThirtyIterations(IcpMetric::kPointToPoint), false);
 }
-BENCHMARK(BM_Icp30PointToPointUnboundedSearch)->Arg(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Icp30PointToPointFullScan)->Arg(5)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond);
 
-void BM_IcpPointToPointDefaultConvergence(benchmark::State& state) { RunIcp(state, IcpParams{}); }
-BENCHMARK(BM_IcpPointToPointDefaultConvergence)->Arg(10)->Unit(benchmark::kMillisecond);
+void BM_Icp30PointToPointFullScanUnboundedSearch(benchmark::State& state) {
+  IcpParams p = ThirtyIterations(IcpMetric::kPointToPoint);
+  p.bound_search_by_last_match = false;
+  RunIcp(state, p, false);
+}
+BENCHMARK(BM_Icp30PointToPointFullScanUnboundedSearch)->Arg(10)->Unit(benchmark::kMillisecond);
+
+void BM_Icp30PointToPlaneFullScan(benchmark::State& state) {
+  RunIcp(state, ThirtyIterations(IcpMetric::kPointToPlane), false);
+}
+BENCHMARK(BM_Icp30PointToPlaneFullScan)->Arg(10)->Unit(benchmark::kMillisecond);
+
+// The accurate pipeline: point-to-plane against the foreground (table plane removed).
+void BM_Icp30PointToPlaneForeground(benchmark::State& state) {
+  RunIcp(state, ThirtyIterations(IcpMetric::kPointToPlane), true);
+}
+BENCHMARK(BM_Icp30PointToPlaneForeground)->Arg(10)->Unit(benchmark::kMillisecond);
+
+void BM_SegmentPlaneAndNormals30k(benchmark::State& state) {
+  const Fixture& f = GetFixture();
+  for (auto _ : state) {
+    clever::Rng ransac(1, "ransac");
+    PlaneSegmentationParams pp;
+    PointCloud fg = f.scene.scene_W.Select(SegmentPlane(f.scene.scene_W, pp, ransac).outliers);
+    AttachNormals(&fg, f.scene.p_scanner_W);
+    benchmark::DoNotOptimize(fg);
+  }
+}
+BENCHMARK(BM_SegmentPlaneAndNormals30k)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
