@@ -8,9 +8,12 @@
 namespace clever::perception {
 
 struct RecognitionParams {
-  /// Recognised when the ICP's MSE is at most this.
-  double max_mse_m2 = 1e-4;
-  /// ... and at least this fraction of the model's points found a kept match.
+  /// Recognised when the ICP's MSE is at most this. The default is for 5 mm range noise (it scales
+  /// with the noise variance): measured in tests/perception/recognition_test.cc, the same cup gave
+  /// 1.46e-5, a box 2.96e-5 and a cup 1.5 times larger 3.28e-5 m^2.
+  double max_mse_m2 = 2.1e-5;
+  /// ... and at least this fraction of the model's points found a kept match (there: 0.81 for the
+  /// same cup, 0.61 for the box, 0.70 for the larger cup).
   double min_inlier_fraction = 0.5;
 
   /// clever::InputError naming the field and its bounds.
