@@ -42,9 +42,9 @@ void ToneMapping::Params::Validate() const {
 ToneMapping::ToneMapping(const Params& params) : params_(params) { params_.Validate(); }
 
 double ToneMapping::PitchHz(double supported_fraction) const {
-  const double s =
-      std::isfinite(supported_fraction) ? std::clamp(supported_fraction, 0.0, params_.max_fraction)
-                                        : 0.0;
+  const double s = std::isfinite(supported_fraction)
+                       ? std::clamp(supported_fraction, 0.0, params_.max_fraction)
+                       : 0.0;
   return params_.low_hz * std::pow(params_.full_hz / params_.low_hz, s / params_.full_fraction);
 }
 
@@ -58,7 +58,10 @@ std::vector<ToneEvent> ToneMapping::Events(double t_s, ToneKind kind,
       return {{t_s, PitchHz(supported_fraction), a}};
     case ToneKind::kFullSupportPulses: {
       const double f = params_.full_hz, on = params_.pulse_s, gap = params_.gap_s;
-      return {{t_s, f, a}, {t_s + on, 0.0, 0.0}, {t_s + on + gap, f, a}, {t_s + 2 * on + gap, 0.0, 0.0}};
+      return {{t_s, f, a},
+              {t_s + on, 0.0, 0.0},
+              {t_s + on + gap, f, a},
+              {t_s + 2 * on + gap, 0.0, 0.0}};
     }
   }
   return {{t_s, 0.0, 0.0}};

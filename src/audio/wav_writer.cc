@@ -45,8 +45,8 @@ void WriteWavMono16(const std::string& path, const std::vector<float>& samples,
   const int close_status = sf_close(file);
   if (written != count || close_status != 0) {
     std::remove(partial.c_str());
-    throw RunError("WAV: error writing '" + partial + "': " +
-                   (write_error.empty() ? sf_error_number(close_status) : write_error));
+    throw RunError("WAV: error writing '" + partial +
+                   "': " + (write_error.empty() ? sf_error_number(close_status) : write_error));
   }
   if (std::rename(partial.c_str(), path.c_str()) != 0) {
     std::remove(partial.c_str());

@@ -22,8 +22,8 @@ std::int64_t Ticks(double t_s, double dt_s) {
 
 void CheckIn(double value, double lo, double hi, const char* name) {
   if (!(value >= lo && value <= hi)) {
-    throw InputError(std::string("handover: ") + name + " must be in [" + Num(lo) + ", " +
-                     Num(hi) + "], got " + Num(value));
+    throw InputError(std::string("handover: ") + name + " must be in [" + Num(lo) + ", " + Num(hi) +
+                     "], got " + Num(value));
   }
 }
 
@@ -220,9 +220,7 @@ HandoverSkill::HandoverSkill(const HandoverParams& params) : params_(params) {
   retract_ticks_ = Ticks(params_.retract_timeout_s, params_.dt_s);
 }
 
-bool HandoverSkill::active() const {
-  return state_.phase != HandoverPhase::kIdle && !finished();
-}
+bool HandoverSkill::active() const { return state_.phase != HandoverPhase::kIdle && !finished(); }
 
 bool HandoverSkill::finished() const {
   return state_.phase == HandoverPhase::kDone || state_.phase == HandoverPhase::kTimedOut ||
@@ -335,11 +333,9 @@ HandoverOutput HandoverSkill::Step(const HandoverInput& in) {
     case HandoverPhase::kAborted:
       break;
     case HandoverPhase::kPresent:
-      out.arm = HandoverArmCommand::kToHandoverPose;
       if (in.at_handover_pose) {
         Enter(HandoverPhase::kWait, tick);
         state_.wait_tick = tick;
-        out.arm = HandoverArmCommand::kHold;
       } else if (in_phase >= present_ticks_) {
         Finish(HandoverPhase::kTimedOut, HandoverResult::kTimedOut, HandoverCause::kPresentTimeout,
                tick, "hand-over pose not reached within " + Num(p.present_timeout_s) + " s");
@@ -410,6 +406,7 @@ HandoverOutput HandoverSkill::Step(const HandoverInput& in) {
   out.outcome = state_.outcome;
   const bool released = state_.outcome.result == HandoverResult::kReleased;
   out.gripper = released ? HandoverGripperCommand::kOpen : HandoverGripperCommand::kHold;
+  if (state_.phase == HandoverPhase::kPresent) out.arm = HandoverArmCommand::kToHandoverPose;
   if (state_.phase == HandoverPhase::kRetract) out.arm = HandoverArmCommand::kToRetractPose;
   // After the release the object leaves the model: its "support" would read as the whole weight.
   out.supported_fraction = (state_.phase == HandoverPhase::kIdle || released) ? 0.0 : s;

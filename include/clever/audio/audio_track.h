@@ -15,7 +15,7 @@ namespace clever::audio {
 enum class AddStatus {
   kAdded,
   kOutOfOrder,  ///< earlier than the previous event: ignored
-  kInvalid      ///< non-finite, negative time, amplitude outside [0, 1] or tone outside [0, 0.45 fs)
+  kInvalid  ///< non-finite, negative time, amplitude outside [0, 1] or tone outside [0, 0.45 fs)
 };
 
 const char* ToString(AddStatus status);  ///< "added", "out of order", "invalid"

@@ -138,9 +138,9 @@ HandoverObject ObjectFromCalibrations(const calibration::PayloadParams& gripper_
                                       const calibration::PayloadParams& gripper_and_object);
 
 struct SupportEstimate {
-  double supported_fraction = 0.0;                     ///< F_hand_W.z / (m_object g)
-  Eigen::Vector3d F_hand_W_N = Eigen::Vector3d::Zero();  ///< the hand's force on the object, W
-  double horizontal_force_N = 0.0;                     ///< |F_hand_W.xy|
+  double supported_fraction = 0.0;                          ///< F_hand_W.z / (m_object g)
+  Eigen::Vector3d F_hand_W_N = Eigen::Vector3d::Zero();     ///< the hand's force on the object, W
+  double horizontal_force_N = 0.0;                          ///< |F_hand_W.xy|
   Eigen::Vector3d M_object_S_Nm = Eigen::Vector3d::Zero();  ///< hand's moment about the object's c
   bool valid = false;  ///< false when the object mass is not finite and > 0 (then all zero)
 };
@@ -156,8 +156,8 @@ struct HandoverParams {
   /// Full support: the paper's "full weight", less the 5 % that calibration error (a few % of the
   /// mass, PAPER_NOTES section 3) and the period-mean tremor leave.
   double full_on_fraction = 0.95;
-  /// Full support ends below this: 5 % of hysteresis, about the residual tremor of the period mean
-  /// with a 0.5 kg object (2 N of 10 Hz tremor x 0.13 / 4.9 N).
+  /// Full support ends below this: 5 % of hysteresis, the period-mean residual of 2 N of 10 Hz
+  /// tremor on the lightest (0.5 kg) object: 2 N x 0.127 / 4.9 N = 5.2 % (handover_test).
   double full_off_fraction = 0.90;
   /// Pushing the object up by more than this is not "full" but "lift less" (the tone goes above
   /// the pulse level): released while pushed up 10 %+ the object would jump.
@@ -233,9 +233,9 @@ class HandoverSkill {
   /// The mutable memory, exposed for logging and tests.
   struct State {
     HandoverPhase phase = HandoverPhase::kIdle;
-    std::int64_t phase_tick = 0;    ///< tick at which the phase began
-    std::int64_t wait_tick = 0;     ///< tick at which the object was first presented (wait)
-    std::int64_t confirm_tick = 0;  ///< first tick of the current full-support run
+    std::int64_t phase_tick = 0;       ///< tick at which the phase began
+    std::int64_t wait_tick = 0;        ///< tick at which the object was first presented (wait)
+    std::int64_t confirm_tick = 0;     ///< first tick of the current full-support run
     std::int64_t low_since_tick = -1;  ///< first tick of the current run below zero_fraction
     bool touched = false;              ///< support rose above touch_fraction since presenting
     bool full = false;                 ///< hysteresis state of full support
