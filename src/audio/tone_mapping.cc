@@ -58,10 +58,11 @@ std::vector<ToneEvent> ToneMapping::Events(double t_s, ToneKind kind,
       return {{t_s, PitchHz(supported_fraction), a}};
     case ToneKind::kFullSupportPulses: {
       const double f = params_.full_hz, on = params_.pulse_s, gap = params_.gap_s;
-      return {{t_s, f, a},
-              {t_s + on, 0.0, 0.0},
-              {t_s + on + gap, f, a},
-              {t_s + 2 * on + gap, 0.0, 0.0}};
+      return {{t_s, 0.0, 0.0},
+              {t_s + gap, f, a},
+              {t_s + gap + on, 0.0, 0.0},
+              {t_s + 2 * gap + on, f, a},
+              {t_s + 2 * (gap + on), 0.0, 0.0}};
     }
   }
   return {{t_s, 0.0, 0.0}};

@@ -9,12 +9,13 @@
 /// because pitch is heard logarithmically: equal steps of support are equal musical intervals. The
 /// defaults, 300 -> 1200 Hz, span two octaves in the range where hearing is most sensitive and a
 /// factory's low-frequency noise does not mask it; 0.1 of support is a step of about 2.5 semitones,
-/// easy to hear. Above full support the same law goes on up to max_fraction (1.25: 1860 Hz), so a
+/// easy to hear. Above full support the same law goes on up to max_fraction (1.25: 1859 Hz), so a
 /// worker who pushes the object up hears a tone above the pulses' pitch and lifts less.
 ///
-/// Full support: two pulses of pulse_s at full_hz separated by gap_s (70 ms, 60 ms: 200 ms in all,
-/// within one 250 ms control period, short enough to be heard as "beep-beep" and not as a tone),
-/// then silence while the robot confirms.
+/// Full support: two pulses of pulse_s at full_hz, each after a silence of gap_s (60 ms and 50 ms:
+/// 220 ms in all, within one 250 ms control period; the first silence sets the pulses apart from
+/// the rising tone before them, and 60 ms beeps are heard as "beep-beep", not as a tone), then
+/// silence while the robot confirms.
 #include <vector>
 
 #include "clever/audio/tone_event.h"
@@ -32,8 +33,8 @@ class ToneMapping {
     double full_fraction = 0.95;  ///< the hand-over's full_on_fraction
     double max_fraction = 1.25;
     double amplitude = 0.5;  ///< -6 dB of full scale: room for the fades, no clipping
-    double pulse_s = 0.07;
-    double gap_s = 0.06;
+    double pulse_s = 0.06;
+    double gap_s = 0.05;
     void Validate() const;  ///< Throws InputError naming the field and the bound.
   };
 
@@ -41,10 +42,10 @@ class ToneMapping {
   explicit ToneMapping(const Params& params);
 
   double PitchHz(double supported_fraction) const;
-  /// The events of a period beginning at t_s: one for silence or pitch, four for the pulses (on,
-  /// off, on, off). Pulses fit in a period when PulsePatternDuration_s() <= the period.
+  /// The events of a period beginning at t_s: one for silence or pitch, five for the pulses (off,
+  /// on, off, on, off). Pulses fit in a period when PulsePatternDuration_s() <= the period.
   std::vector<ToneEvent> Events(double t_s, ToneKind kind, double supported_fraction) const;
-  double PulsePatternDuration_s() const { return 2.0 * params_.pulse_s + params_.gap_s; }
+  double PulsePatternDuration_s() const { return 2.0 * (params_.pulse_s + params_.gap_s); }
   const Params& params() const { return params_; }
 
  private:
