@@ -324,6 +324,39 @@ TEST(HandoverTest, AHorizontalPushAbortsAndTheObjectIsKept) {
   EXPECT_LE(o.t_s, 4.5);
 }
 
+TEST(HandoverTest, ShakingTheObjectSidewaysIsNoPush) {
+  // +-30 N at 5 Hz sideways while lifting: the 0.25 s period mean keeps at most
+  // 30 N |sin(1.25 pi) / (1.25 pi)| = 5.4 N of it, far below max_horizontal_force_N.
+  World w(3.0);
+  w.hand = [](double t) {
+    Hand h = Lift(std::clamp((t - 2.0) / 2.0, 0.0, 1.0), 3.0);
+    if (t > 2.0) h.F_W_N.x() = 30.0 * std::sin(2 * kPi * 5.0 * t);
+    return h;
+  };
+  const Trace tr = w.Run(20.0);
+  double worst_N = 0.0;
+  for (const auto& out : tr.outputs)
+    if (out.outcome.result != HandoverResult::kReleased)
+      worst_N = std::max(worst_N, out.estimate.horizontal_force_N);
+  std::printf("shake of 30 N at 5 Hz: period-mean horizontal force up to %.2f N\n", worst_N);
+  EXPECT_LT(worst_N, 5.4 + 0.5);  // + period-mean noise (0.03 N sd)
+  EXPECT_EQ(w.skill.state().outcome.result, HandoverResult::kReleased);
+}
+
+TEST(HandoverTest, APushWhilePresentingAbortsBeforeTheWorkerIsWaitedFor) {
+  World w(3.0);
+  w.at_pose_s = 5.0;
+  w.hand = [](double t) {
+    Hand h;
+    if (t > 2.0 && t < 3.0) h.F_W_N.y() = -60.0;
+    return h;
+  };
+  const Trace tr = w.Run(20.0);
+  EXPECT_EQ(w.skill.state().outcome.cause, HandoverCause::kHorizontalPush);
+  EXPECT_NEAR(w.skill.state().outcome.t_s, 2.25, 1e-9);
+  for (const auto& out : tr.outputs) EXPECT_NE(out.phase, HandoverPhase::kWait);
+}
+
 TEST(HandoverTest, AMomentBeyondHoldingTheObjectAbortsEvenAtFullSupport) {
   // Full weight of 5 kg (49 N) lifted 0.2 m beside the object's centre: 9.8 N m.
   World w(5.0);
