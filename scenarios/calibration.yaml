@@ -27,7 +27,6 @@ logging: {state_rate_hz: 10}
 expect:
   - {metric: calibration_mass_error_kg, op: le, value: 0.02}
   - {metric: calibration_com_error_m, op: le, value: 0.003}
-  - {metric: calibration_poses, op: le, value: 8}
   - {metric: calibration_time_s, op: lt, value: 20}
   - {metric: user_max_force_no_contact_N, op: lt, value: 1.0}
   - {metric: user_max_torque_no_contact_Nm, op: lt, value: 0.1}

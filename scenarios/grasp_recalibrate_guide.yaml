@@ -49,12 +49,10 @@ logging: {state_rate_hz: 10}
 expect:
   - {metric: calibration_mass_error_kg, op: le, value: 0.02}
   - {metric: calibration_com_error_m, op: le, value: 0.003}
-  - {metric: calibration_poses, op: le, value: 8}
   - {metric: calibration_payload_carried, op: near, value: 0, tolerance: 0}
   - {metric: recalibration_payload_carried, op: near, value: 1, tolerance: 0}
   - {metric: recalibration_mass_error_kg, op: le, value: 0.044}
   - {metric: recalibration_com_error_m, op: le, value: 0.003}
-  - {metric: recalibration_poses, op: le, value: 8}
   - {metric: recalibration_time_s, op: lt, value: 20}
   - {metric: user_max_force_no_contact_N, op: lt, value: 1.0}
   - {metric: tcp_path_length_m, op: gt, value: 0.05}

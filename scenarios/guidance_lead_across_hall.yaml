@@ -43,5 +43,3 @@ expect:
   - {metric: operator_max_force_N, op: lt, value: 60}
   - {metric: arm_position_clamps, op: le, value: 0}
   - {metric: arm_min_limit_margin_rad, op: gt, value: 0}        # never at a joint limit
-  - {metric: platform_max_abs_v_lin_mps, op: le, value: 0.3}    # control.platform.v_lin_max_mps
-  - {metric: platform_max_abs_v_rot_radps, op: le, value: 0.6}  # control.platform.v_rot_max_radps

@@ -117,6 +117,16 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   VisitFields(reader, s);
   reader.CheckNoUnknownKeys();
   CheckScenario(s, root, source);
+  // Where each expectation's metric came from, for the runner's check of the metric names.
+  for (std::size_t i = 0; i < s.expect.size(); ++i) {
+    const std::string key = "expect." + std::to_string(i) + ".metric";
+    if (const std::string* text = reader.OverrideOf(key)) {
+      s.expect[i].source_override = *text;
+      continue;
+    }
+    const YAML::Node node = NodeAt(root, key);
+    if (node.IsDefined() && node.Mark().line >= 0) s.expect[i].source_line = node.Mark().line + 1;
+  }
 
   s.source_file = path;
   if (s.name.empty()) s.name = fs::path(path).stem().string();

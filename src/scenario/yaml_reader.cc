@@ -66,14 +66,19 @@ std::string ClosestMatch(const std::string& word, const std::vector<std::string>
 YamlReader::YamlReader(const YAML::Node& node, const SourceInfo& source, std::string path)
     : node_(node), source_(source), path_(std::move(path)) {}
 
+const std::string* YamlReader::OverrideOf(const std::string& key_path) const {
+  for (const auto& [p, text] : source_.overrides) {
+    if (key_path == p || key_path.rfind(p + ".", 0) == 0 || p.rfind(key_path + ".", 0) == 0)
+      return &text;
+  }
+  return nullptr;
+}
+
 void YamlReader::Fail(const YAML::Node& node, const std::string& key_path,
                       const std::string& what) const {
   // A value that came from --set is reported against the command line, not the file.
-  for (const auto& [p, text] : source_.overrides) {
-    if (key_path == p || key_path.rfind(p + ".", 0) == 0 || p.rfind(key_path + ".", 0) == 0) {
-      throw InputError("--set " + text, 0, key_path, what);
-    }
-  }
+  if (const std::string* text = OverrideOf(key_path))
+    throw InputError("--set " + *text, 0, key_path, what);
   int line = 0;
   if (node.IsDefined() && node.Mark().line >= 0) line = node.Mark().line + 1;
   throw InputError(source_.file, line, key_path, what);

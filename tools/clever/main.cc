@@ -11,6 +11,7 @@
 #include "clever/build_info.h"
 #include "clever/core/error.h"
 #include "clever/runner/golden.h"
+#include "clever/runner/metric_registry.h"
 #include "clever/runner/runner.h"
 #include "clever/runner/trajectory_log.h"
 #include "clever/scenario/scenario_fields.h"
@@ -159,6 +160,9 @@ int main(int argc, char** argv) {
   // schema
   auto* schema = app.add_subcommand(
       "schema", "print every scenario key with type, unit, default and bounds (Markdown)");
+  // metrics
+  auto* metrics_cmd = app.add_subcommand(
+      "metrics", "print every summary metric `expect:` can name, with unit and meaning (Markdown)");
 
   try {
     app.parse(argc, argv);
@@ -179,6 +183,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) {
       const scenario::Scenario s = scenario::LoadScenario(run_file, run_sets);
+      runner::CheckExpectationMetrics(s);
       const std::string out = run_out.empty() ? DefaultOutDir(s) : run_out;
       runner::RunOptions opt;
       opt.out_dir = out;
@@ -205,6 +210,7 @@ int main(int argc, char** argv) {
     }
     if (*validate) {
       const scenario::Scenario s = scenario::LoadScenario(val_file, val_sets);
+      runner::CheckExpectationMetrics(s);
       // Loading the model resolves every name the runner needs.
       runner::RunOptions opt;
       opt.write_outputs = false;
@@ -221,6 +227,7 @@ int main(int argc, char** argv) {
       const runner::CsvTable golden =
           chk_update && !fs::exists(chk_golden) ? runner::CsvTable{} : runner::ReadCsv(chk_golden);
       const scenario::Scenario s = scenario::LoadScenario(chk_file, chk_sets);
+      runner::CheckExpectationMetrics(s);
       const std::string out = chk_out.empty() ? DefaultOutDir(s) + "-check" : chk_out;
       runner::RunOptions opt;
       opt.out_dir = out;
@@ -264,6 +271,10 @@ int main(int argc, char** argv) {
     if (*manip_cmd) return cli::RunManipulability(manip_opts);
     if (*schema) {
       std::cout << scenario::ScenarioSchemaMarkdown();
+      return kExitOk;
+    }
+    if (*metrics_cmd) {
+      std::cout << runner::MetricsMarkdown();
       return kExitOk;
     }
     std::cout << app.help();

@@ -251,6 +251,10 @@ struct Expectation {
   CompareOp op = CompareOp::kGreater;
   double value = 0.0;
   double tolerance = 0.0;  ///< for near
+
+  // Filled by the loader, not read from YAML, for messages about the expectation:
+  int source_line = 0;          ///< 1-based line of its `metric` in the scenario file; 0: unknown
+  std::string source_override;  ///< the `--set` argument that set its metric, if one did
 };
 
 struct Scenario {

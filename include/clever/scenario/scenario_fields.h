@@ -197,7 +197,7 @@ void VisitFields(V& v, OperatorSegment& s) {
   v.Field("start_s", s.start_s, "s", "start time", NonNegative());
   v.Field("duration_s", s.duration_s, "s", "duration", Positive());
   v.Field("frame", s.frame, "", "frame of the wrench components: world, platform or tool");
-  v.Field("shape", s.shape, "", "constant, ramp, sine, zigzag or lead");
+  v.Field("shape", s.shape, "", "constant, ramp, sine, zigzag, lead or sideways");
   const bool all = v.documenting();
   if (all || s.shape == OperatorShape::kConstant || s.shape == OperatorShape::kRamp ||
       s.shape == OperatorShape::kSine) {

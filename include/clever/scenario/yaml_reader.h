@@ -53,6 +53,10 @@ class YamlReader {
 
   const SourceInfo& source() const { return source_; }
 
+  /// The `--set` argument that set `key_path`, a key above it or a key below it; nullptr when the
+  /// value at `key_path` came from the file.
+  const std::string* OverrideOf(const std::string& key_path) const;
+
  private:
   std::string Join(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
 

@@ -1,0 +1,295 @@
+#include "clever/runner/metric_registry.h"
+
+#include <algorithm>
+
+#include "clever/core/error.h"
+#include "clever/scenario/field_visit.h"
+
+namespace clever::runner {
+
+namespace {
+
+using P = MetricPresence;
+
+struct Entry {
+  const char* name;
+  const char* unit;
+  const char* doc;
+  P presence;
+};
+
+// The metrics of MetricsAccumulator (src/runner/metrics.cc) and of Run() (src/runner/runner.cc).
+// "Truth" is the simulation's ground truth; "physics step" every MuJoCo step; "control tick" every
+// 1/f_c; "control period end" the physics step that ends a control period not under the
+// calibration skill (the goals are the controllers' there).
+const Entry kBefore[] = {
+    {"sim_time_s", "s",
+     "simulated time reached (less than `duration_s` after a `stop` event or a failure)",
+     P::kAlways},
+    {"base_displacement_m", "m", "distance between the platform's true start and end positions",
+     P::kAlways},
+    {"base_forward_displacement_m", "m",
+     "true displacement of the platform along its start heading", P::kAlways},
+    {"base_lateral_displacement_m", "m",
+     "true displacement of the platform across its start heading, left +", P::kAlways},
+    {"base_yaw_change_rad", "rad", "true end heading minus start heading, wrapped to (-pi, pi]",
+     P::kAlways},
+    {"base_path_length_m", "m", "length of the platform's true path (every physics step)",
+     P::kAlways},
+    {"odometry_final_error_m", "m", "distance between odometry and the true position at the end",
+     P::kAlways},
+    {"odometry_max_error_m", "m", "largest distance between odometry and the true position",
+     P::kAlways},
+    {"odometry_final_yaw_error_rad", "rad", "|odometry heading - true heading| at the end",
+     P::kAlways},
+    {"tcp_displacement_m", "m", "distance between the TCP's start and end positions in W",
+     P::kAlways},
+    {"tcp_displacement_P0_x_m", "m",
+     "TCP end minus start position along x of the platform's true start frame (forward)",
+     P::kAlways},
+    {"tcp_displacement_P0_y_m", "m", "the same along y (left)", P::kAlways},
+    {"tcp_displacement_P0_z_m", "m", "the same along z (up)", P::kAlways},
+    {"tcp_yaw_change_rad", "rad",
+     "end minus start yaw of the TCP's x axis in W, wrapped to (-pi, pi]", P::kAlways},
+    {"tcp_final_speed_mps", "m/s", "TCP speed in W at the end", P::kAlways},
+    {"tcp_path_length_m", "m", "length of the TCP's path in W (every physics step)", P::kAlways},
+    {"tcp_max_goal_error_m", "m",
+     "largest distance between the TCP and its goal at a control period end, as the controllers "
+     "see it (odometry and the arm's kinematics)",
+     P::kAlways},
+    {"tcp_max_goal_error_true_m", "m",
+     "the same with the true platform pose (adds the odometry drift)", P::kAlways},
+    {"arm_min_limit_margin_rad", "rad",
+     "smallest distance of an arm joint from its limit at a control period end (1e9 when no "
+     "period ended)",
+     P::kAlways},
+    {"arm_position_clamps", "count",
+     "control ticks whose arm goal lay beyond the joint limits less `arm_bridge.limit_margin_rad`",
+     P::kAlways},
+    {"arm_velocity_clamps", "count",
+     "control ticks whose arm goal needed more than `arm_bridge.qd_max_radps`", P::kAlways},
+    {"arm_refusals", "count",
+     "arm goals refused (`arm_bridge.limit_policy: refuse` and a limit violated)", P::kAlways},
+    {"ik_clamped_ticks", "count",
+     "control periods whose TCP goal was out of reach (IK clamped it to the reachable)",
+     P::kAlways},
+    {"ik_step_limited_ticks", "count",
+     "control periods in which the IK's joint step bound kept it from its goal", P::kAlways},
+    {"platform_singular_ticks", "count",
+     "control periods in which the platform controller gave a zero command (preferred point on "
+     "the wheel axis, or a non-finite input)",
+     P::kAlways},
+    {"platform_max_abs_v_lin_mps", "m/s",
+     "largest |platform speed command| after the limits, at control period ends", P::kAlways},
+    {"platform_max_abs_v_rot_radps", "rad/s", "largest |platform turn rate command|, as above",
+     P::kAlways},
+    {"platform_limited_ticks", "count",
+     "control ticks at which the `platform:` speed or acceleration limits changed the command",
+     P::kAlways},
+    {"pref_offset_max_abs_m", "m",
+     "largest |sideways offset| of the virtual preferred point (equation 16) at a control "
+     "period end",
+     P::kAlways},
+    {"kappa_max", "1", "largest |kappa| (equation 15) at a control tick; 0 unless shunting",
+     P::kAlways},
+    {"operator_max_force_N", "N",
+     "largest |force| the operator applied, tremor included (every physics step)", P::kAlways},
+    {"operator_max_torque_Nm", "N m", "largest |moment about the TCP| the operator applied",
+     P::kAlways},
+    {"operator_done_time_s", "s",
+     "when every `lead` and `sideways` segment had reached its goal; -1 when not (or none)",
+     P::kAlways},
+    {"lead_final_position_error_m", "m",
+     "at the end, distance of the TCP from the last waypoint of the last `lead` segment", P::kLead},
+    {"lead_final_yaw_error_rad", "rad", "and |TCP yaw - that waypoint's yaw|, wrapped", P::kLead},
+    {"lateral_per_tool_path", "m/m",
+     "|base_lateral_displacement_m| / tcp_path_length_m (0 when the TCP did not move)", P::kAlways},
+    {"user_max_force_N", "N", "largest |estimated user force| (`user_f*`) at a control tick",
+     P::kAlways},
+    {"user_max_torque_Nm", "N m", "largest |estimated user moment| (`user_m*`) at a control tick",
+     P::kAlways},
+    {"user_max_force_no_contact_N", "N",
+     "the same at control ticks with no operator segment active and the calibration skill idle",
+     P::kAlways},
+    {"user_max_torque_no_contact_Nm", "N m", "the moment, as above", P::kAlways},
+    {"ft_saturated_steps", "count", "physics steps with an F/T axis at its range", P::kAlways},
+    {"gripper_width_final_m", "m", "distance between the fingers at the end", P::kAlways},
+    {"payload_model_mass_kg", "kg", "mass of the payload model the controllers use at the end",
+     P::kAlways},
+};
+
+// The family of one calibration's outcome: `calibration_` + suffix for the full calibration
+// (source: skill), `recalibration_` + suffix for the last mass-only recalibration.
+const Entry kCalibrationFamily[] = {
+    {"mass_kg", "kg", "estimated mass of everything distal of the F/T sensor", P::kAlways},
+    {"mass_true_kg", "kg",
+     "truth at the solve: the MJCF gripper subtree, plus `payload_body` when carried", P::kAlways},
+    {"mass_error_kg", "kg", "|estimated - true mass|", P::kAlways},
+    {"com_x_m", "m", "estimated centre of gravity in S, x", P::kAlways},
+    {"com_y_m", "m", "the same, y", P::kAlways},
+    {"com_z_m", "m", "the same, z", P::kAlways},
+    {"com_true_x_m", "m", "true centre of gravity in S at the solve, x", P::kAlways},
+    {"com_true_y_m", "m", "the same, y", P::kAlways},
+    {"com_true_z_m", "m", "the same, z", P::kAlways},
+    {"com_error_m", "m", "distance between the estimated and the true centre of gravity",
+     P::kAlways},
+    {"force_residual_N", "N", "RMS residual of the averaged force samples against the fit",
+     P::kAlways},
+    {"torque_residual_Nm", "N m", "RMS residual of the averaged torque samples against the fit",
+     P::kAlways},
+    {"condition_force", "1",
+     "condition number of the force design matrix (payload_regressor.h scaling)", P::kAlways},
+    {"condition_torque", "1", "condition number of the torque design matrix", P::kAlways},
+    {"poses", "count", "poses averaged", P::kAlways},
+    {"time_s", "s", "simulated time from the start to the solve", P::kAlways},
+    {"total_time_s", "s", "from the start until the arm was back (-1: not back by the end)",
+     P::kAlways},
+    {"payload_carried", "0/1",
+     "1 when `payload_body` counted as carried (it moved < 5 mm in S from start to solve)",
+     P::kAlways},
+};
+
+const Entry kAfter[] = {
+    {"calibration_bias_force_error_N", "N",
+     "distance of the estimated force bias from the configured `sensors.ft.bias_force_N`",
+     P::kCalibration},
+    {"calibration_bias_torque_error_Nm", "N m",
+     "distance of the estimated torque bias from `sensors.ft.bias_torque_Nm`", P::kCalibration},
+    {"recalibrations", "count", "mass-only recalibrations that succeeded", P::kRecalibrate},
+    {"online_payload_mass_kg", "kg", "the on-line estimator's mass estimate at the end",
+     P::kOnline},
+    {"online_payload_mass_error_kg", "kg",
+     "|its mass - the true mass at the end| (payload counted as by the last calibration)",
+     P::kOnline},
+    {"online_payload_com_error_m", "m",
+     "distance of its centre of gravity from the truth at the end", P::kOnline},
+    {"online_payload_updates", "count", "physics steps whose sample the estimator used",
+     P::kOnline},
+    {"online_payload_refused", "count",
+     "samples it refused (contact possible, too fast, contact detected)", P::kOnline},
+};
+
+constexpr const char* kFamilyPrefixes[] = {"calibration_", "recalibration_"};
+constexpr P kFamilyPresence[] = {P::kCalibration, P::kRecalibration};
+
+std::vector<MetricInfo> Build() {
+  std::vector<MetricInfo> out;
+  for (const Entry& e : kBefore) out.push_back({e.name, e.unit, e.doc, e.presence});
+  for (int f = 0; f < 2; ++f) {
+    for (const Entry& e : kCalibrationFamily) {
+      out.push_back({std::string(kFamilyPrefixes[f]) + e.name, e.unit, e.doc, kFamilyPresence[f]});
+    }
+  }
+  for (const Entry& e : kAfter) out.push_back({e.name, e.unit, e.doc, e.presence});
+  return out;
+}
+
+// A Markdown table row; a `|` in a cell is escaped.
+std::string Row(const std::string& names, const std::string& unit, const std::string& present,
+                const std::string& doc) {
+  std::string row = "|";
+  for (const std::string* cell : {&names, &unit, &present, &doc}) {
+    row += " ";
+    for (const char c : *cell) row += c == '|' ? std::string("\\|") : std::string(1, c);
+    row += " |";
+  }
+  return row + "\n";
+}
+
+}  // namespace
+
+const std::vector<MetricInfo>& Metrics() {
+  static const std::vector<MetricInfo> metrics = Build();
+  return metrics;
+}
+
+const MetricInfo* FindMetric(const std::string& name) {
+  const auto& all = Metrics();
+  const auto it =
+      std::find_if(all.begin(), all.end(), [&](const MetricInfo& m) { return m.name == name; });
+  return it == all.end() ? nullptr : &*it;
+}
+
+bool CanBePresent(MetricPresence p, const scenario::Scenario& s) {
+  const bool recalibrate = std::any_of(s.events.begin(), s.events.end(), [](const auto& e) {
+    return e.action == scenario::EventAction::kRecalibrate;
+  });
+  switch (p) {
+    case P::kAlways:
+      return true;
+    case P::kLead:
+      return std::any_of(s.operator_.segments.begin(), s.operator_.segments.end(),
+                         [](const auto& g) { return g.shape == scenario::OperatorShape::kLead; });
+    case P::kCalibration:
+      return s.calibration.source == scenario::CalibrationSource::kSkill;
+    case P::kRecalibration:
+    case P::kRecalibrate:
+      return recalibrate;
+    case P::kOnline:
+      return s.calibration.online;
+  }
+  return true;
+}
+
+std::string PresenceRequirement(MetricPresence p) {
+  switch (p) {
+    case P::kAlways:
+      return "";
+    case P::kLead:
+      return "a `lead` operator segment";
+    case P::kCalibration:
+      return "`calibration.source: skill`";
+    case P::kRecalibration:
+    case P::kRecalibrate:
+      return "a `recalibrate` event";
+    case P::kOnline:
+      return "`calibration.online: true`";
+  }
+  return "";
+}
+
+std::string MetricsMarkdown() {
+  std::string md = "| metric | unit | present with | meaning |\n|---|---|---|---|\n";
+  const auto code = [](const std::string& name) { return "`" + name + "`"; };
+  for (const Entry& e : kBefore)
+    md += Row(code(e.name), e.unit, PresenceRequirement(e.presence), e.doc);
+  for (const Entry& e : kCalibrationFamily) {
+    md += Row(
+        code(std::string(kFamilyPrefixes[0]) + e.name) + ", " +
+            code(std::string(kFamilyPrefixes[1]) + e.name),
+        e.unit,
+        PresenceRequirement(kFamilyPresence[0]) + " / " + PresenceRequirement(kFamilyPresence[1]),
+        e.doc);
+  }
+  for (const Entry& e : kAfter)
+    md += Row(code(e.name), e.unit, PresenceRequirement(e.presence), e.doc);
+  return md;
+}
+
+void CheckExpectationMetrics(const scenario::Scenario& s) {
+  for (std::size_t i = 0; i < s.expect.size(); ++i) {
+    const scenario::Expectation& e = s.expect[i];
+    const std::string key = "expect." + std::to_string(i) + ".metric";
+    const std::string file =
+        e.source_override.empty() ? s.source_file : "--set " + e.source_override;
+    const MetricInfo* m = FindMetric(e.metric);
+    if (m == nullptr) {
+      std::vector<std::string> names;
+      for (const MetricInfo& info : Metrics()) names.push_back(info.name);
+      const std::string hint = scenario::ClosestMatch(e.metric, names);
+      throw InputError(file, e.source_line, key,
+                       "'" + e.metric + "' is not a metric" +
+                           (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                           "; the metrics are listed by `clever metrics` and in "
+                           "scenarios/README.md");
+    }
+    if (!CanBePresent(m->presence, s)) {
+      throw InputError(file, e.source_line, key,
+                       "'" + e.metric + "' is only measured with " +
+                           PresenceRequirement(m->presence) +
+                           ", which this scenario does not have");
+    }
+  }
+}
+
+}  // namespace clever::runner
