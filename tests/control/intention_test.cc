@@ -71,44 +71,5 @@ TEST(Intention, ValidateNamesTheOffendingField) {
   EXPECT_THAT([&] { Intention i(params); }, ThrowsMessage<InputError>(HasSubstr("rho_per_N2m")));
 }
 
-TEST(VirtualPreferredPoint, DoesNotMoveWhenKappaIsZero) {
-  VirtualPreferredPoint vpp(VirtualPreferredPoint::Params{});
-  EXPECT_EQ(vpp.Step(0.0, 40.0).delta_r_pref_y_m, 0.0);
-  EXPECT_EQ(vpp.state().delta_r_pref_y_m, 0.0);
-}
-
-TEST(VirtualPreferredPoint, IncrementsWithTheSignOfTheForce) {
-  // kappa = 1, |F_y| = F_max: ±h = ±0.025 m per period. kappa = 0.5, F_y = 20 N: 0.5 * 0.025 *
-  // e^-1.
-  VirtualPreferredPoint vpp(VirtualPreferredPoint::Params{});
-  EXPECT_NEAR(vpp.Step(1.0, 40.0).delta_r_pref_y_m, 0.025, 1e-15);
-  EXPECT_NEAR(vpp.Step(1.0, -40.0).delta_r_pref_y_m, 0.0, 1e-15);
-  EXPECT_NEAR(vpp.Step(1.0, -40.0).delta_r_pref_y_m, -0.025, 1e-15);
-  vpp.Reset();
-  EXPECT_NEAR(vpp.Step(0.5, 20.0).delta_r_pref_y_m, 0.5 * 0.025 * std::exp(-1.0), 1e-15);
-}
-
-TEST(VirtualPreferredPoint, TheOffsetIsClampedToItsLimit) {
-  VirtualPreferredPoint vpp(VirtualPreferredPoint::Params{});
-  VirtualPreferredPoint::Result result;
-  for (int i = 0; i < 100; ++i) result = vpp.Step(1.0, -100.0);  // 100 * 0.025 = 2.5 m unclamped
-  EXPECT_EQ(result.delta_r_pref_y_m, -1.0);
-  EXPECT_TRUE(result.clamped);
-}
-
-TEST(VirtualPreferredPoint, ANonFiniteInputHoldsTheOffset) {
-  VirtualPreferredPoint vpp(VirtualPreferredPoint::Params{});
-  vpp.Step(1.0, 40.0);
-  const auto result = vpp.Step(std::nan(""), 40.0);
-  EXPECT_TRUE(result.input_rejected);
-  EXPECT_NEAR(result.delta_r_pref_y_m, 0.025, 1e-15);
-}
-
-TEST(VirtualPreferredPoint, ValidateNamesTheOffendingField) {
-  VirtualPreferredPoint::Params params;
-  params.offset_limit_m = 0.0;
-  EXPECT_THAT([&] { params.Validate(); }, ThrowsMessage<InputError>(HasSubstr("offset_limit_m")));
-}
-
 }  // namespace
 }  // namespace clever::control

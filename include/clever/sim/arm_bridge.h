@@ -23,7 +23,9 @@ struct ArmBridgeParams {
 struct ArmCommandResult {
   bool position_clamped = false;  ///< the goal was outside the joint limits
   bool velocity_clamped = false;  ///< the goal needed more than qd_max within the interval
-  bool refused = false;  ///< policy kRefuse and a limit was violated: the previous goal is kept
+  /// Policy kRefuse and a limit was violated: the arm holds at its current setpoint (the previous
+  /// goal when the command comes at the end of the previous interval, as the runner's do).
+  bool refused = false;
 };
 
 class ArmBridge {
