@@ -64,7 +64,7 @@ std::vector<std::string> SweepPlan::Command(const Variant& v) const {
 }
 
 SweepPlan MakePlan(const std::string& sweep_file, const std::string& out_dir,
-                   const std::string& exe) {
+                   const std::string& exe, const ScenarioCheck& check) {
   SweepPlan plan;
   plan.spec = LoadSweepSpec(sweep_file);
   plan.base_path = fs::absolute(plan.spec.base_path).lexically_normal().string();
@@ -74,7 +74,9 @@ SweepPlan MakePlan(const std::string& sweep_file, const std::string& out_dir,
 
   std::int64_t base_seed = 1;
   try {
-    base_seed = scenario::LoadScenario(plan.base_path, plan.spec.set).seed;
+    const scenario::Scenario base = scenario::LoadScenario(plan.base_path, plan.spec.set);
+    if (check) check(base);
+    base_seed = base.seed;
   } catch (const InputError& e) {
     throw InputError(std::string(e.what()) + "\n  (loading the base scenario of " + sweep_file +
                      " with its 'set' overrides)");
@@ -89,7 +91,8 @@ SweepPlan MakePlan(const std::string& sweep_file, const std::string& out_dir,
     std::vector<std::string> sets = plan.spec.set;
     sets.push_back(p.key + "=" + first.parameters[j].second);
     try {
-      scenario::LoadScenario(plan.base_path, sets);
+      const scenario::Scenario variant = scenario::LoadScenario(plan.base_path, sets);
+      if (check) check(variant);
     } catch (const InputError& e) {
       throw InputError(sweep_file, p.line, "parameters." + std::to_string(j) + ".key",
                        "setting '" + p.key + "' to its first value '" + first.parameters[j].second +

@@ -86,11 +86,29 @@ TEST_F(Cli, AFailedExpectationExitsOneAndSaysWhich) {
   EXPECT_THAT(r.output, HasSubstr("FAILED"));
 }
 
-TEST_F(Cli, AnUnknownMetricFailsTheExpectation) {
+TEST_F(Cli, AnUnknownMetricIsBadInputBeforeTheRun) {
   const auto r = RunClever("run " + kDemo +
                            " --set duration_s=1 --set expect.0.metric=no_such --out " + Out("r"));
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_THAT(r.output, HasSubstr("no such metric"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("--set expect.0.metric=no_such: key 'expect.0.metric': "
+                                  "'no_such' is not a metric"));
+  EXPECT_FALSE(fs::exists(dir_ / "r" / "summary.json")) << "bad input must not leave outputs";
+}
+
+TEST_F(Cli, AMisspelledMetricExitsTwoWithLineAndDidYouMeanInEveryCommand) {
+  const auto path = WriteScenario("model: " + kSource +
+                                  "/models/clever.xml\nduration_s: 1\nexpect:\n"
+                                  "  - {metric: base_displacment_m, op: lt, value: 1}\n");
+  for (const std::string& command :
+       {"validate " + path, "run " + path + " --out " + Out("r"),
+        "check " + path + " --golden " + Out("none.csv") + " --update --out " + Out("c")}) {
+    const auto r = RunClever(command);
+    EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.output;
+    EXPECT_THAT(r.output, HasSubstr("s.yaml:4: key 'expect.0.metric'")) << command;
+    EXPECT_THAT(r.output, HasSubstr("did you mean 'base_displacement_m'?")) << command;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "r" / "summary.json"));
+  EXPECT_FALSE(fs::exists(Out("none.csv")));
 }
 
 TEST_F(Cli, AnUnstableRunExitsOneNamesTimeAndCauseAndLeavesNoCompleteTrajectory) {

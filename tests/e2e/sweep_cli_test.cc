@@ -179,6 +179,26 @@ TEST_F(SweepCli, BadSweepFileExitsTwoWithFileLineAndKey) {
   EXPECT_THAT(c.output, HasSubstr("not a sweep directory"));
 }
 
+TEST_F(SweepCli, AMisspelledMetricExitsTwoBeforeAnyVariantRuns) {
+  // In the sweep's metrics: list ...
+  const std::string metrics = (dir_ / "metrics.yaml").string();
+  std::ofstream(metrics) << "base: base.yaml\nmetrics: [user_max_forse_N]\n"
+                         << "parameters:\n  - {key: control.f_c_hz, values: [4]}\n";
+  auto r = RunClever("sweep " + metrics + " --out " + Out("m"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("key 'metrics.0': 'user_max_forse_N' is not a metric (did you "
+                                  "mean 'user_max_force_N'?)"));
+  EXPECT_FALSE(fs::exists(dir_ / "m"));
+  // ... and in the base scenario's expect:.
+  std::ofstream(dir_ / "base.yaml", std::ios::app)
+      << "expect:\n  - {metric: operator_max_forse_N, op: lt, value: 100}\n";
+  r = RunClever("sweep " + Sweep() + " --out " + Out("e"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("base.yaml:9: key 'expect.0.metric'"));
+  EXPECT_THAT(r.output, HasSubstr("did you mean 'operator_max_force_N'?"));
+  EXPECT_FALSE(fs::exists(dir_ / "e"));
+}
+
 TEST_F(SweepCli, EmitWritesTheSameCommandLinesForSlurmAndParallel) {
   const auto r = RunClever("sweep " + Sweep() + " --emit slurm --jobs 2 --out " + Out("s"));
   ASSERT_EQ(r.exit_code, 0) << r.output;

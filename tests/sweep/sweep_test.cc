@@ -9,6 +9,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "clever/core/error.h"
 #include "clever/sweep/collect.h"
@@ -105,6 +106,32 @@ TEST_F(SweepFiles, RepeatsSetTheSeedFromTheBaseSeed) {
   EXPECT_THAT(plan.variants[3].sets, ElementsAre("duration_s=0.5", "control.f_c_hz=4", "seed=40"));
   EXPECT_EQ(plan.variants[4].repeat, 1);
   EXPECT_EQ(plan.variants[4].point, 1);
+}
+
+TEST_F(SweepFiles, TheScenarioCheckRunsOnTheBaseAndEveryParameterLoadBeforeAnythingRuns) {
+  // The CLI passes runner::CheckExpectationMetrics; here a check that records the f_c_hz it saw.
+  std::vector<double> seen;
+  const auto plan =
+      MakePlan(Write("base: base.yaml\nparameters:\n  - {key: control.f_c_hz, values: [2, 5]}\n"),
+               (dir_ / "out").string(), "/bin/true",
+               [&](const scenario::Scenario& s) { seen.push_back(s.control.f_c_hz); });
+  // The base (default 4 Hz), then the base with the parameter's first value.
+  EXPECT_THAT(seen, ElementsAre(4.0, 2.0));
+  EXPECT_EQ(plan.variants.size(), 2u);
+  // A failing check fails the plan, located at the parameter's line.
+  bool first = true;
+  try {
+    (void)MakePlan(
+        Write("base: base.yaml\nparameters:\n  - {key: control.f_c_hz, values: [2, 5]}\n"),
+        (dir_ / "out").string(), "/bin/true", [&](const scenario::Scenario&) {
+          if (!first) throw InputError("base.yaml", 9, "expect.0.metric", "'x' is not a metric");
+          first = false;
+        });
+    ADD_FAILURE() << "the check's error was lost";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("s.sweep.yaml:3"));
+    EXPECT_THAT(e.what(), HasSubstr("'x' is not a metric"));
+  }
 }
 
 TEST_F(SweepFiles, RandomSamplesAreReproducibleBySeedAndWithinTheirRanges) {

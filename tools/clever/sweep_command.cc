@@ -11,6 +11,7 @@
 
 #include "clever/build_info.h"
 #include "clever/core/error.h"
+#include "clever/runner/metric_registry.h"
 #include "clever/scenario/field_visit.h"
 #include "clever/sweep/collect.h"
 #include "clever/sweep/local_runner.h"
@@ -111,11 +112,27 @@ int RunPlot(const SweepOptions& o) {
   return kExitOk;
 }
 
+/// The sweep's `metrics:` must be metrics a run produces (src/runner/metric_registry.cc).
+void CheckSweepMetrics(const sweep::SweepSpec& spec) {
+  std::vector<std::string> names;
+  for (const runner::MetricInfo& m : runner::Metrics()) names.push_back(m.name);
+  for (std::size_t i = 0; i < spec.metrics.size(); ++i) {
+    if (runner::FindMetric(spec.metrics[i]) != nullptr) continue;
+    const std::string hint = scenario::ClosestMatch(spec.metrics[i], names);
+    throw InputError(spec.source_file, 0, "metrics." + std::to_string(i),
+                     "'" + spec.metrics[i] + "' is not a metric" +
+                         (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                         "; the metrics are listed by `clever metrics`");
+  }
+}
+
 int RunSweep(const SweepOptions& o) {
   std::string out = o.out;
   if (out.empty()) out = (fs::path("runs") / "sweeps" / sweep::LoadSweepSpec(o.file).name).string();
   const int jobs = o.jobs > 0 ? o.jobs : DefaultJobs();
-  const sweep::SweepPlan plan = sweep::MakePlan(o.file, out, SelfExe());
+  const sweep::SweepPlan plan =
+      sweep::MakePlan(o.file, out, SelfExe(), runner::CheckExpectationMetrics);
+  CheckSweepMetrics(plan.spec);
   sweep::WritePlan(plan);
   const std::size_t n = plan.variants.size();
 

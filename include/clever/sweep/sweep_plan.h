@@ -2,9 +2,11 @@
 /// A sweep made concrete: its variants, the output directory and the exact `clever run` command
 /// line of each variant, shared by the local runner and the Slurm and GNU parallel emitters so
 /// results are identical wherever they ran.
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "clever/scenario/scenario.h"
 #include "clever/sweep/sweep_spec.h"
 #include "clever/sweep/variants.h"
 
@@ -22,11 +24,16 @@ struct SweepPlan {
   std::vector<std::string> Command(const Variant& v) const;
 };
 
+/// Checks of a loaded scenario beyond the loader's (e.g. runner::CheckExpectationMetrics), run
+/// before anything is dispatched; throws InputError.
+using ScenarioCheck = std::function<void(const scenario::Scenario&)>;
+
 /// Loads the sweep file, checks the base scenario and every parameter key (by loading the base
 /// with the fixed overrides and the first variant's value of that key: an unknown key or a bad
-/// path is an InputError located at the parameter's line), and expands the variants.
+/// path is an InputError located at the parameter's line; `check`, when set, runs on each of
+/// these loads), and expands the variants.
 SweepPlan MakePlan(const std::string& sweep_file, const std::string& out_dir,
-                   const std::string& exe);
+                   const std::string& exe, const ScenarioCheck& check = {});
 
 /// Writes DIR/sweep.json (the plan) and DIR/variant_xxxx/variant.json (its --set assignments and
 /// parameters). A variant directory whose variant.json differs from the plan (the sweep file
