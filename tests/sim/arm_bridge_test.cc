@@ -1,5 +1,7 @@
 // The 4 Hz position-mode arm bridge: linear interpolation of the servo setpoint between goals,
-// the velocity clamp, the joint-limit clamp and the refuse policy, and their counts.
+// the velocity clamp, the joint-limit clamp and the refuse policy, and their counts. The measured
+// residuals of every value below are 0 (the arithmetic happens to be exact in double); the 1e-15
+// tolerances allow one rounding.
 #include "clever/sim/arm_bridge.h"
 
 #include <gtest/gtest.h>
