@@ -104,9 +104,11 @@ const Entry kBefore[] = {
     {"lead_final_yaw_error_rad", "rad", "and |TCP yaw - that waypoint's yaw|, wrapped", P::kLead},
     {"lateral_per_tool_path", "m/m",
      "|base_lateral_displacement_m| / tcp_path_length_m (0 when the TCP did not move)", P::kAlways},
-    {"user_max_force_N", "N", "largest |estimated user force| (`user_f*`) at a control tick",
+    {"user_max_force_N", "N",
+     "largest |estimated user force| (`user_f*`) at a control tick, ticks under the calibration "
+     "skill included (nothing is compensated before its solve)",
      P::kAlways},
-    {"user_max_torque_Nm", "N m", "largest |estimated user moment| (`user_m*`) at a control tick",
+    {"user_max_torque_Nm", "N m", "largest |estimated user moment| (`user_m*`), as above",
      P::kAlways},
     {"user_max_force_no_contact_N", "N",
      "the same at control ticks with no operator segment active and the calibration skill idle",
