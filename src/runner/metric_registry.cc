@@ -79,6 +79,24 @@ const Entry kBefore[] = {
      "control periods in which the platform controller gave a zero command (preferred point on "
      "the wheel axis, or a non-finite input)",
      P::kAlways},
+    {"law_input_rejected_periods", "count",
+     "control periods in which guidance, admittance, compensation, IK or the preferred point got "
+     "a non-finite input (the law held its output)",
+     P::kAlways},
+    {"admittance_saturated_periods", "count",
+     "control periods in which the admittance law hit a velocity or step limit (law: admittance)",
+     P::kAlways},
+    {"odometry_jump_periods", "count",
+     "control periods in which the compensation (equations 4-8) saw an implausible platform move",
+     P::kAlways},
+    {"pref_offset_clamped_periods", "count",
+     "control periods in which the virtual preferred point's offset hit "
+     "`control.shunting.offset_limit_m`",
+     P::kAlways},
+    {"platform_saturated_periods", "count",
+     "control periods in which the platform controller scaled its command down to "
+     "`control.platform` speed limits",
+     P::kAlways},
     {"platform_max_abs_v_lin_mps", "m/s",
      "largest |platform speed command| after the limits, at control period ends", P::kAlways},
     {"platform_max_abs_v_rot_radps", "rad/s", "largest |platform turn rate command|, as above",
@@ -169,6 +187,11 @@ const Entry kAfter[] = {
      P::kOnline},
     {"online_payload_refused", "count",
      "samples it refused (contact possible, too fast, contact detected)", P::kOnline},
+    {"online_payload_too_fast_samples", "count",
+     "of those, samples refused because the sensor moved too fast for a static payload model",
+     P::kOnline},
+    {"online_payload_contact_samples", "count",
+     "of those, samples refused because their residual showed an unscripted contact", P::kOnline},
 };
 
 constexpr const char* kFamilyPrefixes[] = {"calibration_", "recalibration_"};

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "clever/runner/expectations.h"
+#include "clever/runner/metric_registry.h"
 #include "clever/runner/metrics.h"
 #include "clever/runner/run_summary.h"
 #include "clever/runner/trajectory_log.h"
@@ -249,7 +250,8 @@ void AddRunMetrics(RunComponents& c, const LoopState& st, RunResult& result) {
 
 RunResult Run(const Scenario& s, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
-  RunComponents c(s);  // bad input fails here, before any output is written
+  CheckExpectationMetrics(s);  // a misspelled metric fails before the run, not after it
+  RunComponents c(s);          // bad input fails here, before any output is written
   RunFiles files = OpenOutputs(s, options, c.sim);
   MetricsAccumulator metrics(s, c.sim, c.base_init_W);
   LoopState st;
