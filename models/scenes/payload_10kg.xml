@@ -15,6 +15,12 @@
   qpos: robot (20, as models/clever.xml but fingers at 0.04 m on the payload's faces) + payload_10kg_free (7)
   = 27. The keyframe places the payload where the connects hold it at home (no start-up jump; checked by
   tests/sim/calibration_skill_sim_test.cc).
+  The keyframe is the rest state of the robot held at home with the payload (servos with their gravity and
+  load feed-forward, fingers at 0.04 m): the platform sunk 77.6 um and pitched 66 urad on its wheels and
+  casters, the payload 17 um lower on its soft connects than the anchors. Found by holding that state for
+  3 s from the unsettled one and copying qpos (base and payload); with the anchors unstretched and the
+  platform level the F/T sensor read 3.1 N and 0.84 N m off its rest value at t = 0 and the reading rang
+  for 0.3 s. tests/sim/start_at_rest_test.cc checks that the reading at t = 0 is the rest reading.
 -->
 <mujoco model="payload_10kg">
   <option timestep="0.001"/>
@@ -66,8 +72,8 @@
        qpos: base_free(7) wheels(2) j1..j7 fingers(2) pan tilt, payload_10kg_free(7) -->
   <keyframe>
     <key name="home"
-         qpos="0 0 -0.00007 1 0 0 0  0 0  0 0.45 0 1.65 0 -0.5292037 0  0.04 0.04  0 0.38
-               0.8537781 0 0.9554522 0.7071068 0 0.7071068 0"
+         qpos="0 0 -0.0000775726 1 0.0000000890 0.0000329747 0  0 0  0 0.45 0 1.65 0 -0.5292037 0  0.04 0.04  0 0.38
+               0.8538583547 -0.0000038250 0.9553715777 0.7068393294 -0.0000444659 0.7073741023 0.0001996761"
          ctrl="0 0  0 0.45 0 1.65 0 -0.5292037 0  0.04  0 0.38"/>
   </keyframe>
 </mujoco>

@@ -1,5 +1,6 @@
 #include "clever/sim/clever_sim.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "clever/core/error.h"
@@ -30,7 +31,9 @@ CleverSim::CleverSim(const std::string& model_path, double timestep_s)
   wheel_right_act_ = RequireId(m, mjOBJ_ACTUATOR, "wheel_right_vel", f);
   gripper_act_ = RequireId(m, mjOBJ_ACTUATOR, "gripper_act", f);
   const int finger_left = RequireId(m, mjOBJ_JOINT, "finger_left_joint", f);
+  finger_left_jnt_ = finger_left;
   finger_left_qpos_adr_ = m->jnt_qposadr[finger_left];
+  finger_right_qpos_adr_ = m->jnt_qposadr[RequireId(m, mjOBJ_JOINT, "finger_right_joint", f)];
   finger_left_force_adr_ = m->sensor_adr[RequireId(m, mjOBJ_SENSOR, "finger_left_force", f)];
   finger_right_force_adr_ = m->sensor_adr[RequireId(m, mjOBJ_SENSOR, "finger_right_force", f)];
   for (int i = 0; i < kArmDof; ++i) {
@@ -81,14 +84,17 @@ void CleverSim::Reset(const Pose2& base_pose_W, const ArmVector* arm_q_rad) {
   } else {
     mj_resetData(m, d);
   }
-  // Place the platform: keep the keyframe's height, set x, y and yaw.
+  // Place the platform: keep the keyframe's height and orientation (the tilt at which the platform
+  // rests on its wheels and casters; the keyframes have no yaw), set x, y and turn it by the yaw.
   mjtNum* q = d->qpos + base_qpos_adr_;
   q[0] = base_pose_W.x_m;
   q[1] = base_pose_W.y_m;
-  q[3] = std::cos(base_pose_W.phi_rad / 2);
-  q[4] = 0;
-  q[5] = 0;
-  q[6] = std::sin(base_pose_W.phi_rad / 2);
+  const mjtNum yaw[4] = {std::cos(base_pose_W.phi_rad / 2), 0, 0,
+                         std::sin(base_pose_W.phi_rad / 2)};
+  mjtNum rest[4];
+  mju_copy4(rest, q + 3);
+  mju_normalize4(rest);
+  mju_mulQuat(q + 3, yaw, rest);
   const ArmVector arm = arm_q_rad ? *arm_q_rad : HomeArmQ();
   for (int i = 0; i < kArmDof; ++i) {
     d->qpos[arm_qpos_adr_[i]] = arm[i];
@@ -98,6 +104,20 @@ void CleverSim::Reset(const Pose2& base_pose_W, const ArmVector* arm_q_rad) {
   SetWheelVelocities(0, 0);
   tcp_force_W_.setZero();
   tcp_moment_W_.setZero();
+  stepped_since_reset_ = false;
+  ForwardHeld();
+}
+
+void CleverSim::ForwardHeld() {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  // The first pass gives the kinematics and the bias forces of this state, which the servos' feed-
+  // forward needs; the second computes accelerations, constraint forces and sensors with the servos
+  // holding, as the state's first mj_step will. A single mj_forward would leave the arm without its
+  // gravity feed-forward (qfrc_applied is zero after a reset): the arm in free fall, and the F/T
+  // sensor reading about nothing of the weight below it.
+  mj_forward(m, d);
+  ApplyForces();
   mj_forward(m, d);
 }
 
@@ -210,9 +230,24 @@ void CleverSim::SetCarriedLoad(const DistalMassTruth& load_S) {
                      " kg: expected a finite mass >= 0 and a finite centre of gravity");
   }
   carried_load_S_ = load_S;
+  if (!stepped_since_reset_) ForwardHeld();
 }
 
-void CleverSim::SetGripperOpening(double per_finger_m) { data_->ctrl[gripper_act_] = per_finger_m; }
+void CleverSim::SetGripperOpening(double per_finger_m) {
+  data_->ctrl[gripper_act_] = per_finger_m;
+  if (stepped_since_reset_) return;
+  // Before the first step the fingers are put where the servo will hold them (within the joint
+  // range; the right finger mirrors the left one through the coupling), so they do not start by
+  // moving: a 5 mm opening move at start-up reads 0.85 N on the F/T sensor at t = 0 (measured,
+  // factory_hall, 0.025 -> 0.03 m).
+  const mjModel* m = model_.get();
+  const double lo = m->jnt_range[2 * finger_left_jnt_], hi = m->jnt_range[2 * finger_left_jnt_ + 1];
+  const double x =
+      m->jnt_limited[finger_left_jnt_] ? std::clamp(per_finger_m, lo, hi) : per_finger_m;
+  data_->qpos[finger_left_qpos_adr_] = x;
+  data_->qpos[finger_right_qpos_adr_] = x;
+  ForwardHeld();
+}
 
 void CleverSim::SetTcpWrench_W(const Eigen::Vector3d& force_W_N,
                                const Eigen::Vector3d& moment_W_Nm) {
@@ -220,7 +255,7 @@ void CleverSim::SetTcpWrench_W(const Eigen::Vector3d& force_W_N,
   tcp_moment_W_ = moment_W_Nm;
 }
 
-void CleverSim::Step() {
+void CleverSim::ApplyForces() {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
   // The arm's servos hold position like geared modules with gravity compensation: feed forward the
@@ -253,6 +288,13 @@ void CleverSim::Step() {
     xf[i] = tcp_force_W_[i];
     xf[3 + i] = moment_com[i];
   }
+}
+
+void CleverSim::Step() {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  ApplyForces();
+  stepped_since_reset_ = true;
   mj_step(m, d);
   // mj_step leaves positions (xpos, xmat, site_xpos) of the state before its integration; recompute
   // them for the state after it, so that every reading

@@ -53,7 +53,12 @@ class CleverSim {
   const RobotGeometry& geometry() const { return geometry_; }
 
   /// Resets to the keyframe `home` if the model has one (else qpos0), then places the platform and
-  /// arm.
+  /// arm, and computes the forward dynamics of that state with the servos holding it (their gravity
+  /// and load feed-forward applied, as Step() applies them): the readings after Reset(), the F/T
+  /// sensor's included, are those of the robot standing still at the start, not of an arm let go.
+  /// Until the first Step(), SetCarriedLoad() and SetGripperOpening() recompute them (and the
+  /// latter puts the fingers at the opening). The platform keeps the keyframe's height and tilt.
+  /// A model's keyframe should be its rest state (tests/sim/start_at_rest_test.cc checks this).
   void Reset(const Pose2& base_pose_W, const ArmVector* arm_q_rad);
   /// Arm posture of the `home` keyframe (qpos0 of the arm joints when there is none).
   ArmVector HomeArmQ() const;
@@ -118,12 +123,21 @@ class CleverSim {
   int ft_force_adr_ = -1, ft_torque_adr_ = -1;
   int wheel_left_enc_adr_ = -1, wheel_right_enc_adr_ = -1;
   int wheel_left_act_ = -1, wheel_right_act_ = -1, gripper_act_ = -1;
-  int finger_left_qpos_adr_ = -1, finger_left_force_adr_ = -1, finger_right_force_adr_ = -1;
+  int finger_left_jnt_ = -1, finger_left_qpos_adr_ = -1, finger_right_qpos_adr_ = -1;
+  int finger_left_force_adr_ = -1, finger_right_force_adr_ = -1;
   std::array<int, kArmDof> arm_jnt_{}, arm_qpos_adr_{}, arm_dof_adr_{}, arm_act_{};
   int home_key_ = -1;
 
+  // The forces Step() applies before mj_step: the arm servos' feed-forward (bias forces, velocity
+  // feed-forward, carried load) into qfrc_applied and the hand's wrench into xfrc_applied.
+  void ApplyForces();
+  // mj_forward, ApplyForces() from its bias forces, mj_forward again: sensor data of the current
+  // state as held by the servos.
+  void ForwardHeld();
+
   ArmVector arm_qd_ref_ = ArmVector::Zero();
   DistalMassTruth carried_load_S_;
+  bool stepped_since_reset_ = false;
   Eigen::Vector3d tcp_force_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d tcp_moment_W_ = Eigen::Vector3d::Zero();
 };
