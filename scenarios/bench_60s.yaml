@@ -22,3 +22,9 @@ logging:
   state_file: true
 expect:
   - {metric: base_path_length_m, op: gt, value: 10}
+  # No phantom push (issue 20). The 30 Hz low-pass leaves 0.13 N of noise per axis, but the largest
+  # no-contact estimate, 2.36 N at t = 59.25 s, is the 1.2 kg gripper's inertial force while the
+  # platform drives (the estimate compensates gravity only): 1 N cannot hold for that physical reason.
+  # The phantom at start was 10-11 N.
+  - {metric: user_max_force_no_contact_N, op: lt, value: 3.0}
+  - {metric: user_max_torque_no_contact_Nm, op: lt, value: 0.4}

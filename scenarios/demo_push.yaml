@@ -32,3 +32,10 @@ expect:
   - {metric: base_forward_displacement_m, op: gt, value: 0.8}
   - {metric: operator_max_force_N, op: lt, value: 40}
   - {metric: odometry_final_error_m, op: lt, value: 0.05}
+  # No phantom push (issue 20): with nobody touching, the user wrench is the F/T noise alone. Unfiltered
+  # noise of 0.5 N and 0.02 N m per axis, read once per control tick, puts 1 N at only 2 sigma of the
+  # force's norm (chi, 3 dof; 26 % of ticks exceed it): 5 sigma, 2.5 N, is the noise bound (1.5e-5 a
+  # tick). The torque about the TCP (0.155 m from S) has sigma sqrt(0.02^2 + (0.155 * 0.5)^2) = 0.080
+  # N m across the tool: 5 sigma, 0.4 N m. The phantom was 10-11 N (109 N with 10 kg).
+  - {metric: user_max_force_no_contact_N, op: lt, value: 2.5}
+  - {metric: user_max_torque_no_contact_Nm, op: lt, value: 0.4}

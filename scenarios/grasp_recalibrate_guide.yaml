@@ -57,4 +57,5 @@ expect:
   - {metric: recalibration_poses, op: le, value: 8}
   - {metric: recalibration_time_s, op: lt, value: 20}
   - {metric: user_max_force_no_contact_N, op: lt, value: 1.0}
+  - {metric: user_max_torque_no_contact_Nm, op: lt, value: 0.1}  # as the calibration scenarios (5 Hz low-pass)
   - {metric: tcp_path_length_m, op: gt, value: 0.05}

@@ -1,0 +1,87 @@
+// Issue 20, the phantom push at start: the robot of guidance_lead_10kg.yaml (10 kg payload, force
+// guidance, platform following) with nobody touching it stands still. Before the fix the first
+// control period read the F/T sensor of an arm in free fall, estimated a 109 N user force and
+// lifted the tool goal by 37 mm.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_util.h"
+
+namespace {
+
+using ::clever::test::kSourceDir;
+using ::clever::test::ReadFile;
+using ::clever::test::RunClever;
+
+class StandingStill : public ::clever::test::TempDirTest {
+ protected:
+  StandingStill() : TempDirTest("clever_standing_still_") {}
+};
+
+// The columns of a trajectory.csv by name.
+std::map<std::string, std::vector<double>> ReadColumns(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  {
+    std::stringstream header(line);
+    std::string name;
+    while (std::getline(header, name, ',')) names.push_back(name);
+  }
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (std::size_t i = 0; i < names.size() && std::getline(row, cell, ','); ++i)
+      cols[names[i]].push_back(std::stod(cell));
+  }
+  return cols;
+}
+
+// Largest distance of the point (x, y, z) from where it is in the first row.
+double MaxDisplacement_m(const std::map<std::string, std::vector<double>>& c,
+                         const std::string& prefix) {
+  const auto& x = c.at(prefix + "x");
+  const auto& y = c.at(prefix + "y");
+  const auto& z = c.at(prefix + "z");
+  double worst = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    worst = std::max(worst, std::hypot(x[i] - x[0], y[i] - y[0], z[i] - z[0]));
+  return worst;
+}
+
+TEST_F(StandingStill, AGuidedRobotWithATenKilogramPayloadThatNobodyTouchesDoesNotMove) {
+  const std::string scenario = std::string(kSourceDir) + "/scenarios/guidance_lead_10kg.yaml";
+  const auto r = RunClever("run " + scenario + " --out " + Out("run") +
+                           " --quiet --no-video --no-plot --set duration_s=5"
+                           " --set 'operator.segments=[]' --set 'expect=[]'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto cols = ReadColumns(Out("run/trajectory.csv"));
+  ASSERT_EQ(cols.at("t").size(), 21u);  // t = 0, 0.25, ..., 5 s
+  const double goal_m = MaxDisplacement_m(cols, "tcp_goal_");
+  const double tcp_m = MaxDisplacement_m(cols, "tcp_");
+  const auto summary = nlohmann::json::parse(ReadFile(Out("run/summary.json")));
+  const double user_N = summary["metrics"]["user_max_force_no_contact_N"].get<double>();
+  std::printf("over 5 s: TCP goal moved %.2e m, TCP %.2e m; largest user force %.3f N\n", goal_m,
+              tcp_m, user_N);
+  // The noise floor: F/T noise 0.5 N per axis gives |F_user| < 2.5 N (5 sigma), where guidance's
+  // dead band (equation 1, F_max 40 N) steps by at most e^(1 - 40/2.5) * 0.15 m/s * 0.25 s = 1.1e-8
+  // m a period: 2.3e-7 m over the 20 periods. Bound 1e-6 m (measured: 6e-15 m).
+  EXPECT_LT(goal_m, 1e-6);
+  // The TCP settles 0.15 mm in the first period and stays (measured 1.51e-4 m): the platform rests
+  // 78 um sunk and 66 urad pitched on its contacts, which odometry and the arm's kinematics (in the
+  // nominal platform frame) do not see. Bound 10x: 1.5 mm. The phantom lifted it by 37 mm.
+  EXPECT_LT(tcp_m, 1.5e-3);
+  EXPECT_LT(user_N, 2.5);  // 5 sigma of the noise, as in the scenario's expectation
+}
+
+}  // namespace
