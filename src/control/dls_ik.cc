@@ -50,6 +50,168 @@ TaskError ComputeError(const Transform& X_target, const Transform& X_tip,
   return err;
 }
 
+bool WithinTolerance(const TaskError& err, const DlsIk::Params& P) {
+  return err.position_m <= P.position_tolerance_m &&
+         err.orientation_rad <= P.orientation_tolerance_rad;
+}
+
+// The box for one call: joint limits intersected with the per-call step bound.
+struct JointBox {
+  Eigen::VectorXd lo, hi;        // the box
+  Eigen::VectorXd q_min, q_max;  // the joint limits
+};
+
+JointBox MakeBox(const SerialChain& chain, const Eigen::VectorXd& q_start,
+                 double max_joint_step_rad) {
+  const int n = chain.num_joints();
+  JointBox box{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n)};
+  for (int i = 0; i < n; ++i) {
+    box.q_min[i] = chain.joints()[i].q_min_rad;
+    box.q_max[i] = chain.joints()[i].q_max_rad;
+    const double start = std::clamp(q_start[i], box.q_min[i], box.q_max[i]);
+    box.lo[i] = std::max(box.q_min[i], start - max_joint_step_rad);
+    box.hi[i] = std::min(box.q_max[i], start + max_joint_step_rad);
+  }
+  return box;
+}
+
+// Null-space goal: posture and joint-limit margin.
+Eigen::VectorXd NullSpaceGoal(const DlsIk::Params& P, bool has_posture, const Eigen::VectorXd& q,
+                              const JointBox& box) {
+  const int n = static_cast<int>(q.size());
+  // Built in place, not assigned: GCC 12 reports a false -Wuse-after-free for a resizing
+  // assignment here once this is inlined into Solve.
+  Eigen::VectorXd goal = has_posture ? Eigen::VectorXd(P.null_space_gain * (P.q_pref_rad - q))
+                                     : Eigen::VectorXd(Eigen::VectorXd::Zero(n));
+  for (int i = 0; i < n; ++i) {
+    const double into_lower = P.limit_margin_rad - (q[i] - box.q_min[i]);
+    const double into_upper = P.limit_margin_rad - (box.q_max[i] - q[i]);
+    if (into_lower > 0) goal[i] += P.limit_avoidance_gain * into_lower;
+    if (into_upper > 0) goal[i] -= P.limit_avoidance_gain * into_upper;
+  }
+  return goal;
+}
+
+struct Step {
+  Eigen::VectorXd dq;            // task + null-space step, scaled to max_iteration_step_rad
+  Eigen::VectorXd dq_null;       // its null-space part
+  double gradient_cosine = 1.0;  // |J_lᵀ e_w| / (σ_max |e_w|): 0 when e_w is orthogonal to J_l
+};
+
+// One damped least-squares step with the columns of the frozen joints removed.
+Step DampedStep(const DlsIk::Params& P, const SerialChain::Jacobian6& Jw, const DlsIk::Vector6d& ew,
+                const Eigen::VectorXd& goal, const std::vector<bool>& frozen, int active_rows) {
+  const int n = static_cast<int>(frozen.size());
+  Step step;
+  Eigen::MatrixXd Jl = Jw;
+  int free_cols = 0;
+  for (int i = 0; i < n; ++i) {
+    if (frozen[i]) {
+      Jl.col(i).setZero();
+    } else {
+      ++free_cols;
+    }
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jl, Eigen::ComputeThinU | Eigen::ComputeFullV);
+  const Eigen::VectorXd& sigma = svd.singularValues();
+  const int rank_max = std::min(active_rows, free_cols);
+  const double sigma_min = rank_max > 0 ? sigma[rank_max - 1] : 0.0;
+  double lambda2 = 0.0;
+  if (sigma_min < P.singular_value_threshold) {
+    const double ratio = sigma_min / P.singular_value_threshold;
+    lambda2 = P.damping_max * P.damping_max * (1.0 - ratio * ratio);
+  }
+  const Eigen::VectorXd uTe = svd.matrixU().transpose() * ew;
+  Eigen::VectorXd dq_task = Eigen::VectorXd::Zero(n);
+  Eigen::MatrixXd N = Eigen::MatrixXd::Identity(n, n);
+  const double sigma_tol = 1e-9 * std::max(1.0, sigma.size() > 0 ? sigma[0] : 0.0);
+  for (int k = 0; k < sigma.size(); ++k) {
+    if (sigma[k] <= sigma_tol) continue;
+    const Eigen::VectorXd v = svd.matrixV().col(k);
+    dq_task += v * (sigma[k] / (sigma[k] * sigma[k] + lambda2) * uTe[k]);
+    N -= v * v.transpose();
+  }
+  Eigen::VectorXd g = goal;
+  for (int i = 0; i < n; ++i) {
+    if (frozen[i]) g[i] = 0.0;
+  }
+  step.dq_null = N * g;
+  for (int i = 0; i < n; ++i) {
+    if (frozen[i]) step.dq_null[i] = dq_task[i] = 0.0;
+  }
+  step.dq = dq_task + step.dq_null;
+  const double largest = step.dq.cwiseAbs().maxCoeff();
+  if (largest > P.max_iteration_step_rad) step.dq *= P.max_iteration_step_rad / largest;
+  const double ew_norm = ew.norm();
+  step.gradient_cosine = (ew_norm > 0 && sigma.size() > 0 && sigma[0] > 0)
+                             ? (Jl.transpose() * ew).norm() / (sigma[0] * ew_norm)
+                             : 0.0;
+  return step;
+}
+
+// The step of one iteration within the box. Sets `step_limited` when a joint is frozen on the
+// per-call step bound.
+Step StepWithinBox(const DlsIk::Params& P, const SerialChain::Jacobian6& Jw,
+                   const DlsIk::Vector6d& ew, const Eigen::VectorXd& goal, const Eigen::VectorXd& q,
+                   const JointBox& box, int active_rows, bool& step_limited) {
+  const int n = static_cast<int>(q.size());
+  std::vector<bool> frozen(n, false);
+  Step step{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n), 1.0};
+  for (int pass = 0; pass <= n; ++pass) {
+    step = DampedStep(P, Jw, ew, goal, frozen, active_rows);
+    // Freeze the joints that sit on a bound of the box and push out of it, then solve again.
+    bool newly_frozen = false;
+    for (int i = 0; i < n; ++i) {
+      const bool at_lo = q[i] <= box.lo[i] + 1e-12 && step.dq[i] < 0.0;
+      const bool at_hi = q[i] >= box.hi[i] - 1e-12 && step.dq[i] > 0.0;
+      if (!frozen[i] && (at_lo || at_hi)) {
+        frozen[i] = true;
+        newly_frozen = true;
+        // A bound that is tighter than the joint limit is the per-call step bound.
+        if ((at_lo && box.lo[i] > box.q_min[i]) || (at_hi && box.hi[i] < box.q_max[i])) {
+          step_limited = true;
+        }
+      }
+    }
+    if (!newly_frozen) break;
+  }
+  return step;
+}
+
+struct Trial {
+  bool accepted = false;
+  Eigen::VectorXd q;
+  TaskError err;
+};
+
+// Backtracking: a step is taken only if it does not increase the weighted error, or keeps the
+// task within tolerance (posture steps). So the error never grows over a call.
+Trial Backtrack(const SerialChain& chain, const Transform& X_base_target, const DlsIk::Params& P,
+                const Eigen::VectorXd& q, Eigen::VectorXd dq, const TaskError& err,
+                const JointBox& box) {
+  const DlsIk::Vector6d& weights = P.task_weights;
+  const double old_weighted = (weights.asDiagonal() * err.e).norm();
+  Trial trial{false, q, err};
+  for (int halving = 0; halving < 12 && !trial.accepted; ++halving, dq *= 0.5) {
+    trial.q = (q + dq).cwiseMax(box.lo).cwiseMin(box.hi);
+    trial.err = ComputeError(X_base_target, chain.ForwardKinematics(trial.q), weights);
+    trial.accepted = WithinTolerance(trial.err, P) ||
+                     (weights.asDiagonal() * trial.err.e).norm() <= old_weighted;
+  }
+  return trial;
+}
+
+// Whether the target is beyond the chain's reach bound, over the weighted position axes.
+bool BeyondReach(const SerialChain& chain, const Transform& X_base_target,
+                 const DlsIk::Vector6d& weights) {
+  double masked_distance2 = 0.0;
+  const Eigen::Vector3d d = X_base_target.p - chain.FirstJointOrigin();
+  for (int i = 0; i < 3; ++i) {
+    if (weights[i] > 0) masked_distance2 += d[i] * d[i];
+  }
+  return std::sqrt(masked_distance2) > chain.ReachBound_m();
+}
+
 }  // namespace
 
 void DlsIk::Params::Validate() const {
@@ -106,16 +268,8 @@ DlsIk::Result DlsIk::Solve(const Transform& X_base_target, const Eigen::VectorXd
   const Vector6d& weights = P.task_weights;
   const bool has_posture = P.q_pref_rad.size() == n;
 
-  // The box for this call: joint limits intersected with the per-call step bound.
-  Eigen::VectorXd lo(n), hi(n), q_min(n), q_max(n);
-  for (int i = 0; i < n; ++i) {
-    q_min[i] = chain_.joints()[i].q_min_rad;
-    q_max[i] = chain_.joints()[i].q_max_rad;
-    const double start = std::clamp(q_start[i], q_min[i], q_max[i]);
-    lo[i] = std::max(q_min[i], start - P.max_joint_step_rad);
-    hi[i] = std::min(q_max[i], start + P.max_joint_step_rad);
-  }
-  Eigen::VectorXd q = q_start.cwiseMax(lo).cwiseMin(hi);
+  const JointBox box = MakeBox(chain_, q_start, P.max_joint_step_rad);
+  Eigen::VectorXd q = q_start.cwiseMax(box.lo).cwiseMin(box.hi);
 
   int active_rows = 0;
   for (int i = 0; i < 6; ++i) active_rows += weights[i] > 0 ? 1 : 0;
@@ -125,8 +279,7 @@ DlsIk::Result DlsIk::Solve(const Transform& X_base_target, const Eigen::VectorXd
   bool step_limited = false;
   int it = 0;
   for (; it < P.max_iterations; ++it) {
-    const bool task_done = err.position_m <= P.position_tolerance_m &&
-                           err.orientation_rad <= P.orientation_tolerance_rad;
+    const bool task_done = WithinTolerance(err, P);
     if (task_done && !has_posture) break;
 
     const SerialChain::Jacobian6 Jw = weights.asDiagonal() * chain_.Jacobian(q);
@@ -134,102 +287,19 @@ DlsIk::Result DlsIk::Solve(const Transform& X_base_target, const Eigen::VectorXd
     e_step << ClampNorm(err.e.head<3>(), P.max_position_error_per_iteration_m),
         ClampNorm(err.e.tail<3>(), P.max_orientation_error_per_iteration_rad);
     const Vector6d ew = weights.asDiagonal() * e_step;
+    const Eigen::VectorXd goal = NullSpaceGoal(P, has_posture, q, box);
 
-    // Null-space goal: posture and joint-limit margin.
-    Eigen::VectorXd goal = Eigen::VectorXd::Zero(n);
-    if (has_posture) goal = P.null_space_gain * (P.q_pref_rad - q);
-    for (int i = 0; i < n; ++i) {
-      const double into_lower = P.limit_margin_rad - (q[i] - q_min[i]);
-      const double into_upper = P.limit_margin_rad - (q_max[i] - q[i]);
-      if (into_lower > 0) goal[i] += P.limit_avoidance_gain * into_lower;
-      if (into_upper > 0) goal[i] -= P.limit_avoidance_gain * into_upper;
+    const Step step = StepWithinBox(P, Jw, ew, goal, q, box, active_rows, step_limited);
+    if (task_done && step.dq_null.cwiseAbs().maxCoeff() < P.null_space_tolerance_rad) break;
+    const Trial trial = Backtrack(chain_, X_base_target, P, q, step.dq, err, box);
+    const double moved = trial.accepted ? (trial.q - q).cwiseAbs().maxCoeff() : 0.0;
+    if (trial.accepted) {
+      q = trial.q;
+      err = trial.err;
     }
-
-    std::vector<bool> frozen(n, false);
-    Eigen::VectorXd dq = Eigen::VectorXd::Zero(n), dq_null = Eigen::VectorXd::Zero(n);
-    double gradient_cosine = 1.0;
-    for (int pass = 0; pass <= n; ++pass) {
-      Eigen::MatrixXd Jl = Jw;
-      int free_cols = 0;
-      for (int i = 0; i < n; ++i) {
-        if (frozen[i]) {
-          Jl.col(i).setZero();
-        } else {
-          ++free_cols;
-        }
-      }
-      const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jl, Eigen::ComputeThinU | Eigen::ComputeFullV);
-      const Eigen::VectorXd& sigma = svd.singularValues();
-      const int rank_max = std::min(active_rows, free_cols);
-      const double sigma_min = rank_max > 0 ? sigma[rank_max - 1] : 0.0;
-      double lambda2 = 0.0;
-      if (sigma_min < P.singular_value_threshold) {
-        const double ratio = sigma_min / P.singular_value_threshold;
-        lambda2 = P.damping_max * P.damping_max * (1.0 - ratio * ratio);
-      }
-      const Eigen::VectorXd uTe = svd.matrixU().transpose() * ew;
-      Eigen::VectorXd dq_task = Eigen::VectorXd::Zero(n);
-      Eigen::MatrixXd N = Eigen::MatrixXd::Identity(n, n);
-      const double sigma_tol = 1e-9 * std::max(1.0, sigma.size() > 0 ? sigma[0] : 0.0);
-      for (int k = 0; k < sigma.size(); ++k) {
-        if (sigma[k] <= sigma_tol) continue;
-        const Eigen::VectorXd v = svd.matrixV().col(k);
-        dq_task += v * (sigma[k] / (sigma[k] * sigma[k] + lambda2) * uTe[k]);
-        N -= v * v.transpose();
-      }
-      Eigen::VectorXd g = goal;
-      for (int i = 0; i < n; ++i) {
-        if (frozen[i]) g[i] = 0.0;
-      }
-      dq_null = N * g;
-      for (int i = 0; i < n; ++i) {
-        if (frozen[i]) dq_null[i] = dq_task[i] = 0.0;
-      }
-      dq = dq_task + dq_null;
-      const double largest = dq.cwiseAbs().maxCoeff();
-      if (largest > P.max_iteration_step_rad) dq *= P.max_iteration_step_rad / largest;
-      const double ew_norm = ew.norm();
-      gradient_cosine = (ew_norm > 0 && sigma.size() > 0 && sigma[0] > 0)
-                            ? (Jl.transpose() * ew).norm() / (sigma[0] * ew_norm)
-                            : 0.0;
-      // Freeze the joints that sit on a bound of the box and push out of it, then solve again.
-      bool newly_frozen = false;
-      for (int i = 0; i < n; ++i) {
-        const bool at_lo = q[i] <= lo[i] + 1e-12 && dq[i] < 0.0;
-        const bool at_hi = q[i] >= hi[i] - 1e-12 && dq[i] > 0.0;
-        if (!frozen[i] && (at_lo || at_hi)) {
-          frozen[i] = true;
-          newly_frozen = true;
-          // A bound that is tighter than the joint limit is the per-call step bound.
-          if ((at_lo && lo[i] > q_min[i]) || (at_hi && hi[i] < q_max[i])) step_limited = true;
-        }
-      }
-      if (!newly_frozen) break;
-    }
-    if (task_done && dq_null.cwiseAbs().maxCoeff() < P.null_space_tolerance_rad) break;
-    // Backtracking: a step is taken only if it does not increase the weighted error, or keeps the
-    // task within tolerance (posture steps). So the error never grows over a call.
-    const double old_weighted = (weights.asDiagonal() * err.e).norm();
-    Eigen::VectorXd q_next = q;
-    TaskError err_next = err;
-    bool accepted = false;
-    for (int halving = 0; halving < 12 && !accepted; ++halving, dq *= 0.5) {
-      q_next = (q + dq).cwiseMax(lo).cwiseMin(hi);
-      err_next = ComputeError(X_base_target, chain_.ForwardKinematics(q_next), weights);
-      const bool within = err_next.position_m <= P.position_tolerance_m &&
-                          err_next.orientation_rad <= P.orientation_tolerance_rad;
-      accepted = within || (weights.asDiagonal() * err_next.e).norm() <= old_weighted;
-    }
-    const double moved = accepted ? (q_next - q).cwiseAbs().maxCoeff() : 0.0;
-    if (accepted) {
-      q = q_next;
-      err = err_next;
-    }
-    const bool done_now = err.position_m <= P.position_tolerance_m &&
-                          err.orientation_rad <= P.orientation_tolerance_rad;
     // A local minimum of the error: the error is orthogonal to every feasible motion, or nothing
     // moves.
-    if (!done_now && (gradient_cosine < 1e-6 || moved < 1e-12)) {
+    if (!WithinTolerance(err, P) && (step.gradient_cosine < 1e-6 || moved < 1e-12)) {
       stalled = true;
       ++it;
       break;
@@ -240,16 +310,10 @@ DlsIk::Result DlsIk::Solve(const Transform& X_base_target, const Eigen::VectorXd
   result.iterations = it;
   result.position_error_m = err.position_m;
   result.orientation_error_rad = err.orientation_rad;
-  result.converged = err.position_m <= P.position_tolerance_m &&
-                     err.orientation_rad <= P.orientation_tolerance_rad;
+  result.converged = WithinTolerance(err, P);
   result.step_limited = step_limited && !result.converged;
   if (!result.converged) {
-    double masked_distance2 = 0.0;
-    const Eigen::Vector3d d = X_base_target.p - chain_.FirstJointOrigin();
-    for (int i = 0; i < 3; ++i) {
-      if (weights[i] > 0) masked_distance2 += d[i] * d[i];
-    }
-    const bool beyond_reach = std::sqrt(masked_distance2) > chain_.ReachBound_m();
+    const bool beyond_reach = BeyondReach(chain_, X_base_target, weights);
     result.clamped_to_reach = beyond_reach || (stalled && !result.step_limited);
   }
   return result;

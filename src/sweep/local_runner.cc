@@ -114,6 +114,147 @@ class Progress {
   Clock::time_point start_ = Clock::now();
 };
 
+// The child after fork: its log as stdout and stderr, /dev/null as stdin, then the variant's
+// command. Never returns.
+[[noreturn]] void ExecVariant(const std::string& log, const std::vector<char*>& argv,
+                              const sigset_t& old_mask) {
+  // Own process group: a terminal's Ctrl-C reaches only the sweep, which forwards it.
+  setpgid(0, 0);
+  sigprocmask(SIG_SETMASK, &old_mask, nullptr);
+  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const int null_fd = open("/dev/null", O_RDONLY);
+  if (fd >= 0) {
+    dup2(fd, 1);
+    dup2(fd, 2);
+  }
+  if (null_fd >= 0) dup2(null_fd, 0);
+  execv(argv[0], argv.data());
+  const std::string msg =
+      std::string("error: cannot execute ") + argv[0] + ": " + std::strerror(errno) + "\n";
+  (void)!write(2, msg.data(), msg.size());
+  _exit(127);
+}
+
+/// The running variants of one RunLocal call and their bookkeeping into its LocalResult.
+class Children {
+ public:
+  Children(const SweepPlan& plan, const sigset_t& old_mask, Progress& progress, LocalResult& result)
+      : plan_(plan), old_mask_(old_mask), progress_(progress), result_(result) {}
+
+  int num_running() const { return static_cast<int>(running_.size()); }
+  int interrupts() const { return interrupts_; }
+
+  /// Starts `v` as a child process; false if it cannot fork.
+  bool Launch(const Variant& v) {
+    const std::vector<std::string> args = plan_.Command(v);
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    const std::string dir = plan_.VariantDir(v);
+    fs::create_directories(dir);
+    const std::string log = (fs::path(dir) / "log.txt").string();
+    const pid_t pid = fork();
+    if (pid < 0) {
+      progress_.Message(v.name + ": cannot fork: " + std::strerror(errno), 0);
+      return false;
+    }
+    if (pid == 0) ExecVariant(log, argv, old_mask_);
+    running_[pid] = Running{&v, Clock::now()};
+    return true;
+  }
+
+  /// A SIGINT or SIGTERM: the first is forwarded to the children as SIGINT, later ones kill them.
+  void Interrupt() {
+    ++interrupts_;
+    result_.interrupted = true;
+    const int forward = interrupts_ == 1 ? SIGINT : SIGKILL;
+    for (const auto& [pid, r] : running_) kill(pid, forward);
+    progress_.Message(interrupts_ == 1
+                          ? "interrupted: stopping " + std::to_string(running_.size()) +
+                                " running variants (again to kill them)"
+                          : "killing " + std::to_string(running_.size()) + " running variants",
+                      num_running());
+  }
+
+  /// Records the end of child `pid` (a waitpid `status`); ignores pids that are not ours.
+  void Finish(pid_t pid, int status) {
+    const auto it = running_.find(pid);
+    if (it == running_.end()) return;
+    const Variant& v = *it->second.variant;
+    const double secs = std::chrono::duration<double>(Clock::now() - it->second.start).count();
+    running_.erase(it);
+    const fs::path dir = plan_.VariantDir(v);
+    const fs::path summary = dir / "summary.json";
+    if (fs::exists(summary)) {
+      FinishWithSummary(v, dir, summary, secs);
+    } else {
+      FinishWithoutSummary(v, dir, status);
+    }
+  }
+
+ private:
+  // The run wrote its summary: it completed (passed or not) or reports why not.
+  void FinishWithSummary(const Variant& v, const fs::path& dir, const fs::path& summary,
+                         double secs) {
+    char secs_text[32];
+    std::snprintf(secs_text, sizeof(secs_text), "%.2f s", secs);
+    ++result_.ran;
+    bool complete = false, passed = false;
+    std::string failure;
+    try {
+      std::ifstream in(summary);
+      const auto j = nlohmann::json::parse(in);
+      complete = j.value("complete", false);
+      passed = j.value("passed", false);
+      failure = j.value("failure", std::string());
+    } catch (const std::exception& e) {
+      failure = std::string("unreadable summary.json: ") + e.what();
+    }
+    if (!complete) {
+      ++result_.failed;
+      const std::string what = "FAILED: the run did not complete: " + failure +
+                               " (log: " + (dir / "log.txt").string() + ")";
+      result_.failures.push_back(v.name + ": " + what);
+      progress_.Finished(v.name, false, what, num_running());
+      return;
+    }
+    if (!passed) ++result_.not_passed;
+    progress_.Finished(
+        v.name, true,
+        std::string(passed ? "passed" : "complete, an expectation failed") + " in " + secs_text,
+        num_running());
+  }
+
+  // No summary: killed, interrupted, or exited before writing one.
+  void FinishWithoutSummary(const Variant& v, const fs::path& dir, int status) {
+    std::string how;
+    if (WIFSIGNALED(status)) {
+      const int sig = WTERMSIG(status);
+      if (interrupts_ > 0 && (sig == SIGINT || sig == SIGKILL)) {
+        ++result_.not_run;
+        progress_.Message(v.name + ": interrupted, will run again next time", num_running());
+        return;
+      }
+      how = "killed by signal " + std::to_string(sig) + " (" + strsignal(sig) + ")";
+    } else {
+      how = "exit " + std::to_string(WEXITSTATUS(status));
+    }
+    ++result_.ran;
+    ++result_.failed;
+    const std::string what = "FAILED: " + how + ": " + LastLine(dir / "log.txt") +
+                             " (log: " + (dir / "log.txt").string() + ")";
+    result_.failures.push_back(v.name + ": " + what);
+    progress_.Finished(v.name, false, what, num_running());
+  }
+
+  const SweepPlan& plan_;
+  const sigset_t old_mask_;
+  Progress& progress_;
+  LocalResult& result_;
+  std::map<pid_t, Running> running_;
+  int interrupts_ = 0;
+};
+
 }  // namespace
 
 LocalResult RunLocal(const SweepPlan& plan, const LocalOptions& options, std::ostream& out) {
@@ -147,129 +288,25 @@ LocalResult RunLocal(const SweepPlan& plan, const LocalOptions& options, std::os
   sigprocmask(SIG_BLOCK, &mask, &old_mask);
 
   Progress progress(out, options.progress_bar, result.total, result.skipped);
-  std::map<pid_t, Running> running;
+  Children children(plan, old_mask, progress, result);
   std::size_t next = 0;
-  int interrupts = 0;
-
-  auto launch = [&](const Variant& v) {
-    const std::vector<std::string> args = plan.Command(v);
-    std::vector<char*> argv;
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const std::string dir = plan.VariantDir(v);
-    fs::create_directories(dir);
-    const std::string log = (fs::path(dir) / "log.txt").string();
-    const pid_t pid = fork();
-    if (pid < 0) {
-      progress.Message(v.name + ": cannot fork: " + std::strerror(errno), 0);
-      return false;
-    }
-    if (pid == 0) {
-      // Own process group: a terminal's Ctrl-C reaches only the sweep, which forwards it.
-      setpgid(0, 0);
-      sigprocmask(SIG_SETMASK, &old_mask, nullptr);
-      const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      const int null_fd = open("/dev/null", O_RDONLY);
-      if (fd >= 0) {
-        dup2(fd, 1);
-        dup2(fd, 2);
-      }
-      if (null_fd >= 0) dup2(null_fd, 0);
-      execv(argv[0], argv.data());
-      const std::string msg =
-          std::string("error: cannot execute ") + argv[0] + ": " + std::strerror(errno) + "\n";
-      (void)!write(2, msg.data(), msg.size());
-      _exit(127);
-    }
-    running[pid] = Running{&v, Clock::now()};
-    return true;
-  };
-
-  auto finish = [&](pid_t pid, int status) {
-    const auto it = running.find(pid);
-    if (it == running.end()) return;
-    const Variant& v = *it->second.variant;
-    const double secs = std::chrono::duration<double>(Clock::now() - it->second.start).count();
-    running.erase(it);
-    const fs::path dir = plan.VariantDir(v);
-    const fs::path summary = dir / "summary.json";
-    char secs_text[32];
-    std::snprintf(secs_text, sizeof(secs_text), "%.2f s", secs);
-    if (fs::exists(summary)) {
-      ++result.ran;
-      bool complete = false, passed = false;
-      std::string failure;
-      try {
-        std::ifstream in(summary);
-        const auto j = nlohmann::json::parse(in);
-        complete = j.value("complete", false);
-        passed = j.value("passed", false);
-        failure = j.value("failure", std::string());
-      } catch (const std::exception& e) {
-        failure = std::string("unreadable summary.json: ") + e.what();
-      }
-      if (!complete) {
-        ++result.failed;
-        const std::string what = "FAILED: the run did not complete: " + failure +
-                                 " (log: " + (dir / "log.txt").string() + ")";
-        result.failures.push_back(v.name + ": " + what);
-        progress.Finished(v.name, false, what, static_cast<int>(running.size()));
-        return;
-      }
-      if (!passed) ++result.not_passed;
-      progress.Finished(
-          v.name, true,
-          std::string(passed ? "passed" : "complete, an expectation failed") + " in " + secs_text,
-          static_cast<int>(running.size()));
-      return;
-    }
-    std::string how;
-    if (WIFSIGNALED(status)) {
-      const int sig = WTERMSIG(status);
-      if (interrupts > 0 && (sig == SIGINT || sig == SIGKILL)) {
-        ++result.not_run;
-        progress.Message(v.name + ": interrupted, will run again next time",
-                         static_cast<int>(running.size()));
-        return;
-      }
-      how = "killed by signal " + std::to_string(sig) + " (" + strsignal(sig) + ")";
-    } else {
-      how = "exit " + std::to_string(WEXITSTATUS(status));
-    }
-    ++result.ran;
-    ++result.failed;
-    const std::string what = "FAILED: " + how + ": " + LastLine(dir / "log.txt") +
-                             " (log: " + (dir / "log.txt").string() + ")";
-    result.failures.push_back(v.name + ": " + what);
-    progress.Finished(v.name, false, what, static_cast<int>(running.size()));
-  };
 
   const int jobs = std::max(1, options.jobs);
   while (true) {
-    while (interrupts == 0 && static_cast<int>(running.size()) < jobs && next < todo.size()) {
-      launch(*todo[next++]);
+    while (children.interrupts() == 0 && children.num_running() < jobs && next < todo.size()) {
+      children.Launch(*todo[next++]);
     }
-    if (running.empty()) break;
-    progress.Draw(static_cast<int>(running.size()));
+    if (children.num_running() == 0) break;
+    progress.Draw(children.num_running());
     timespec timeout{};
     timeout.tv_sec = options.progress_bar ? 0 : 5;
     timeout.tv_nsec = options.progress_bar ? 500'000'000 : 0;
     siginfo_t info{};
     const int sig = sigtimedwait(&mask, &info, &timeout);
-    if (sig == SIGINT || sig == SIGTERM) {
-      ++interrupts;
-      result.interrupted = true;
-      const int forward = interrupts == 1 ? SIGINT : SIGKILL;
-      for (const auto& [pid, r] : running) kill(pid, forward);
-      progress.Message(interrupts == 1
-                           ? "interrupted: stopping " + std::to_string(running.size()) +
-                                 " running variants (again to kill them)"
-                           : "killing " + std::to_string(running.size()) + " running variants",
-                       static_cast<int>(running.size()));
-    }
+    if (sig == SIGINT || sig == SIGTERM) children.Interrupt();
     int status = 0;
     pid_t pid;
-    while ((pid = waitpid(-1, &status, WNOHANG)) > 0) finish(pid, status);
+    while ((pid = waitpid(-1, &status, WNOHANG)) > 0) children.Finish(pid, status);
   }
   progress.End();
   result.not_run += static_cast<int>(todo.size() - next);
