@@ -44,11 +44,11 @@ void Admittance::Params::Validate() const {
   for (int i = 0; i < 3; ++i) {
     const std::string suffix = std::string("[") + axis_names[i] + "]";
     RequireAtLeast("mass_kg" + suffix, mass_kg[i], 0.0, true);
-    RequireAtLeast("damping_Nspm" + suffix, damping_Nspm[i], 0.0, false);
-    RequireAtLeast("stiffness_Npm" + suffix, stiffness_Npm[i], 0.0, false);
+    RequireAtLeast("damping_Ns_per_m" + suffix, damping_Ns_per_m[i], 0.0, false);
+    RequireAtLeast("stiffness_N_per_m" + suffix, stiffness_N_per_m[i], 0.0, false);
     RequireAtLeast("inertia_kgm2" + suffix, inertia_kgm2[i], 0.0, true);
-    RequireAtLeast("damping_Nmsprad" + suffix, damping_Nmsprad[i], 0.0, false);
-    RequireAtLeast("stiffness_Nmprad" + suffix, stiffness_Nmprad[i], 0.0, false);
+    RequireAtLeast("damping_Nms_per_rad" + suffix, damping_Nms_per_rad[i], 0.0, false);
+    RequireAtLeast("stiffness_Nm_per_rad" + suffix, stiffness_Nm_per_rad[i], 0.0, false);
   }
 }
 
@@ -59,8 +59,8 @@ Admittance::Admittance(const Params& params) : params_(params) {
     const bool rot = i >= 3;
     const int a = i % 3;
     const double M = rot ? params_.inertia_kgm2[a] : params_.mass_kg[a];
-    const double D = rot ? params_.damping_Nmsprad[a] : params_.damping_Nspm[a];
-    const double K = rot ? params_.stiffness_Nmprad[a] : params_.stiffness_Npm[a];
+    const double D = rot ? params_.damping_Nms_per_rad[a] : params_.damping_Ns_per_m[a];
+    const double K = rot ? params_.stiffness_Nm_per_rad[a] : params_.stiffness_N_per_m[a];
     // Zero-order hold: exp([[A, B], [0, 0]] T) = [[Ad, Bd], [0, 1]] with A = [[0, 1], [-K/M,
     // -D/M]], B = (0, 1/M).
     Eigen::Matrix3d augmented = Eigen::Matrix3d::Zero();

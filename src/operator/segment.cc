@@ -76,10 +76,10 @@ void LeadShape::Validate(const std::string& key) const {
   }
   RequirePositive(position_tolerance_m, key + ".position_tolerance_m");
   RequirePositive(yaw_tolerance_rad, key + ".yaw_tolerance_rad");
-  RequirePositive(stiffness_Npm, key + ".stiffness_Npm");
-  RequireAtLeastZero(damping_Nspm, key + ".damping_Nspm");
-  RequireAtLeastZero(rot_stiffness_Nmprad, key + ".rot_stiffness_Nmprad");
-  RequireAtLeastZero(rot_damping_Nmsprad, key + ".rot_damping_Nmsprad");
+  RequirePositive(stiffness_N_per_m, key + ".stiffness_N_per_m");
+  RequireAtLeastZero(damping_Ns_per_m, key + ".damping_Ns_per_m");
+  RequireAtLeastZero(rot_stiffness_Nm_per_rad, key + ".rot_stiffness_Nm_per_rad");
+  RequireAtLeastZero(rot_damping_Nms_per_rad, key + ".rot_damping_Nms_per_rad");
   RequirePositive(force_limit_N, key + ".force_limit_N");
   RequirePositive(torque_limit_Nm, key + ".torque_limit_Nm");
   if (!(reaction_delay_s >= 0.0 && reaction_delay_s <= 2.0)) {

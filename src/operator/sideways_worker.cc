@@ -92,13 +92,13 @@ Wrench SidewaysWorker::Pull(const Observation& seen) const {
   Wrench w;
   Eigen::Vector3d e = target_W_ - seen.X_W_tcp.p;
   e.z() = 0.0;  // the worker moves the tool in the floor plane
-  w.force_N = h.stiffness_Npm * e -
-              h.damping_Nspm * Eigen::Vector3d(seen.v_tcp_W.x(), seen.v_tcp_W.y(), 0.0);
+  w.force_N = h.stiffness_N_per_m * e -
+              h.damping_Ns_per_m * Eigen::Vector3d(seen.v_tcp_W.x(), seen.v_tcp_W.y(), 0.0);
   const double f = w.force_N.norm();
   if (f > h.force_limit_N) w.force_N *= h.force_limit_N / f;
   const double m =
-      h.rot_stiffness_Nmprad * WrapAngle(target_yaw_rad_ - LeadHand::TcpYaw(seen.X_W_tcp)) -
-      h.rot_damping_Nmsprad * seen.w_tcp_W.z();
+      h.rot_stiffness_Nm_per_rad * WrapAngle(target_yaw_rad_ - LeadHand::TcpYaw(seen.X_W_tcp)) -
+      h.rot_damping_Nms_per_rad * seen.w_tcp_W.z();
   w.torque_Nm.z() = std::clamp(m, -h.torque_limit_Nm, h.torque_limit_Nm);
   return w;
 }

@@ -8,8 +8,8 @@
 namespace clever::op {
 
 void Tremor::Params::Validate(double dt_s) const {
-  internal::RequireAtLeastZero(std_force_N, "tremor.std_force_N");
-  internal::RequireAtLeastZero(std_torque_Nm, "tremor.std_torque_Nm");
+  internal::RequireAtLeastZero(force_std_N, "tremor.force_std_N");
+  internal::RequireAtLeastZero(torque_std_Nm, "tremor.torque_std_Nm");
   internal::RequirePositive(dt_s, "dt_s");
   if (!(bandwidth_hz > 0.0 && bandwidth_hz < 0.5 / dt_s)) {
     throw InputError("", 0, "tremor.bandwidth_hz",
@@ -28,7 +28,7 @@ Wrench Tremor::Step() {
       started_ ? std::sqrt(1.0 - a_ * a_) : 1.0;  // first draw: stationary N(0, sigma^2)
   const double keep = started_ ? a_ : 0.0;
   for (int i = 0; i < 6; ++i) {
-    const double sigma = i < 3 ? params_.std_force_N : params_.std_torque_Nm;
+    const double sigma = i < 3 ? params_.force_std_N : params_.torque_std_Nm;
     y_[i] = keep * y_[i] + sigma * gain * rng_.Normal(0.0, 1.0);
   }
   started_ = true;

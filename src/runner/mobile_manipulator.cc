@@ -37,21 +37,16 @@ MobileManipulator::MobileManipulator(const scenario::Scenario& s, const sim::Cle
         control::Admittance::Params ap;
         ap.f_c_hz = s.control.f_c_hz;
         ap.mass_kg = Eigen::Vector3d::Constant(g.mass_kg);
-        ap.damping_Nspm = Eigen::Vector3d::Constant(g.damping_Ns_per_m);
+        ap.damping_Ns_per_m = Eigen::Vector3d::Constant(g.damping_Ns_per_m);
         ap.inertia_kgm2 = Eigen::Vector3d::Constant(g.inertia_kgm2);
-        ap.damping_Nmsprad = Eigen::Vector3d::Constant(g.rot_damping_Nms_per_rad);
+        ap.damping_Nms_per_rad = Eigen::Vector3d::Constant(g.rot_damping_Nms_per_rad);
         ap.v_max_mps = g.v_max_mps;
         ap.omega_max_radps = g.omega_max_radps;
         ap.axes = axes;
         admittance_.emplace(ap);
       }
       compensation_.emplace(control::PlatformCompensation::Params{});
-      control::PlatformController::Params pp;
-      pp.g_P_per_s = pc.g_P_per_s;
-      pp.r_pref_P = Eigen::Vector2d(pc.r_pref_P_m[0], pc.r_pref_P_m[1]);
-      pp.v_lin_max_mps = pc.v_lin_max_mps;
-      pp.v_rot_max_radps = pc.v_rot_max_radps;
-      platform_.emplace(pp);
+      platform_.emplace(pc.law);
       control::Intention::Params ip;
       ip.rho_per_N2m = s.control.shunting.rho_per_N2m;
       ip.epsilon_N2m = s.control.shunting.epsilon_N2m;
@@ -87,8 +82,8 @@ ControlOutput MobileManipulator::Initial() const {
   out.tcp_goal_W = X_WT.p;
   const Pose2 p = sim_.BaseTruePose_W();
   const Transform X_WP = PlatformTransform(p);
-  const Eigen::Vector3d r_pref_P(s_.control.platform.r_pref_P_m[0],
-                                 s_.control.platform.r_pref_P_m[1], 0.0);
+  const Eigen::Vector3d r_pref_P(s_.control.platform.law.r_pref_P.x(),
+                                 s_.control.platform.law.r_pref_P.y(), 0.0);
   out.pref_W = (X_WP * r_pref_P).head<2>();
   return out;
 }
@@ -234,8 +229,8 @@ void MobileManipulator::StepGuidance(const ControlInput& in, ControlOutput& out)
   }
   out.q_goal = q_goal_;
   out.tcp_goal_W = X_W_tool_goal_.p;
-  const Eigen::Vector2d r_pref(s_.control.platform.r_pref_P_m[0],
-                               s_.control.platform.r_pref_P_m[1] + out.pref_offset_y_m);
+  const Eigen::Vector2d r_pref(s_.control.platform.law.r_pref_P.x(),
+                               s_.control.platform.law.r_pref_P.y() + out.pref_offset_y_m);
   out.pref_W = control::PlatformController::PreferredPointInWorld(in.p_W, r_pref);
 }
 
@@ -266,8 +261,8 @@ void MobileManipulator::StepHold(const ControlInput& in, ControlOutput& out) con
   // The goal of a held arm is where the TCP is relative to the platform, seen through odometry.
   const Transform X_PT = X_WB.inverse() * sim_.X_WTcp();
   out.tcp_goal_W = X_WP * X_PT.p;
-  const Eigen::Vector3d r_pref_P(s_.control.platform.r_pref_P_m[0],
-                                 s_.control.platform.r_pref_P_m[1], 0.0);
+  const Eigen::Vector3d r_pref_P(s_.control.platform.law.r_pref_P.x(),
+                                 s_.control.platform.law.r_pref_P.y(), 0.0);
   out.pref_W = (X_WP * r_pref_P).head<2>();
 }
 

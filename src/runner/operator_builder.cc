@@ -11,10 +11,10 @@ op::LeadShape LeadHandOf(const scenario::OperatorSegment& in) {
   op::LeadShape sh;
   sh.position_tolerance_m = in.position_tolerance_m;
   sh.yaw_tolerance_rad = in.yaw_tolerance_rad;
-  sh.stiffness_Npm = in.stiffness_N_per_m;
-  sh.damping_Nspm = in.damping_Ns_per_m;
-  sh.rot_stiffness_Nmprad = in.rot_stiffness_Nm_per_rad;
-  sh.rot_damping_Nmsprad = in.rot_damping_Nms_per_rad;
+  sh.stiffness_N_per_m = in.stiffness_N_per_m;
+  sh.damping_Ns_per_m = in.damping_Ns_per_m;
+  sh.rot_stiffness_Nm_per_rad = in.rot_stiffness_Nm_per_rad;
+  sh.rot_damping_Nms_per_rad = in.rot_damping_Nms_per_rad;
   sh.force_limit_N = in.force_limit_N;
   sh.torque_limit_Nm = in.torque_limit_Nm;
   sh.reaction_delay_s = in.reaction_delay_s;
@@ -37,9 +37,7 @@ op::Frame ToFrame(scenario::OperatorFrame f) {
 std::unique_ptr<op::VirtualOperator> BuildOperator(const scenario::Scenario& s, double dt_s) {
   op::VirtualOperator::Params p;
   p.dt_s = dt_s;
-  p.tremor.std_force_N = s.operator_.tremor.force_std_N;
-  p.tremor.std_torque_Nm = s.operator_.tremor.torque_std_Nm;
-  p.tremor.bandwidth_hz = s.operator_.tremor.bandwidth_hz;
+  p.tremor = s.operator_.tremor;
   for (std::size_t i = 0; i < s.operator_.segments.size(); ++i) {
     const auto& in = s.operator_.segments[i];
     op::Segment seg;

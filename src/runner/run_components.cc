@@ -62,20 +62,13 @@ RunComponents::RunComponents(const scenario::Scenario& scen)
   wkp.wheel_radius_m = geo.wheel_radius_m;
   wkp.track_m = geo.track_m;
   wheels = std::make_unique<sensors::WheelKinematics>(wkp);
-  sensors::PlatformVelocityLimiter::Params plp;
-  plp.max_v_lin_mps = s.platform.max_v_lin_mps;
-  plp.max_v_rot_radps = s.platform.max_v_rot_radps;
-  plp.max_a_lin_mps2 = s.platform.max_a_lin_mps2;
-  plp.max_a_rot_radps2 = s.platform.max_a_rot_radps2;
+  sensors::PlatformVelocityLimiter::Params plp = s.platform;
   plp.tick_period_s = static_cast<double>(clock.control_ticks) * dt;
   limiter = std::make_unique<sensors::PlatformVelocityLimiter>(plp);
 
-  sensors::WheelOdometry::Params odp;
+  sensors::WheelOdometry::Params odp = s.sensors.odometry;
   odp.wheel_radius_m = geo.wheel_radius_m;
   odp.track_m = geo.track_m;
-  odp.left_scale = s.sensors.odometry.left_scale;
-  odp.right_scale = s.sensors.odometry.right_scale;
-  odp.encoder_resolution_rad = s.sensors.odometry.encoder_resolution_rad;
   odp.update_period_s = dt;
   odometry = std::make_unique<sensors::WheelOdometry>(odp, base_init_W);
   const auto enc = sim.WheelEncoders_rad();

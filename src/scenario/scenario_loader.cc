@@ -1,6 +1,7 @@
 #include "clever/scenario/scenario_loader.h"
 
 #include <cmath>
+#include <sstream>
 #include <filesystem>
 
 #include "clever/core/error.h"
@@ -57,13 +58,15 @@ void CheckScenario(const Scenario& s, const YAML::Node& root, const SourceInfo& 
   c.Require(s.initial.arm_q_rad.empty() || s.initial.arm_q_rad.size() == 7, "initial.arm_q_rad",
             "expected 7 joint angles (or none for the home posture), got " +
                 std::to_string(s.initial.arm_q_rad.size()));
-  c.Require(s.control.platform.r_pref_P_m.size() == 2, "control.platform.r_pref_P_m",
-            "expected [x, y] of the preferred point in P");
-  if (s.control.platform.r_pref_P_m.size() == 2) {
-    c.Require(std::abs(s.control.platform.r_pref_P_m[0]) >= 0.05, "control.platform.r_pref_P_m",
-              "the preferred point lies on the wheel axis (|x| < 0.05 m): the decoupling matrix of "
-              "equation 10 "
-              "is singular there (det = x); put it ahead of the axis, e.g. [0.8, 0]");
+  {
+    const auto& law = s.control.platform.law;
+    std::ostringstream why;
+    why << "the preferred point lies on the wheel axis (|x| < min_abs_r_pref_x_m = "
+        << law.min_abs_r_pref_x_m
+        << " m): the decoupling matrix of equation 10 is singular there (det = x); put it ahead of "
+           "the axis, e.g. [0.8, 0]";
+    c.Require(std::abs(law.r_pref_P.x()) >= law.min_abs_r_pref_x_m, "control.platform.r_pref_P_m",
+              why.str());
   }
   c.Require(s.render.width % 2 == 0, "render.width",
             "expected an even width (H.264 in yuv420p needs even sizes), got " +

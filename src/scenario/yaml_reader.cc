@@ -84,6 +84,15 @@ void YamlReader::Fail(const YAML::Node& node, const std::string& key_path,
   throw InputError(source_.file, line, key_path, what);
 }
 
+void YamlReader::Renamed(const char* old_key, const char* new_key) const {
+  if (!node_.IsMap()) return;
+  for (const auto& kv : node_) {
+    if (kv.first.as<std::string>() != old_key) continue;
+    Fail(kv.first, path_.empty() ? old_key : path_ + "." + old_key,
+         std::string("this key was renamed (did you mean '") + new_key + "'?)");
+  }
+}
+
 void YamlReader::CheckNoUnknownKeys() const {
   if (!node_.IsMap()) return;
   for (const auto& kv : node_) {
@@ -184,6 +193,15 @@ void YamlReader::Read(const YAML::Node& n, const std::string& p, Eigen::Vector3d
                       const Bounds& b) {
   if (!n.IsSequence() || n.size() != 3) Fail(n, p, "expected a list of 3 numbers, like [0, 0, 0]");
   for (int i = 0; i < 3; ++i) {
+    v[i] = Number(n[i], p);
+    CheckBounds(n[i], p, v[i], b);
+  }
+}
+
+void YamlReader::Read(const YAML::Node& n, const std::string& p, Eigen::Vector2d& v,
+                      const Bounds& b) {
+  if (!n.IsSequence() || n.size() != 2) Fail(n, p, "expected a list of 2 numbers, like [0, 0]");
+  for (int i = 0; i < 2; ++i) {
     v[i] = Number(n[i], p);
     CheckBounds(n[i], p, v[i], b);
   }

@@ -26,10 +26,10 @@ double Clamp(double v, double lo, double hi, bool* clamped) {
 }  // namespace
 
 void PlatformVelocityLimiter::Params::Validate() const {
-  RequirePositive(max_v_lin_mps, "max_v_lin_mps");
-  RequirePositive(max_v_rot_radps, "max_v_rot_radps");
-  RequirePositive(max_a_lin_mps2, "max_a_lin_mps2");
-  RequirePositive(max_a_rot_radps2, "max_a_rot_radps2");
+  RequirePositive(v_lin_max_mps, "v_lin_max_mps");
+  RequirePositive(v_rot_max_radps, "v_rot_max_radps");
+  RequirePositive(a_lin_max_mps2, "a_lin_max_mps2");
+  RequirePositive(a_rot_max_radps2, "a_rot_max_radps2");
   RequirePositive(tick_period_s, "tick_period_s");
   if (!std::isfinite(tick_period_s)) throw InputError("", 0, "tick_period_s", "must be finite");
 }
@@ -41,12 +41,12 @@ PlatformVelocityLimiter::PlatformVelocityLimiter(const Params& params) : params_
 PlatformVelocity PlatformVelocityLimiter::Limit(const PlatformVelocity& desired_P) {
   status_ = VelocityLimitStatus{};
   PlatformVelocity v = desired_P;
-  v.v_lin_mps = Clamp(v.v_lin_mps, -params_.max_v_lin_mps, params_.max_v_lin_mps, &status_.v_lin);
+  v.v_lin_mps = Clamp(v.v_lin_mps, -params_.v_lin_max_mps, params_.v_lin_max_mps, &status_.v_lin);
   v.v_rot_radps =
-      Clamp(v.v_rot_radps, -params_.max_v_rot_radps, params_.max_v_rot_radps, &status_.v_rot);
+      Clamp(v.v_rot_radps, -params_.v_rot_max_radps, params_.v_rot_max_radps, &status_.v_rot);
   // The last output lies within the speed bounds, so stepping from it toward v stays within them.
-  const double dv_max = params_.max_a_lin_mps2 * params_.tick_period_s;
-  const double dw_max = params_.max_a_rot_radps2 * params_.tick_period_s;
+  const double dv_max = params_.a_lin_max_mps2 * params_.tick_period_s;
+  const double dw_max = params_.a_rot_max_radps2 * params_.tick_period_s;
   v.v_lin_mps =
       Clamp(v.v_lin_mps, last_P_.v_lin_mps - dv_max, last_P_.v_lin_mps + dv_max, &status_.a_lin);
   v.v_rot_radps = Clamp(v.v_rot_radps, last_P_.v_rot_radps - dw_max, last_P_.v_rot_radps + dw_max,

@@ -43,7 +43,7 @@ TEST(Admittance, MassSpringDamperStepResponseMatchesTheClosedForm) {
   // y(t) = F/K (1 - e^(-zeta omega_n t) (cos omega_d t + zeta / sqrt(1 - zeta²) sin omega_d t)).
   // Peak speed ≈ 0.08 m/s stays under v_max = 0.15 m/s.
   Admittance::Params params;
-  params.stiffness_Npm.y() = 400.0;
+  params.stiffness_N_per_m.y() = 400.0;
   Admittance admittance(params);
   const double M = 60.0, D = 250.0, K = 400.0, F = 30.0;
   const double wn = std::sqrt(K / M), zeta = D / (2.0 * std::sqrt(K * M)),
@@ -66,7 +66,7 @@ TEST(Admittance, MassSpringDamperStepResponseMatchesTheClosedForm) {
 TEST(Admittance, TheSpringPullsBackToTheReference) {
   // Without force, a tool 0.05 m off the reference on z returns to it (K > 0, D > 0).
   Admittance::Params params;
-  params.stiffness_Npm.z() = 400.0;
+  params.stiffness_N_per_m.z() = 400.0;
   Admittance admittance(params);
   TcpPose reference;
   reference.r_P = Eigen::Vector3d(0.6, 0.0, 0.8);

@@ -13,10 +13,10 @@ using testing::Rz;
 LeadShape Shape() {
   LeadShape s;
   s.waypoints = {LeadWaypoint{1.0, 0.0, 0.5, 0.0}};
-  s.stiffness_Npm = 100.0;
-  s.damping_Nspm = 10.0;
-  s.rot_stiffness_Nmprad = 5.0;
-  s.rot_damping_Nmsprad = 0.5;
+  s.stiffness_N_per_m = 100.0;
+  s.damping_Ns_per_m = 10.0;
+  s.rot_stiffness_Nm_per_rad = 5.0;
+  s.rot_damping_Nms_per_rad = 0.5;
   s.force_limit_N = 30.0;
   s.torque_limit_Nm = 3.0;
   s.position_tolerance_m = 0.01;

@@ -18,9 +18,9 @@ constexpr double kDt = 0.001;
 // m x'' = F - c x', I yaw'' = M_z - c_r yaw'', semi-implicit Euler at 1 ms.
 struct PointMass {
   double mass_kg = 5.0;
-  double damping_Nspm = 40.0;  // like an admittance-controlled arm: heavy, well damped
+  double damping_Ns_per_m = 40.0;  // like an admittance-controlled arm: heavy, well damped
   double inertia_kgm2 = 0.05;
-  double rot_damping_Nmsprad = 0.5;
+  double rot_damping_Nms_per_rad = 0.5;
   Eigen::Vector3d p_W = Eigen::Vector3d(0.0, 0.0, 0.8);
   Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
   double yaw_rad = 0.0;
@@ -35,9 +35,9 @@ struct PointMass {
     return o;
   }
   void Advance(const Wrench& w_W) {
-    v_W += kDt * (w_W.force_N - damping_Nspm * v_W) / mass_kg;
+    v_W += kDt * (w_W.force_N - damping_Ns_per_m * v_W) / mass_kg;
     p_W += kDt * v_W;
-    w_radps += kDt * (w_W.torque_Nm.z() - rot_damping_Nmsprad * w_radps) / inertia_kgm2;
+    w_radps += kDt * (w_W.torque_Nm.z() - rot_damping_Nms_per_rad * w_radps) / inertia_kgm2;
     yaw_rad += kDt * w_radps;
   }
 };
@@ -47,10 +47,10 @@ Segment LeadSegment(std::vector<LeadWaypoint> waypoints, double delay_s) {
   s.duration_s = 10.0;
   LeadShape lead;
   lead.waypoints = std::move(waypoints);
-  lead.stiffness_Npm = 100.0;
-  lead.damping_Nspm = 20.0;
-  lead.rot_stiffness_Nmprad = 5.0;
-  lead.rot_damping_Nmsprad = 0.5;
+  lead.stiffness_N_per_m = 100.0;
+  lead.damping_Ns_per_m = 20.0;
+  lead.rot_stiffness_Nm_per_rad = 5.0;
+  lead.rot_damping_Nms_per_rad = 0.5;
   lead.force_limit_N = 30.0;
   lead.torque_limit_Nm = 1.0;
   lead.reaction_delay_s = delay_s;

@@ -13,10 +13,10 @@ namespace {
 
 constexpr double kDt = 0.001;
 
-Tremor::Params Params(double std_force_N, double std_torque_Nm, double bandwidth_hz) {
+Tremor::Params Params(double force_std_N, double torque_std_Nm, double bandwidth_hz) {
   Tremor::Params p;
-  p.std_force_N = std_force_N;
-  p.std_torque_Nm = std_torque_Nm;
+  p.force_std_N = force_std_N;
+  p.torque_std_Nm = torque_std_Nm;
   p.bandwidth_hz = bandwidth_hz;
   return p;
 }

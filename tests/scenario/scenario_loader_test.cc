@@ -115,6 +115,35 @@ TEST_F(ScenarioFile, PreferredPointOnTheWheelAxisIsRefusedAsSingular) {
   EXPECT_THAT(msg, HasSubstr("wheel axis"));
 }
 
+TEST_F(ScenarioFile, ARenamedKeyIsAnErrorNamingItsNewName) {
+  const std::string msg = ErrorOf("platform:\n  max_v_lin_mps: 0.4\n");
+  EXPECT_THAT(msg, HasSubstr(":2:"));
+  EXPECT_THAT(msg, HasSubstr("platform.max_v_lin_mps"));
+  EXPECT_THAT(msg, HasSubstr("renamed (did you mean 'v_lin_max_mps'?)"));
+}
+
+TEST_F(ScenarioFile, TheComponentsOwnParamsAreReadUnderTheScenarioKeys) {
+  const Scenario s = LoadScenario(Write(
+      "platform: {v_lin_max_mps: 0.4, a_rot_max_radps2: 3}\n"
+      "sensors: {odometry: {left_scale: 1.01}}\n"
+      "operator: {tremor: {force_std_N: 2, bandwidth_hz: 7}}\n"
+      "control: {platform: {g_P_per_s: 2, r_pref_P_m: [0.7, 0.1], v_rot_max_radps: 0.5}}\n"));
+  EXPECT_EQ(s.platform.v_lin_max_mps, 0.4);
+  EXPECT_EQ(s.platform.a_rot_max_radps2, 3.0);
+  EXPECT_EQ(s.sensors.odometry.left_scale, 1.01);
+  EXPECT_EQ(s.operator_.tremor.force_std_N, 2.0);
+  EXPECT_EQ(s.operator_.tremor.bandwidth_hz, 7.0);
+  EXPECT_EQ(s.control.platform.law.g_P_per_s, 2.0);
+  EXPECT_EQ(s.control.platform.law.r_pref_P, Eigen::Vector2d(0.7, 0.1));
+  EXPECT_EQ(s.control.platform.law.v_rot_max_radps, 0.5);
+}
+
+TEST_F(ScenarioFile, APreferredPointNeedsExactlyTwoCoordinates) {
+  const std::string msg = ErrorOf("control:\n  platform:\n    r_pref_P_m: [0.8]\n");
+  EXPECT_THAT(msg, HasSubstr("control.platform.r_pref_P_m"));
+  EXPECT_THAT(msg, HasSubstr("expected a list of 2 numbers"));
+}
+
 TEST_F(ScenarioFile, ShapeSpecificKeysAreUnknownForOtherShapes) {
   const std::string msg = ErrorOf(
       "operator:\n  segments:\n    - {shape: constant, force_N: [1, 0, 0], frequency_hz: 2}\n");

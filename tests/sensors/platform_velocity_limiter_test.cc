@@ -9,10 +9,10 @@ namespace {
 
 PlatformVelocityLimiter::Params Limits() {
   PlatformVelocityLimiter::Params p;
-  p.max_v_lin_mps = 0.5;
-  p.max_v_rot_radps = 1.0;
-  p.max_a_lin_mps2 = 1.0;    // 0.1 m/s per 0.1 s tick
-  p.max_a_rot_radps2 = 2.0;  // 0.2 rad/s per tick
+  p.v_lin_max_mps = 0.5;
+  p.v_rot_max_radps = 1.0;
+  p.a_lin_max_mps2 = 1.0;    // 0.1 m/s per 0.1 s tick
+  p.a_rot_max_radps2 = 2.0;  // 0.2 rad/s per tick
   p.tick_period_s = 0.1;
   return p;
 }
@@ -52,12 +52,12 @@ TEST(PlatformVelocityLimiter, LimitsTheYawRateIndependentlyAndSymmetrically) {
 
 TEST(PlatformVelocityLimiter, RejectsANonPositiveBound) {
   PlatformVelocityLimiter::Params p = Limits();
-  p.max_a_rot_radps2 = -1.0;
+  p.a_rot_max_radps2 = -1.0;
   try {
     PlatformVelocityLimiter lim(p);
     ADD_FAILURE();
   } catch (const InputError& e) {
-    EXPECT_EQ(e.key(), "max_a_rot_radps2");
+    EXPECT_EQ(e.key(), "a_rot_max_radps2");
   }
 }
 

@@ -24,11 +24,11 @@ class Admittance {
   struct Params {
     double f_c_hz = 4.0;
     Eigen::Vector3d mass_kg = Eigen::Vector3d::Constant(60.0);
-    Eigen::Vector3d damping_Nspm = Eigen::Vector3d::Constant(250.0);
-    Eigen::Vector3d stiffness_Npm = Eigen::Vector3d::Zero();
+    Eigen::Vector3d damping_Ns_per_m = Eigen::Vector3d::Constant(250.0);
+    Eigen::Vector3d stiffness_N_per_m = Eigen::Vector3d::Zero();
     Eigen::Vector3d inertia_kgm2 = Eigen::Vector3d::Constant(5.0);
-    Eigen::Vector3d damping_Nmsprad = Eigen::Vector3d::Constant(20.0);
-    Eigen::Vector3d stiffness_Nmprad = Eigen::Vector3d::Zero();
+    Eigen::Vector3d damping_Nms_per_rad = Eigen::Vector3d::Constant(20.0);
+    Eigen::Vector3d stiffness_Nm_per_rad = Eigen::Vector3d::Zero();
     double v_max_mps = 0.15;       ///< per-axis TCP speed limit in P.
     double omega_max_radps = 0.4;  ///< per-axis TCP rotation speed limit in P.
     AxisMask axes = AxisMask::All();

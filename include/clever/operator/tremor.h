@@ -13,8 +13,8 @@ namespace clever::op {
 class Tremor {
  public:
   struct Params {
-    double std_force_N = 0.0;    ///< Stationary std per force axis (>= 0; 0 = no tremor).
-    double std_torque_Nm = 0.0;  ///< Stationary std per moment axis (>= 0).
+    double force_std_N = 0.0;    ///< Stationary std per force axis (>= 0; 0 = no tremor).
+    double torque_std_Nm = 0.0;  ///< Stationary std per moment axis (>= 0).
     double bandwidth_hz = 5.0;   ///< f_b, > 0 and below half the tick rate.
     /// Throws clever::InputError naming the field and the bound; `dt_s` is the tick period.
     void Validate(double dt_s) const;

@@ -7,7 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "clever/control/platform_controller.h"
+#include "clever/operator/tremor.h"
 #include "clever/sensors/ft_sensor_model.h"
+#include "clever/sensors/platform_velocity_limiter.h"
+#include "clever/sensors/wheel_odometry.h"
 
 namespace clever::scenario {
 
@@ -32,12 +36,6 @@ struct InitialState {
   double gripper_opening_m = 0.03;
 };
 
-struct OdometrySettings {
-  double left_scale = 1.0;  ///< effective/nominal wheel radius ratio (slip, wear)
-  double right_scale = 1.0;
-  double encoder_resolution_rad = 0.0;
-};
-
 struct ArmBridgeSettings {
   double qd_max_radps = 1.0;
   double limit_margin_rad = 0.01;
@@ -45,13 +43,6 @@ struct ArmBridgeSettings {
   /// The servos feed forward the weight of the payload model beyond the arm's own bodies (load
   /// data, as industrial arms are given).
   bool load_feed_forward = true;
-};
-
-struct PlatformSettings {
-  double max_v_lin_mps = 0.5;
-  double max_v_rot_radps = 1.0;
-  double max_a_lin_mps2 = 1.0;
-  double max_a_rot_radps2 = 2.0;
 };
 
 /// Open-loop platform command over a time window (used when no controller drives the platform).
@@ -130,14 +121,8 @@ struct OperatorSegment {
   double phase_timeout_s = 20.0;
 };
 
-struct TremorSettings {
-  double force_std_N = 0.0;
-  double torque_std_Nm = 0.0;
-  double bandwidth_hz = 5.0;
-};
-
 struct OperatorSettings {
-  TremorSettings tremor;
+  op::Tremor::Params tremor;  ///< its visit list reads force_std_N, torque_std_Nm, bandwidth_hz
   std::vector<OperatorSegment> segments;
 };
 
@@ -155,12 +140,11 @@ struct GuidanceSettings {
   double rot_damping_Nms_per_rad = 10.0;
 };
 
+/// The platform controller (equations 10-14): its own Params, read at the same level as `enabled`.
 struct PlatformControlSettings {
+  PlatformControlSettings() { law.r_pref_P = Eigen::Vector2d(0.8, 0.0); }  // the home TCP, about
   bool enabled = true;  ///< false: platform braked (guidance of the arm alone)
-  double g_P_per_s = 1.0;
-  std::vector<double> r_pref_P_m = {0.8, 0.0};  ///< preferred TCP point (x, y) in P
-  double v_lin_max_mps = 0.3;
-  double v_rot_max_radps = 0.6;
+  control::PlatformController::Params law;
 };
 
 struct ShuntingSettings {
@@ -178,9 +162,11 @@ struct ControlSettings {
   ShuntingSettings shunting;
 };
 
+/// The sensor models' own Params; what the model gives (wheel radius, track, sample rates) is filled
+/// in by the runner, the visit lists read the rest.
 struct SensorSettings {
   sensors::FtSensorModel::Params ft;
-  OdometrySettings odometry;
+  sensors::WheelOdometry::Params odometry;
 };
 
 struct LoggingSettings {
@@ -267,7 +253,7 @@ struct Scenario {
   InitialState initial;
   SensorSettings sensors;
   ArmBridgeSettings arm_bridge;
-  PlatformSettings platform;
+  sensors::PlatformVelocityLimiter::Params platform;  ///< the platform's own limits
   ControlSettings control;
   std::vector<PlatformCommandSegment> platform_script;
   std::vector<ArmMotionSegment> arm_script;

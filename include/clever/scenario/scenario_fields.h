@@ -132,7 +132,8 @@ void VisitFields(V& v, sensors::FtSensorModel::Params& s) {
 }
 
 template <class V>
-void VisitFields(V& v, OdometrySettings& s) {
+void VisitFields(V& v, sensors::WheelOdometry::Params& s) {
+  // wheel_radius_m, track_m and update_period_s come from the model and the timestep.
   v.Field("left_scale", s.left_scale, "", "true/nominal left wheel radius (slip, wear)",
           Range(0.5, 1.5));
   v.Field("right_scale", s.right_scale, "", "true/nominal right wheel radius", Range(0.5, 1.5));
@@ -157,14 +158,19 @@ void VisitFields(V& v, ArmBridgeSettings& s) {
 }
 
 template <class V>
-void VisitFields(V& v, PlatformSettings& s) {
-  v.Field("max_v_lin_mps", s.max_v_lin_mps, "m/s", "platform speed limit", Range(0.01, 3));
-  v.Field("max_v_rot_radps", s.max_v_rot_radps, "rad/s", "platform turn rate limit",
+void VisitFields(V& v, sensors::PlatformVelocityLimiter::Params& s) {
+  // tick_period_s is the control period.
+  v.Field("v_lin_max_mps", s.v_lin_max_mps, "m/s", "platform speed limit", Range(0.01, 3));
+  v.Field("v_rot_max_radps", s.v_rot_max_radps, "rad/s", "platform turn rate limit",
           Range(0.01, 5));
-  v.Field("max_a_lin_mps2", s.max_a_lin_mps2, "m/s^2", "platform acceleration limit",
+  v.Field("a_lin_max_mps2", s.a_lin_max_mps2, "m/s^2", "platform acceleration limit",
           Range(0.01, 10));
-  v.Field("max_a_rot_radps2", s.max_a_rot_radps2, "rad/s^2", "platform angular acceleration limit",
+  v.Field("a_rot_max_radps2", s.a_rot_max_radps2, "rad/s^2", "platform angular acceleration limit",
           Range(0.01, 20));
+  v.Renamed("max_v_lin_mps", "v_lin_max_mps");
+  v.Renamed("max_v_rot_radps", "v_rot_max_radps");
+  v.Renamed("max_a_lin_mps2", "a_lin_max_mps2");
+  v.Renamed("max_a_rot_radps2", "a_rot_max_radps2");
 }
 
 template <class V>
@@ -272,7 +278,7 @@ void VisitFields(V& v, OperatorSegment& s) {
 }
 
 template <class V>
-void VisitFields(V& v, TremorSettings& s) {
+void VisitFields(V& v, op::Tremor::Params& s) {
   v.Field("force_std_N", s.force_std_N, "N", "tremor force std; 0 = none", Range(0, 50));
   v.Field("torque_std_Nm", s.torque_std_Nm, "N m", "tremor moment std", Range(0, 10));
   v.Field("bandwidth_hz", s.bandwidth_hz, "Hz", "tremor bandwidth", Range(0.1, 100));
@@ -302,15 +308,22 @@ void VisitFields(V& v, GuidanceSettings& s) {
 }
 
 template <class V>
-void VisitFields(V& v, PlatformControlSettings& s) {
-  v.Field("enabled", s.enabled, "", "false: platform braked, only the arm moves");
+void VisitFields(V& v, control::PlatformController::Params& s) {
   v.Field("g_P_per_s", s.g_P_per_s, "1/s", "platform controller gain g_P (equation 14)",
           Range(0.01, 20));
-  v.Field("r_pref_P_m", s.r_pref_P_m, "m", "preferred TCP point (x, y) in P (equation 9)",
+  v.Field("r_pref_P_m", s.r_pref_P, "m", "preferred TCP point (x, y) in P (equation 9)",
           Range(-3, 3));
+  v.Field("min_abs_r_pref_x_m", s.min_abs_r_pref_x_m, "m",
+          "|r_pref_x| below this is too near the wheel axis (det Phi = r_pref_x)", Range(0.001, 1));
   v.Field("v_lin_max_mps", s.v_lin_max_mps, "m/s", "controller speed limit", Range(0.01, 3));
   v.Field("v_rot_max_radps", s.v_rot_max_radps, "rad/s", "controller turn rate limit",
           Range(0.01, 5));
+}
+
+template <class V>
+void VisitFields(V& v, PlatformControlSettings& s) {
+  v.Field("enabled", s.enabled, "", "false: platform braked, only the arm moves");
+  VisitFields(v, s.law);  // the controller's Params, at this level
 }
 
 template <class V>

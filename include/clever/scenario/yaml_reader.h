@@ -40,6 +40,9 @@ class YamlReader {
     Read(child, Join(key), value, bounds);
   }
 
+  /// A key that a struct no longer has under this name: its use is an error naming the new one.
+  void Renamed(const char* old_key, const char* new_key) const;
+
   /// The reader visits every field a struct can have only when documenting; reading visits what
   /// applies.
   bool documenting() const { return false; }
@@ -67,6 +70,7 @@ class YamlReader {
   void Read(const YAML::Node& n, const std::string& p, bool& v, const Bounds& b);
   void Read(const YAML::Node& n, const std::string& p, std::string& v, const Bounds& b);
   void Read(const YAML::Node& n, const std::string& p, Eigen::Vector3d& v, const Bounds& b);
+  void Read(const YAML::Node& n, const std::string& p, Eigen::Vector2d& v, const Bounds& b);
   void Read(const YAML::Node& n, const std::string& p, std::vector<double>& v, const Bounds& b);
   void Read(const YAML::Node& n, const std::string& p, std::vector<std::string>& v,
             const Bounds& b);

@@ -25,6 +25,7 @@ class YamlWriter {
     Write(value);
   }
   bool documenting() const { return false; }
+  void Renamed(const char*, const char*) const {}
 
   template <class S>
   void WriteStruct(const S& s) {
@@ -44,6 +45,10 @@ class YamlWriter {
   void Write(const Eigen::Vector3d& v) {
     out_ << YAML::Flow << YAML::BeginSeq << ShortestDouble(v[0]) << ShortestDouble(v[1])
          << ShortestDouble(v[2]) << YAML::EndSeq;
+  }
+  void Write(const Eigen::Vector2d& v) {
+    out_ << YAML::Flow << YAML::BeginSeq << ShortestDouble(v[0]) << ShortestDouble(v[1])
+         << YAML::EndSeq;
   }
   void Write(const std::vector<double>& v) {
     out_ << YAML::Flow << YAML::BeginSeq;
@@ -95,6 +100,7 @@ class DocCollector {
   }
   /// Variant structs (e.g. operator segment shapes) list all their fields when documenting.
   bool documenting() const { return true; }
+  void Renamed(const char*, const char*) const {}
 
  private:
   template <class T>
@@ -114,6 +120,8 @@ class DocCollector {
     } else if constexpr (std::is_same_v<T, Eigen::Vector3d>) {
       e << YAML::BeginSeq << ShortestDouble(value[0]) << ShortestDouble(value[1])
         << ShortestDouble(value[2]) << YAML::EndSeq;
+    } else if constexpr (std::is_same_v<T, Eigen::Vector2d>) {
+      e << YAML::BeginSeq << ShortestDouble(value[0]) << ShortestDouble(value[1]) << YAML::EndSeq;
     } else if constexpr (std::is_same_v<T, std::vector<double>>) {
       e << YAML::BeginSeq;
       for (const auto& x : value) e << ShortestDouble(x);
@@ -151,6 +159,10 @@ class DocCollector {
   void Describe(const std::string& p, Eigen::Vector3d& v, const char* u, const char* d,
                 const Bounds& b) {
     Row(p, "[x, y, z]", v, u, d, b);
+  }
+  void Describe(const std::string& p, Eigen::Vector2d& v, const char* u, const char* d,
+                const Bounds& b) {
+    Row(p, "[x, y]", v, u, d, b);
   }
   void Describe(const std::string& p, std::vector<double>& v, const char* u, const char* d,
                 const Bounds& b) {

@@ -9,20 +9,20 @@ namespace clever::sensors {
 
 /// Which limits acted on the last command.
 struct VelocityLimitStatus {
-  bool v_lin = false;  ///< |v_lin| clamped to max_v_lin_mps.
-  bool v_rot = false;  ///< |v_rot| clamped to max_v_rot_radps.
-  bool a_lin = false;  ///< Change of v_lin clamped to max_a_lin_mps2 * tick_period_s.
-  bool a_rot = false;  ///< Change of v_rot clamped to max_a_rot_radps2 * tick_period_s.
+  bool v_lin = false;  ///< |v_lin| clamped to v_lin_max_mps.
+  bool v_rot = false;  ///< |v_rot| clamped to v_rot_max_radps.
+  bool a_lin = false;  ///< Change of v_lin clamped to a_lin_max_mps2 * tick_period_s.
+  bool a_rot = false;  ///< Change of v_rot clamped to a_rot_max_radps2 * tick_period_s.
   bool any() const { return v_lin || v_rot || a_lin || a_rot; }
 };
 
 class PlatformVelocityLimiter {
  public:
   struct Params {
-    double max_v_lin_mps = 0.5;     ///< > 0 (infinity allowed: no bound)
-    double max_v_rot_radps = 1.0;   ///< > 0
-    double max_a_lin_mps2 = 1.0;    ///< > 0
-    double max_a_rot_radps2 = 2.0;  ///< > 0
+    double v_lin_max_mps = 0.5;     ///< > 0 (infinity allowed: no bound)
+    double v_rot_max_radps = 1.0;   ///< > 0
+    double a_lin_max_mps2 = 1.0;    ///< > 0
+    double a_rot_max_radps2 = 2.0;  ///< > 0
     double tick_period_s = 0.25;    ///< Time between Limit() calls (> 0); 0.25 s is f_c = 4 Hz.
     /// Throws clever::InputError naming the field and the bound.
     void Validate() const;
