@@ -61,3 +61,18 @@ if(TARGET clever)
                                     $<TARGET_FILE:clever>)
   set_tests_properties(slurm_sweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
+# `cmake --install` into a temporary prefix, then the installed `clever` and a find_package(clever) consumer
+# with the source tree out of reach (tests/install/install_test.sh). Not in the sanitizer tree: its libraries
+# need -fsanitize in the consumer too.
+if(TARGET clever AND NOT CLEVER_SANITIZE)
+  add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_SOURCE_DIR}
+                                     ${PROJECT_BINARY_DIR} ${CMAKE_COMMAND})
+  set_tests_properties(install PROPERTIES LABELS install TIMEOUT 300)
+endif()
+# Every layer's #include lines against README.md's "What is where" table, and the checker's own self-test.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layers.includes COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_includes.py
+                                      ${PROJECT_SOURCE_DIR})
+add_test(NAME layers.check_includes_selftest
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_includes_test.py)
+set_tests_properties(layers.includes layers.check_includes_selftest PROPERTIES LABELS layers TIMEOUT 60)
