@@ -24,6 +24,7 @@ option(CLEVER_WITH_RENDER "Build the OSMesa off-screen renderer" ON)
 option(CLEVER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 include(cmake/CleverWarnings.cmake)
+include(cmake/CleverInstall.cmake)
 
 find_package(mujoco 2.2 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -38,12 +39,10 @@ if(CLEVER_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Paths baked into the binaries so `clever` finds models and tools from any working directory.
-set(CLEVER_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
-
 configure_file(cmake/build_info.h.in ${PROJECT_BINARY_DIR}/generated/clever/build_info.h @ONLY)
 add_subdirectory(src)
 add_subdirectory(tools)
+clever_install_package()
 
 if(CLEVER_BUILD_TESTS)
   enable_testing()

@@ -12,7 +12,6 @@ clever_add_layer(runner      DEPS clever::sim clever::control clever::calibratio
                                   clever::scenario nlohmann_json::nlohmann_json)
 clever_add_layer(sweep       DEPS clever::scenario nlohmann_json::nlohmann_json)
 if(CLEVER_WITH_RENDER)
-  find_package(PkgConfig REQUIRED)
-  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  clever_find_pkg(OSMESA osmesa)  # cmake/CleverInstall.cmake: found again by cleverConfig.cmake
   clever_add_layer(render    DEPS clever::core clever::runner mujoco::mujoco PkgConfig::OSMESA)
 endif()

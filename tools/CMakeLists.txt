@@ -9,5 +9,5 @@ if(_cli_srcs)
   endif()
   target_compile_definitions(clever PRIVATE CLEVER_VERSION="${PROJECT_VERSION}")
   clever_set_warnings(clever)
-  install(TARGETS clever RUNTIME DESTINATION bin)
+  install(TARGETS clever RUNTIME DESTINATION bin)  # bin/, fixed: DataRoot() finds ../share/clever
 endif()

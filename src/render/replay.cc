@@ -8,7 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "clever/build_info.h"
+#include "clever/core/data_root.h"
 #include "clever/core/error.h"
 #include "clever/scenario/scenario_loader.h"
 
@@ -42,19 +42,26 @@ std::string FindModel(const fs::path& run_dir, const std::string& resolved_yaml,
     throw InputError(summary_path.string(), 0, "", std::string("not valid JSON: ") + e.what());
   }
   std::vector<std::string> tried;
-  // A relative path is relative to where the run was started: usually here or the source tree.
-  const auto relative_to_here_or_source = [&tried](const fs::path& p) -> std::string {
+  // A relative path is relative to where the run was started: usually here or clever's data
+  // directory (DataRoot(): the source tree's models/ and scenarios/, or PREFIX/share/clever when
+  // installed).
+  const auto relative_to_here_or_data = [&tried](const fs::path& p) -> std::string {
     if (fs::exists(p)) return fs::absolute(p).string();
     tried.push_back(p.string());
     if (p.is_absolute()) return "";
-    const fs::path in_source = fs::path(CLEVER_SOURCE_ROOT) / p;
-    if (fs::exists(in_source)) return in_source.string();
-    tried.push_back(in_source.string());
+    fs::path in_data;
+    try {
+      in_data = DataRoot() / p;
+    } catch (const std::exception&) {
+      return "";  // no data directory: the message lists what was tried
+    }
+    if (fs::exists(in_data)) return in_data.string();
+    tried.push_back(in_data.string());
     return "";
   };
   const std::string model = summary.value("model", "");
   if (!model.empty()) {
-    const std::string found = relative_to_here_or_source(model);
+    const std::string found = relative_to_here_or_data(model);
     if (!found.empty()) return found;
   }
   const std::string scenario_file = summary.value("scenario_file", "");
@@ -68,7 +75,7 @@ std::string FindModel(const fs::path& run_dir, const std::string& resolved_yaml,
     const fs::path p = fs::path(relative).is_absolute()
                            ? fs::path(relative)
                            : fs::path(scenario_file).parent_path() / relative;
-    const std::string found = relative_to_here_or_source(p);
+    const std::string found = relative_to_here_or_data(p);
     if (!found.empty()) return found;
   }
   std::string list;

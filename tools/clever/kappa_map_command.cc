@@ -5,8 +5,8 @@
 #include <iostream>
 #include <string>
 
-#include "clever/build_info.h"
 #include "clever/control/intention.h"
+#include "clever/core/data_root.h"
 #include "clever/core/error.h"
 #include "clever/runner/trajectory_log.h"
 
@@ -50,7 +50,7 @@ int RunKappaMap(const KappaMapOptions& o) {
   const auto parent = std::filesystem::path(csv_path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
   runner::WriteFileAtomically(csv_path, csv);
-  const std::string plot = std::string(CLEVER_SOURCE_ROOT) + "/tools/plot-kappa";
+  const std::string plot = (DataRoot() / "tools" / "plot-kappa").string();
   const std::string cmd = "'" + plot + "' '" + csv_path + "' --rho " +
                           std::to_string(o.rho_per_N2m) + " --epsilon " +
                           std::to_string(o.epsilon_N2m) + " --out '" + o.out + ".png'";

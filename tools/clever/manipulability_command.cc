@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include "clever/build_info.h"
 #include "clever/control/manipulability_map.h"
+#include "clever/core/data_root.h"
 #include "clever/runner/trajectory_log.h"
 #include "clever/sim/arm_chain.h"
 #include "clever/sim/clever_sim.h"
@@ -43,7 +43,7 @@ CLI::App* AddManipulabilityCommand(CLI::App* app, ManipulabilityOptions* o) {
 
 int RunManipulability(const ManipulabilityOptions& o) {
   const std::string model =
-      o.model.empty() ? std::string(CLEVER_SOURCE_ROOT) + "/models/clever.xml" : o.model;
+      o.model.empty() ? (DataRoot() / "models" / "clever.xml").string() : o.model;
   sim::CleverSim sim(model, 0.0);
   const control::SerialChain chain = sim::BuildArmChain(sim);
   const sim::ArmVector q_home = sim.HomeArmQ();
@@ -112,7 +112,7 @@ int RunManipulability(const ManipulabilityOptions& o) {
   report("proposed preferred point", best, "--propose");
   report("best on the platform's axis (y = 0)", best_on_axis, "--axis");
   proposal += " --margin " + std::to_string(o.margin_m);
-  const std::string cmd = "'" + std::string(CLEVER_SOURCE_ROOT) + "/tools/plot-manipulability' '" +
+  const std::string cmd = "'" + (DataRoot() / "tools" / "plot-manipulability").string() + "' '" +
                           csv_path + "' --home " + std::to_string(X_P_tool.p.x()) + "," +
                           std::to_string(X_P_tool.p.y()) + proposal + " --x-min " +
                           std::to_string(o.proposal_x_min_m) + " --out '" + o.out + ".png'";

@@ -11,14 +11,14 @@
 #include <stdexcept>
 #include <vector>
 
-#include "clever/build_info.h"
+#include "clever/core/data_root.h"
 
 extern char** environ;
 
 namespace clever::cli {
 
 std::string PlotRun(const std::string& run_dir) {
-  const std::string tool = std::string(CLEVER_SOURCE_ROOT) + "/tools/plot";
+  const std::string tool = (DataRoot() / "tools" / "plot").string();
   std::vector<std::string> args = {tool, run_dir, "--format", "png,svg"};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());

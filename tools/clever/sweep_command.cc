@@ -9,7 +9,7 @@
 #include <iostream>
 #include <thread>
 
-#include "clever/build_info.h"
+#include "clever/core/data_root.h"
 #include "clever/core/error.h"
 #include "clever/scenario/field_visit.h"
 #include "clever/sweep/collect.h"
@@ -83,8 +83,7 @@ int RunPlot(const SweepOptions& o) {
   CheckName("--x", o.plot_x, t.parameters);
   if (!o.plot_y.empty()) CheckName("--y", o.plot_y, t.parameters);
   const char* env = std::getenv("CLEVER_PLOT_SWEEP");
-  const std::string script =
-      env != nullptr ? env : (fs::path(CLEVER_SOURCE_ROOT) / "tools" / "plot-sweep").string();
+  const std::string script = env != nullptr ? env : (DataRoot() / "tools" / "plot-sweep").string();
   std::string out = o.plot_out;
   if (out.empty()) {
     std::string stem = "plot_" + o.plot_metric + "_over_" + o.plot_x;
