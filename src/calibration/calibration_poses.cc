@@ -1,7 +1,9 @@
 #include "clever/calibration/calibration_poses.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <string>
 
@@ -28,6 +30,7 @@ std::vector<Eigen::Vector3d> Layout(const Eigen::Vector3d& a, int centre, int an
   const Eigen::Vector3d e1 = helper.cross(a).normalized();
   const Eigen::Vector3d e2 = a.cross(e1);
   std::vector<Eigen::Vector3d> d;
+  d.reserve(static_cast<std::size_t>(std::max(0, centre + ring + antipode)));
   for (int i = 0; i < centre; ++i) d.push_back(a);
   for (int k = 0; k < ring; ++k) {
     const double azimuth_rad = 2.0 * kPi * k / ring;

@@ -11,7 +11,7 @@ namespace fs = std::filesystem;
 fs::path DataRoot() {
   const char* env = std::getenv("CLEVER_DATA_DIR");
   if (env != nullptr && *env != '\0') {
-    const fs::path dir(env);
+    fs::path dir(env);
     if (!fs::is_directory(dir / "models")) {
       throw std::runtime_error(
           "CLEVER_DATA_DIR is '" + dir.string() +
@@ -23,7 +23,7 @@ fs::path DataRoot() {
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (ec) throw std::runtime_error("cannot read /proc/self/exe: " + ec.message());
   // PREFIX/bin/clever -> PREFIX/share/clever; BUILD/tools/clever -> BUILD/share/clever.
-  const fs::path dir = exe.parent_path().parent_path() / "share" / "clever";
+  fs::path dir = exe.parent_path().parent_path() / "share" / "clever";
   if (!fs::is_directory(dir / "models")) {
     throw std::runtime_error(
         "cannot find clever's data: " + (dir / "models").string() + " (from " + exe.string() +
