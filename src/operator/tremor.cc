@@ -18,7 +18,7 @@ void Tremor::Params::Validate(double dt_s) const {
   }
 }
 
-Tremor::Tremor(const Params& params, double dt_s, Rng rng) : params_(params), rng_(std::move(rng)) {
+Tremor::Tremor(const Params& params, double dt_s, Rng rng) : params_(params), rng_(rng) {
   params_.Validate(dt_s);
   a_ = std::exp(-2.0 * kPi * params_.bandwidth_hz * dt_s);
 }

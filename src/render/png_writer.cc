@@ -130,7 +130,7 @@ PngWriter::PngWriter(std::string directory, int width, int height, std::string p
 std::string PngWriter::Write(const std::vector<std::uint8_t>& rgb_top_down) {
   char name[32];
   std::snprintf(name, sizeof(name), "%05d.png", count_);
-  const std::string path = (std::filesystem::path(directory_) / (prefix_ + name)).string();
+  std::string path = (std::filesystem::path(directory_) / (prefix_ + name)).string();
   WriteFile(path, width_, height_, rgb_top_down);
   ++count_;
   return path;

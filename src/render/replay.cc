@@ -61,7 +61,7 @@ std::string FindModel(const fs::path& run_dir, const std::string& resolved_yaml,
   };
   const std::string model = summary.value("model", "");
   if (!model.empty()) {
-    const std::string found = relative_to_here_or_data(model);
+    std::string found = relative_to_here_or_data(model);
     if (!found.empty()) return found;
   }
   const std::string scenario_file = summary.value("scenario_file", "");
@@ -75,7 +75,7 @@ std::string FindModel(const fs::path& run_dir, const std::string& resolved_yaml,
     const fs::path p = fs::path(relative).is_absolute()
                            ? fs::path(relative)
                            : fs::path(scenario_file).parent_path() / relative;
-    const std::string found = relative_to_here_or_data(p);
+    std::string found = relative_to_here_or_data(p);
     if (!found.empty()) return found;
   }
   std::string list;
