@@ -70,7 +70,7 @@ void FtSensorModel::Params::Validate() const {
 
 FtSensorModel::FtSensorModel(const Params& params, Rng rng)
     : params_(params),
-      rng_(std::move(rng)),
+      rng_(rng),
       filter_on_(params.lowpass_cutoff_hz > 0.0),
       filters_(MakeFilters(params)) {}
 
