@@ -8,8 +8,7 @@ clever_add_layer(operator    DEPS clever::core)
 clever_add_layer(skills      DEPS clever::core clever::calibration)
 clever_add_layer(perception  DEPS clever::core nanoflann::nanoflann)
 # Debian's libsndfile1-dev ships a pkg-config file only (no CMake config).
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+clever_find_pkg(SNDFILE sndfile)
 clever_add_layer(audio       DEPS clever::core PkgConfig::SNDFILE)
 clever_add_layer(sim         DEPS clever::core clever::sensors clever::control mujoco::mujoco)
 clever_add_layer(scenario    DEPS clever::core clever::control clever::sensors clever::operator yaml-cpp)
@@ -17,6 +16,6 @@ clever_add_layer(runner      DEPS clever::sim clever::control clever::calibratio
                                   clever::scenario nlohmann_json::nlohmann_json)
 clever_add_layer(sweep       DEPS clever::scenario nlohmann_json::nlohmann_json)
 if(CLEVER_WITH_RENDER)
-  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  clever_find_pkg(OSMESA osmesa)  # cmake/CleverInstall.cmake: found again by cleverConfig.cmake
   clever_add_layer(render    DEPS clever::core clever::runner mujoco::mujoco PkgConfig::OSMESA)
 endif()
