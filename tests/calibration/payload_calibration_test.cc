@@ -104,7 +104,7 @@ TEST(PayloadCalibration, FewerThanThreeOrientationsAreRefusedWithHowManyToAdd) {
   const auto two =
       ExactSamples(truth, {GripperDownHome(), GripperDownHome() * Rot(1.0, {1, 0, 0})});
   EXPECT_THAT(
-      [&] { CalibratePayload(two); },
+      [&] { (void)CalibratePayload(two); },
       ThrowsMessage<InputError>(HasSubstr("needs at least 3 orientations, got 2: add 1 more with a "
                                           "different gravity direction in the sensor frame")));
 }
@@ -115,7 +115,7 @@ TEST(PayloadCalibration, OrientationsTurnedOnlyAboutTheVerticalAreRefusedBecause
   std::vector<Eigen::Matrix3d> yaws;
   for (int k = 0; k < 4; ++k) yaws.push_back(Rot(k * kPi / 2.0, kWorldUp) * GripperDownHome());
   const auto samples = ExactSamples(Payload(1.0, {0, 0, 0.1}), yaws);
-  EXPECT_THAT([&] { CalibratePayload(samples); },
+  EXPECT_THAT([&] { (void)CalibratePayload(samples); },
               ThrowsMessage<InputError>(
                   AllOf(HasSubstr("the 4 orientations keep gravity within 0.0 deg of one "
                                   "direction in the sensor frame, (0.000, 0.000, 1.000)"),
@@ -130,7 +130,7 @@ TEST(PayloadCalibration, ThreeOrientationsWithOnlyTwoGravityDirectionsAreRefused
   const Eigen::Matrix3d tilted = GripperDownHome() * Rot(kPi / 2.0, {1, 0, 0});
   const auto samples = ExactSamples(Payload(1.0, {0, 0, 0.1}),
                                     {GripperDownHome(), tilted, Rot(0.8, kWorldUp) * tilted});
-  EXPECT_THAT([&] { CalibratePayload(samples); },
+  EXPECT_THAT([&] { (void)CalibratePayload(samples); },
               ThrowsMessage<InputError>(
                   AllOf(HasSubstr("the 3 orientations leave gravity in one plane in the "
                                   "sensor frame (normal (1.000, 0.000, 0.000))"),
@@ -159,7 +159,7 @@ TEST(PayloadCalibration, ReadingsInTheOppositeSignConventionAreRefused) {
     s.reading_S.force_N = -s.reading_S.force_N;
     s.reading_S.torque_Nm = -s.reading_S.torque_Nm;
   }
-  EXPECT_THAT([&] { CalibratePayload(samples); },
+  EXPECT_THAT([&] { (void)CalibratePayload(samples); },
               ThrowsMessage<InputError>(
                   AllOf(HasSubstr("estimated mass -1 kg"), HasSubstr("opposite sign convention"))));
 }
@@ -168,7 +168,7 @@ TEST(PayloadCalibration, ANonRotationIsRefusedWithItsIndex) {
   auto samples =
       ExactSamples(Payload(1.0, {0, 0, 0.1}), DefaultCalibrationOrientations(GripperDownHome()));
   samples[2].R_WS(0, 0) = 2.0;
-  EXPECT_THAT([&] { CalibratePayload(samples); },
+  EXPECT_THAT([&] { (void)CalibratePayload(samples); },
               ThrowsMessage<InputError>(HasSubstr("calibration sample 2: R_WS is not a rotation")));
 }
 
@@ -209,7 +209,7 @@ TEST(MassOnlyCalibration, TwoNonParallelGravityDirectionsAreTheMinimumAndSolveEx
 TEST(MassOnlyCalibration, OneOrientationIsRefusedWithTheMinimum) {
   const PayloadParams truth = Payload(1.0, {0, 0, 0.1});
   EXPECT_THAT(
-      [&] { CalibrateMassOnly(ExactSamples(truth, {GripperDownHome()}), BiasOf(truth)); },
+      [&] { (void)CalibrateMassOnly(ExactSamples(truth, {GripperDownHome()}), BiasOf(truth)); },
       ThrowsMessage<InputError>(HasSubstr("needs at least 2 orientations with non-parallel gravity "
                                           "directions in the sensor frame, got 1")));
 }
@@ -218,7 +218,7 @@ TEST(MassOnlyCalibration, ParallelGravityDirectionsAreRefused) {
   const PayloadParams truth = Payload(1.0, {0, 0, 0.1});
   const auto samples =
       ExactSamples(truth, {GripperDownHome(), Rot(1.2, kWorldUp) * GripperDownHome()});
-  EXPECT_THAT([&] { CalibrateMassOnly(samples, BiasOf(truth)); },
+  EXPECT_THAT([&] { (void)CalibrateMassOnly(samples, BiasOf(truth)); },
               ThrowsMessage<InputError>(
                   AllOf(HasSubstr("keep gravity within 0.0 deg of (0.000, 0.000, 1.000)"),
                         HasSubstr("centre of gravity along that axis is undetermined"))));
