@@ -63,3 +63,14 @@ if(TARGET clever)
                                     $<TARGET_FILE:clever>)
   set_tests_properties(slurm_sweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
+# The documentation's runnable commands (README.md, scenarios/README.md, docs/*.md), in the order
+# written, from a fresh work directory; fails on a failing command, a missing output the docs name
+# or an unmarked shell block (tools/check-docs). Release tree only, with the end-to-end tests.
+if(TARGET clever AND CLEVER_BUILD_E2E AND CLEVER_WITH_RENDER)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME docs COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check-docs
+                               --source ${PROJECT_SOURCE_DIR} --build ${PROJECT_BINARY_DIR})
+    set_tests_properties(docs PROPERTIES LABELS docs TIMEOUT 600 RUN_SERIAL TRUE)
+  endif()
+endif()

@@ -9,24 +9,13 @@
 #include <utility>
 
 #include "clever/core/error.h"
+#include "clever/core/number_format.h"
 #include "clever/sim/clever_sim.h"
 
 namespace clever::render {
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr Rgba kOperatorRgba{0.9f, 0.1f, 0.1f, 1.0f};
-constexpr Rgba kUserRgba{0.1f, 0.8f, 0.2f, 1.0f};
-constexpr Rgba kPreferredRgba{1.0f, 0.85f, 0.0f, 1.0f};
-constexpr Rgba kPlatformTrailRgba{0.1f, 0.35f, 1.0f, 1.0f};
-constexpr Rgba kTcpTrailRgba{1.0f, 0.5f, 0.0f, 1.0f};
-
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
 
 /// `dir/video.mp4` -> `dir/video.partial.mp4`.
 std::string PartialName(const std::string& path) {
@@ -128,8 +117,8 @@ FrameQuantities QuantitiesFrom(const runner::FrameContext& f) {
 
 // --- OverlayBuilder ---
 
-OverlayBuilder::OverlayBuilder(const mjModel* m, const OverlaySwitches& switches)
-    : switches_(switches) {
+OverlayBuilder::OverlayBuilder(const mjModel* m, const OverlaySwitches& switches, std::string title)
+    : switches_(switches), title_(std::move(title)) {
   base_body_ = mj_name2id(m, mjOBJ_BODY, "base");
   tcp_site_ = mj_name2id(m, mjOBJ_SITE, "tcp");
   if (base_body_ < 0 || tcp_site_ < 0) {
@@ -156,23 +145,32 @@ Overlay OverlayBuilder::Build(const mjData* d, const FrameQuantities& q) const {
   const Eigen::Vector3d p_tcp_W(d->site_xpos + 3 * tcp_site_);
   const double* pb = d->xpos + 3 * base_body_;
   if (switches_.arrows) {
+    // P turns with the platform's true yaw, as drawn (heading of the base body's x axis).
+    const double* R = d->xmat + 9 * base_body_;
+    const double yaw = std::atan2(R[3], R[0]);
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    const Eigen::Vector3d& f = q.user_force_P;
+    const Eigen::Vector3d user_W(c * f.x() - s * f.y(), s * f.x() + c * f.y(), f.z());
+    // Both arrows start at the TCP, moved apart sideways (horizontally, across the first force;
+    // across the platform's heading when that force is about vertical) so that neither hides
+    // the other, from above or from the side.
+    const Eigen::Vector3d& lead =
+        q.has_operator && q.operator_force_W.norm() > 1e-6 ? q.operator_force_W : user_W;
+    Eigen::Vector3d across = Eigen::Vector3d::UnitZ().cross(lead);
+    if (across.norm() < 0.2 * lead.norm() || across.norm() < 1e-9) across = {-s, c, 0.0};
+    across.normalize();
     if (q.has_operator) {
       Arrow a;
-      a.from_W = p_tcp_W;
+      a.from_W = p_tcp_W + kArrowOffset_m * across;
       a.vector_W = q.operator_force_W;
-      a.rgba = kOperatorRgba;
+      a.rgba = OverlayColours::kOperatorForce;
       o.arrows.push_back(a);
     }
     if (q.has_control) {
-      // P turns with the platform's true yaw, as drawn (heading of the base body's x axis).
-      const double* R = d->xmat + 9 * base_body_;
-      const double yaw = std::atan2(R[3], R[0]);
-      const double c = std::cos(yaw), s = std::sin(yaw);
-      const Eigen::Vector3d& f = q.user_force_P;
       Arrow a;
-      a.from_W = p_tcp_W;
-      a.vector_W = Eigen::Vector3d(c * f.x() - s * f.y(), s * f.x() + c * f.y(), f.z());
-      a.rgba = kUserRgba;
+      a.from_W = p_tcp_W - kArrowOffset_m * across;
+      a.vector_W = user_W;
+      a.rgba = OverlayColours::kUserForce;
       o.arrows.push_back(a);
     }
   }
@@ -180,35 +178,48 @@ Overlay OverlayBuilder::Build(const mjData* d, const FrameQuantities& q) const {
     Marker m;
     m.pos_W = Eigen::Vector3d(q.pref_W.x(), q.pref_W.y(), 0.03);
     m.radius_m = 0.03;
-    m.rgba = kPreferredRgba;
+    m.rgba = OverlayColours::kPreferredPoint;
     o.markers.push_back(m);
   }
   if (switches_.trails) {
     Polyline platform;
     platform.points_W = platform_trail_.points_W();
     platform.points_W.emplace_back(pb[0], pb[1], kTrailHeight_m);
-    platform.rgba = kPlatformTrailRgba;
+    platform.rgba = OverlayColours::kPlatformTrail;
     platform.width_m = 0.02;
     Polyline tcp;
     tcp.points_W = tcp_trail_.points_W();
     tcp.points_W.emplace_back(p_tcp_W.x(), p_tcp_W.y(), kTrailHeight_m);
-    tcp.rgba = kTcpTrailRgba;
+    tcp.rgba = OverlayColours::kTcpTrail;
     tcp.width_m = 0.02;
     o.polylines = {platform, tcp};
   }
   if (switches_.text) {
-    o.text_lines.push_back("t      " + Fixed(q.t_s, 2) + " s");
+    // Fixed decimals, so that the panel does not jump from frame to frame; never "-0.000".
+    if (!title_.empty()) o.text_lines.push_back(title_);
+    o.text_lines.push_back("t      " + FormatFixed(q.t_s, 2) + " s");
     if (q.has_control) {
       o.text_lines.push_back("mode   " + ModeName(q.mode));
-      o.text_lines.push_back("kappa  " + Fixed(q.kappa, 2));
-      o.text_lines.push_back("v_lin  " + Fixed(q.v_lin_mps, 3) + " m/s");
-      o.text_lines.push_back("v_rot  " + Fixed(q.v_rot_radps, 3) + " rad/s");
+      o.text_lines.push_back("kappa  " + FormatFixed(q.kappa, 2));
+      o.text_lines.push_back("v_lin  " + FormatFixed(q.v_lin_mps, 3) + " m/s");
+      o.text_lines.push_back("v_rot  " + FormatFixed(q.v_rot_radps, 3) + " rad/s");
     }
-    // Arrow labels at the TCP would overlap: the magnitudes go here, named by colour.
+    // Arrow labels at the TCP would overlap: the magnitudes go here, the colours in the legend.
     if (switches_.arrows && q.has_operator)
-      o.text_lines.push_back("F_op   " + Fixed(q.operator_force_W.norm(), 1) + " N (red)");
+      o.text_lines.push_back("F_op   " + FormatFixed(q.operator_force_W.norm(), 1) + " N");
     if (switches_.arrows && q.has_control)
-      o.text_lines.push_back("F_user " + Fixed(q.user_force_P.norm(), 1) + " N (green)");
+      o.text_lines.push_back("F_user " + FormatFixed(q.user_force_P.norm(), 1) + " N");
+    if (switches_.arrows && q.has_operator)
+      o.legend.push_back({"F_op: operator force", OverlayColours::kOperatorForce});
+    if (switches_.arrows && q.has_control)
+      o.legend.push_back({"F_user: estimated user force", OverlayColours::kUserForce});
+    if (switches_.preferred && q.has_control)
+      o.legend.push_back({"preferred point", OverlayColours::kPreferredPoint});
+    if (switches_.trails) {
+      o.legend.push_back({"platform trail", OverlayColours::kPlatformTrail});
+      o.legend.push_back({"TCP trail", OverlayColours::kTcpTrail});
+    }
+    o.scale_bar_m = kScaleBar_m;
   }
   return o;
 }
@@ -279,7 +290,7 @@ void RunRecorder::AddState(const mjModel* m, const mjData* d, const FrameQuantit
   if (finished_) throw RunError("RunRecorder::AddState after Finish()");
   if (!renderer_) {
     CheckCamera(m, options_.render.camera);
-    overlay_ = std::make_unique<OverlayBuilder>(m, options_.overlays);
+    overlay_ = std::make_unique<OverlayBuilder>(m, options_.overlays, options_.title);
     renderer_ = std::make_unique<SceneRenderer>(m, options_.render);
     model_ = m;
   } else if (m != model_) {

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "clever/core/error.h"
+#include "clever/core/number_format.h"
 
 namespace clever::render {
 namespace {
@@ -154,14 +155,16 @@ void SceneRenderer::UpdateCamera(const mjData* data) {
   }
   camera_.type = mjCAMERA_FREE;
   if (cam.kind == CameraMode::Kind::kFollow) {
-    for (int i = 0; i < 3; ++i) camera_.lookat[i] = target[i];
-    camera_.lookat[2] += cam.lookat_height_m;
+    camera_.lookat[0] = target[0] + cam.lookat_forward_m * std::cos(yaw_rad);
+    camera_.lookat[1] = target[1] + cam.lookat_forward_m * std::sin(yaw_rad);
+    camera_.lookat[2] = target[2] + cam.lookat_height_m;
     camera_.distance = cam.distance_m;
-    camera_.azimuth = yaw_rad * kRadToDeg;  // the camera looks along the body's heading
+    // The camera's view direction: the body's heading turned by the offset.
+    camera_.azimuth = yaw_rad * kRadToDeg + cam.azimuth_offset_deg;
     camera_.elevation = cam.elevation_deg;
   } else {
-    camera_.lookat[0] = target[0];
-    camera_.lookat[1] = target[1];
+    camera_.lookat[0] = target[0] + cam.lookat_forward_m * std::cos(yaw_rad);
+    camera_.lookat[1] = target[1] + cam.lookat_forward_m * std::sin(yaw_rad);
     camera_.lookat[2] = 0.0;
     camera_.distance = kTopDistance_m;
     camera_.azimuth = 90.0;  // with elevation -90: image up is world +y, image right is world +x
@@ -193,14 +196,7 @@ void SceneRenderer::Render(const mjData* data, const Overlay& overlay,
 
   const mjrRect viewport{0, 0, settings_.width, settings_.height};
   mjr_render(viewport, &scene_, &context_);
-  if (overlay.show_text && !overlay.text_lines.empty()) {
-    std::string text;
-    for (const std::string& line : overlay.text_lines) {
-      if (!text.empty()) text += '\n';
-      text += line;
-    }
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, text.c_str(), nullptr, &context_);
-  }
+  DrawPanels(overlay, viewport);
   mjr_readPixels(rows_bottom_up_.data(), nullptr, viewport, &context_);
 
   const std::size_t row = static_cast<std::size_t>(settings_.width) * 3;
@@ -208,6 +204,74 @@ void SceneRenderer::Render(const mjData* data, const Overlay& overlay,
   rgb_top_down->resize(row * h);
   for (std::size_t y = 0; y < h; ++y) {
     std::memcpy(rgb_top_down->data() + y * row, rows_bottom_up_.data() + (h - 1 - y) * row, row);
+  }
+}
+
+double SceneRenderer::top_pixels_per_m() const {
+  if (settings_.camera.kind != CameraMode::Kind::kTop) return 0.0;
+  return settings_.height / (2.0 * settings_.camera.half_extent_m);
+}
+
+void SceneRenderer::DrawPanels(const Overlay& overlay, const mjrRect& viewport) {
+  if (!overlay.show_text) return;
+  if (!overlay.text_lines.empty()) {
+    std::string text;
+    for (const std::string& line : overlay.text_lines) {
+      if (!text.empty()) text += '\n';
+      text += line;
+    }
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, text.c_str(), nullptr, &context_);
+  }
+  const auto text_width = [this](const std::string& text) {
+    int w = 0;
+    for (const char ch : text) {
+      const int c = static_cast<unsigned char>(ch);
+      if (c < 127) w += context_.charWidth[c];
+    }
+    return w;
+  };
+  const int pad = 4;
+  const int row = context_.charHeight + 2 * pad;
+  // Legend, top right: a swatch of each colour and its meaning in white on a dark backing, one
+  // entry a line (mjr_label centres its text: each label's box is as wide as its text).
+  int width = 0;
+  for (const LegendEntry& e : overlay.legend) width = std::max(width, text_width(e.label));
+  const int swatch = context_.charHeight;
+  const int line = context_.charHeight + pad;
+  const int n = static_cast<int>(overlay.legend.size());
+  const int backing_w = swatch + width + 4 * pad;
+  const int left = viewport.width - backing_w;
+  const int top = viewport.height;
+  if (n > 0) {
+    const mjrRect backing{left, top - n * line - 2 * pad, backing_w, n * line + 2 * pad};
+    mjr_rectangle(backing, 0.0f, 0.0f, 0.0f, 0.5f);
+  }
+  for (int i = 0; i < n; ++i) {
+    const LegendEntry& e = overlay.legend[static_cast<std::size_t>(i)];
+    const int bottom = top - pad - (i + 1) * line;
+    const mjrRect box{left + pad, bottom + pad / 2, swatch, swatch - pad};
+    mjr_rectangle(box, e.rgba[0], e.rgba[1], e.rgba[2], 1.0f);
+    const mjrRect text{left + 2 * pad + swatch, bottom, text_width(e.label) + pad, line};
+    mjr_label(text, mjFONT_NORMAL, e.label.c_str(), 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 1.0f, 1.0f,
+              &context_);
+  }
+  // Scale bar (top camera): a black bar with white ends on a light backing, bottom right.
+  const double px_per_m = top_pixels_per_m();
+  if (overlay.scale_bar_m > 0 && px_per_m > 0) {
+    const int bar = static_cast<int>(std::lround(overlay.scale_bar_m * px_per_m));
+    const std::string label = FormatQuantity(overlay.scale_bar_m, "m");
+    const int box_w = std::max(bar, text_width(label)) + 4 * pad;
+    const mjrRect box{viewport.width - box_w - pad, pad, box_w, row + 4 * pad};
+    mjr_rectangle(box, 1.0f, 1.0f, 1.0f, 0.8f);
+    const mjrRect bar_rect{box.left + (box_w - bar) / 2, box.bottom + pad, bar, pad + 2};
+    mjr_rectangle(bar_rect, 0.0f, 0.0f, 0.0f, 1.0f);
+    const mjrRect left_tick{bar_rect.left, bar_rect.bottom, 2, 3 * pad};
+    const mjrRect right_tick{bar_rect.left + bar - 2, bar_rect.bottom, 2, 3 * pad};
+    mjr_rectangle(left_tick, 0.0f, 0.0f, 0.0f, 1.0f);
+    mjr_rectangle(right_tick, 0.0f, 0.0f, 0.0f, 1.0f);
+    const mjrRect text_rect{box.left, bar_rect.bottom + 3 * pad, box_w, row};
+    mjr_label(text_rect, mjFONT_NORMAL, label.c_str(), 1.0f, 1.0f, 1.0f, 0.0f, 0.0f, 0.0f, 0.0f,
+              &context_);
   }
 }
 

@@ -56,9 +56,9 @@ TEST_F(RenderCli, RunPrintsTheEffectiveFrameRateAndTheWallTime) {
   const auto r = RunClever("run " + kDemo + " --set duration_s=2 --set expect=[] --out " +
                            Out("run") + " --video " + Out("v.mp4") + " --size 320x240");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("61 frames 320x240 at 30.30 fps (a frame every 33 ticks"));
-  EXPECT_THAT(r.output, HasSubstr("nearest whole number of ticks to the asked 30.00 fps"));
-  EXPECT_THAT(r.output, HasSubstr("with rendering: 2.000 s simulated in"));
+  EXPECT_THAT(r.output, HasSubstr("61 frames 320x240 at 30.3 fps (a frame every 33 ticks"));
+  EXPECT_THAT(r.output, HasSubstr("nearest whole number of ticks to the asked 30.0 fps"));
+  EXPECT_THAT(r.output, HasSubstr("with rendering: 2.00 s simulated in"));
 }
 
 TEST_F(RenderCli, FramesWritesAStillEverySoManySecondsIncludingTheFirstAndLastTick) {

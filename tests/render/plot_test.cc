@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -138,6 +139,26 @@ TEST(PlotTool, TheDefaultPrefixIsInsideTheRunDirectory) {
   WriteRun(run);
   ASSERT_EQ(RunPlot("'" + run + "'"), 0);
   EXPECT_TRUE(NonEmptyFile(run + "/plot_xy.png"));
+}
+
+TEST(PlotTool, TheTitlesNameTheScenarioNotTheOutputDirectory) {
+  TempDir dir("clever_plot_title");
+  const std::string run = dir.File("rv_demo2");
+  WriteRun(run);
+  std::ofstream(run + "/summary.json") << "{\"scenario\": \"demo_push\"}\n";
+  ASSERT_EQ(RunPlot("'" + run + "' --format svg"), 0);
+  for (const char* name : {"xy", "wrench", "kappa"}) {
+    std::ifstream in(run + "/plot_" + name + ".svg");
+    const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(svg.find("demo_push"), std::string::npos) << name;
+    EXPECT_EQ(svg.find("rv_demo2"), std::string::npos) << name;
+  }
+}
+
+TEST(PlotTool, HelpShowsTheWholeDescription) {
+  const std::string out =
+      testing::RunCommand("'" + std::string(CLEVER_SOURCE_DIR) + "/tools/plot' --help 2>&1");
+  EXPECT_NE(out.find("Needs only numpy and matplotlib"), std::string::npos) << out;
 }
 
 TEST(PlotTool, TwoRunsCanBeComparedSideBySide) {

@@ -99,8 +99,8 @@ class PlatformScene : public ::testing::Test {
   DataPtr data_;
 };
 
-TEST_F(PlatformScene, TheUserForceTurnsWithThePlatformAndBothArrowsStartAtTheTcp) {
-  OverlayBuilder builder(model_.get(), OverlaySwitches{});
+TEST_F(PlatformScene, BothArrowsStartBesideTheTcpAndTheUserForceTurnsWithThePlatform) {
+  OverlayBuilder builder(model_.get(), OverlaySwitches{}, "demo_push");
   MoveTo(1.0, M_PI / 2);  // P's x axis is W's y axis
   FrameQuantities q;
   q.has_control = true;
@@ -113,18 +113,48 @@ TEST_F(PlatformScene, TheUserForceTurnsWithThePlatformAndBothArrowsStartAtTheTcp
   const Overlay o = builder.Build(data_.get(), q);
   ASSERT_EQ(o.arrows.size(), 2u);
   const Eigen::Vector3d tcp_W(1.0, 0.5, 1.0);  // 0.5 m ahead along W y, 1 m up
-  EXPECT_LT((o.arrows[0].from_W - tcp_W).norm(), 1e-12);
+  // Both start beside the TCP, 2 x 0.035 m apart across the operator's force (+y): along x.
+  const Eigen::Vector3d across(-OverlayBuilder::kArrowOffset_m, 0, 0);
+  EXPECT_LT((o.arrows[0].from_W - (tcp_W + across)).norm(), 1e-12);
   EXPECT_LT((o.arrows[0].vector_W - Eigen::Vector3d(0, 20, 0)).norm(), 1e-12);
-  EXPECT_LT((o.arrows[1].from_W - tcp_W).norm(), 1e-12);
+  EXPECT_LT((o.arrows[1].from_W - (tcp_W - across)).norm(), 1e-12);
   EXPECT_LT((o.arrows[1].vector_W - Eigen::Vector3d(0, 10, 2)).norm(), 1e-12);
   ASSERT_EQ(o.markers.size(), 1u);
   EXPECT_DOUBLE_EQ(o.markers[0].pos_W.x(), 1.5);
   EXPECT_DOUBLE_EQ(o.markers[0].pos_W.y(), 0.25);
-  ASSERT_EQ(o.text_lines.size(), 7u);
-  EXPECT_THAT(o.text_lines[1], HasSubstr("shunting"));
-  EXPECT_THAT(o.text_lines[2], HasSubstr("0.50"));
-  EXPECT_THAT(o.text_lines[5], HasSubstr("20.0 N (red)"));
-  EXPECT_THAT(o.text_lines[6], HasSubstr("10.2 N (green)"));  // |(10, 0, 2)|
+  ASSERT_EQ(o.text_lines.size(), 8u);
+  EXPECT_EQ(o.text_lines[0], "demo_push");
+  EXPECT_THAT(o.text_lines[2], HasSubstr("shunting"));
+  EXPECT_THAT(o.text_lines[3], HasSubstr("0.50"));
+  EXPECT_THAT(o.text_lines[6], HasSubstr("20.0 N"));
+  EXPECT_THAT(o.text_lines[7], HasSubstr("10.2 N"));  // |(10, 0, 2)|
+}
+
+TEST_F(PlatformScene, TheLegendNamesEachOverlayInItsOwnColour) {
+  OverlayBuilder builder(model_.get(), OverlaySwitches{});
+  FrameQuantities q;
+  q.has_control = q.has_operator = true;
+  const Overlay o = builder.Build(data_.get(), q);
+  ASSERT_EQ(o.legend.size(), 5u);
+  EXPECT_EQ(o.legend[0].label, "F_op: operator force");
+  EXPECT_EQ(o.legend[0].rgba, OverlayColours::kOperatorForce);
+  EXPECT_EQ(o.legend[1].rgba, OverlayColours::kUserForce);
+  EXPECT_EQ(o.legend[2].rgba, OverlayColours::kPreferredPoint);
+  EXPECT_EQ(o.legend[3].rgba, OverlayColours::kPlatformTrail);
+  EXPECT_EQ(o.legend[4].rgba, OverlayColours::kTcpTrail);
+  for (std::size_t i = 0; i < o.legend.size(); ++i) {
+    for (std::size_t j = i + 1; j < o.legend.size(); ++j) {
+      const auto& a = o.legend[i].rgba;
+      const auto& b = o.legend[j].rgba;
+      const double d = std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]);
+      EXPECT_GT(d, 0.5) << o.legend[i].label << " and " << o.legend[j].label << " look alike";
+    }
+  }
+  EXPECT_GT(o.scale_bar_m, 0.0);
+  // Nothing is drawn as "-0.000": the platform stands still in this frame.
+  q.v_lin_mps = -1e-5;
+  for (const auto& line : builder.Build(data_.get(), q).text_lines)
+    EXPECT_THAT(line, ::testing::Not(HasSubstr("-0.0")));
 }
 
 TEST_F(PlatformScene, TrailsFollowThePlatformAndTheTcpOnTheFloorAndSkipStandstill) {
@@ -160,6 +190,8 @@ TEST_F(PlatformScene, SwitchedOffOverlaysAreNotBuilt) {
   EXPECT_TRUE(o.markers.empty());
   EXPECT_TRUE(o.polylines.empty());
   EXPECT_TRUE(o.text_lines.empty());
+  EXPECT_TRUE(o.legend.empty());
+  EXPECT_EQ(o.scale_bar_m, 0.0);
   EXPECT_FALSE(o.show_text);
 }
 

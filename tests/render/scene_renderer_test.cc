@@ -170,6 +170,7 @@ TEST_F(RedBoxScene, TheTopCameraSeesTheBoxFromAbove) {
   RenderSettings s = FrontCamera(160, 120);
   s.camera = CameraMode::Top("base");
   s.camera.half_extent_m = 1.0;
+  s.camera.lookat_forward_m = 0.0;  // centred on the box
   SceneRenderer renderer(model_.get(), s);
   std::vector<std::uint8_t> rgb;
   renderer.Render(data_.get(), Overlay{}, &rgb);
@@ -179,10 +180,35 @@ TEST_F(RedBoxScene, TheTopCameraSeesTheBoxFromAbove) {
   EXPECT_FALSE(IsRed(At(rgb, 160, 80, 95)));
 }
 
+TEST_F(RedBoxScene, TheTopCamerasScaleBarIsAsLongOnTheImageAsItsLengthOnTheFloor) {
+  RenderSettings s = FrontCamera(160, 120);
+  s.camera = CameraMode::Top("base");
+  s.camera.half_extent_m = 1.0;  // 2 m over 120 rows: 60 px/m, so a 0.5 m bar is 30 px
+  SceneRenderer renderer(model_.get(), s);
+  EXPECT_DOUBLE_EQ(renderer.top_pixels_per_m(), 60.0);
+  Overlay overlay;
+  overlay.scale_bar_m = 0.5;
+  std::vector<std::uint8_t> rgb;
+  renderer.Render(data_.get(), overlay, &rgb);
+  // The bar lies 8 to 14 pixels above the bottom edge, in the right half of the image.
+  const int row = 120 - 1 - 10;
+  int black = 0;
+  for (int x = 80; x < 160; ++x) {
+    const Pixel p = At(rgb, 160, x, row);
+    if (p.r < 40 && p.g < 40 && p.b < 40) ++black;
+  }
+  EXPECT_NEAR(black, 30, 1);
+  // Other cameras have no scale: no bar.
+  RenderSettings follow = FrontCamera(160, 120);
+  EXPECT_EQ(SceneRenderer(model_.get(), follow).top_pixels_per_m(), 0.0);
+}
+
 TEST_F(RedBoxScene, TheFollowCameraKeepsTheBodyInTheMiddle) {
   RenderSettings s = FrontCamera(160, 120);
   s.camera = CameraMode::Follow("base");
   s.camera.lookat_height_m = 0.0;
+  s.camera.lookat_forward_m = 0.0;
+  s.camera.azimuth_offset_deg = 0.0;  // square onto a face: the headlight lights it fully
   SceneRenderer renderer(model_.get(), s);
   data_->qpos[0] = 1.5;  // move the box; the camera goes with it
   mj_forward(model_.get(), data_.get());

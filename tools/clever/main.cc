@@ -10,16 +10,19 @@
 
 #include "clever/build_info.h"
 #include "clever/core/error.h"
+#include "clever/core/number_format.h"
 #include "clever/runner/golden.h"
 #include "clever/runner/runner.h"
 #include "clever/runner/trajectory_log.h"
 #include "clever/scenario/scenario_fields.h"
 #include "clever/scenario/scenario_loader.h"
+#include "expectation_plan.h"
 #include "kappa_map_command.h"
 #include "manipulability_command.h"
 #include "progress_line.h"
 #include "render_commands.h"
 #include "run_plots.h"
+#include "run_report.h"
 #include "sweep_command.h"
 
 namespace fs = std::filesystem;
@@ -30,29 +33,6 @@ namespace {
 constexpr int kExitOk = 0;
 constexpr int kExitFailed = 1;
 constexpr int kExitBadInput = 2;
-
-void PrintResult(const scenario::Scenario& s, const runner::RunResult& r,
-                 const std::string& out_dir) {
-  std::cout << "scenario " << s.name << ": " << (r.complete ? "complete" : "FAILED") << ", "
-            << r.steps << " steps, " << r.sim_time_s << " s simulated in " << r.wall_time_s
-            << " s (" << (r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0)
-            << "x real time)\n";
-  if (!r.complete) std::cout << "  failure: " << r.failure << "\n";
-  for (const auto& e : r.expectations) {
-    std::cout << "  expect " << e.expectation.metric << " "
-              << scenario::EnumToString(e.expectation.op) << " " << e.expectation.value;
-    if (e.expectation.op == scenario::CompareOp::kNear)
-      std::cout << " +- " << e.expectation.tolerance;
-    if (e.found) {
-      std::cout << ": " << e.value << (e.passed ? "  ok" : "  FAILED") << "\n";
-    } else {
-      std::cout << ": no such metric  FAILED\n";
-    }
-  }
-  for (const auto& w : r.warnings) std::cout << "  warning: " << w << "\n";
-  if (!out_dir.empty()) std::cout << "  outputs in " << out_dir << "\n";
-  std::cout << (r.passed ? "PASSED" : "FAILED") << "\n";
-}
 
 std::string DefaultOutDir(const scenario::Scenario& s) {
   return (fs::path("runs") / s.name).string();
@@ -107,12 +87,18 @@ int main(int argc, char** argv) {
   run->add_option("--out", run_out, "output directory (default runs/<scenario>/)");
   run->add_option("--set", run_sets, "override a scenario key: key.path=value (repeatable)");
   run->add_flag("--quiet", run_quiet, "print only failures");
+  bool run_no_expect = false;
+  run->add_flag("--no-expect", run_no_expect,
+                "evaluate none of the scenario's expectations (the summary lists them as skipped)");
   // 0: as the scenario's output.plot says; 1: --plot; -1: --no-plot.
   int run_plot = 0;
-  run->add_flag_function(
-      "--plot,!--no-plot", [&run_plot](std::int64_t n) { run_plot = n > 0 ? 1 : -1; },
-      "draw the run's plots (tools/plot) into the output directory, or not, whatever the "
-      "scenario's output.plot says");
+  auto* plot_on = run->add_flag_callback(
+      "--plot", [&run_plot] { run_plot = 1; },
+      "draw the run's plots (tools/plot) into the output directory, whatever the scenario's "
+      "output.plot says");
+  run->add_flag_callback(
+         "--no-plot", [&run_plot] { run_plot = -1; }, "no plots, whatever output.plot says")
+      ->excludes(plot_on);
   cli::VideoCliOptions run_video;
   cli::AddVideoOptions(run, &run_video, /*for_run=*/true);
 
@@ -179,7 +165,9 @@ int main(int argc, char** argv) {
 
   try {
     if (*run) {
-      const scenario::Scenario s = scenario::LoadScenario(run_file, run_sets);
+      scenario::Scenario s = scenario::LoadScenario(run_file, run_sets);
+      const cli::ExpectationPlan plan =
+          cli::PlanExpectations(run_file, run_sets, run_no_expect, &s);
       const std::string out = run_out.empty() ? DefaultOutDir(s) : run_out;
       runner::RunOptions opt;
       opt.out_dir = out;
@@ -191,7 +179,7 @@ int main(int argc, char** argv) {
       };
       const runner::RunResult r = runner::Run(s, opt);
       progress.Clear();
-      if (!run_quiet || !r.passed) PrintResult(s, r, out);
+      if (!run_quiet || !r.passed) cli::PrintRunResult(s, r, plan, out, std::cout);
       int code = r.passed ? kExitOk : kExitFailed;
       if (recording) code = cli::ReportRecording(*recording, r, run_quiet, code);
       const bool plot = run_plot == 0 ? s.output.plot : run_plot > 0;
@@ -204,6 +192,7 @@ int main(int argc, char** argv) {
           code = kExitFailed;
         }
       }
+      if (!run_quiet || code != kExitOk) cli::PrintVerdict(code, std::cout);
       return code;
     }
     if (*render_cmd) {
@@ -232,7 +221,8 @@ int main(int argc, char** argv) {
       opt.out_dir = out;
       const runner::RunResult r = runner::Run(s, opt);
       if (!r.complete) {
-        PrintResult(s, r, out);
+        cli::PrintRunResult(s, r, {}, out, std::cout);
+        cli::PrintVerdict(kExitFailed, std::cout);
         return kExitFailed;
       }
       const std::string traj = (fs::path(out) / "trajectory.csv").string();
@@ -244,8 +234,8 @@ int main(int argc, char** argv) {
         if (c.changes.empty() && c.messages.empty())
           std::cout << "  none: the trajectories are identical\n";
         for (const auto& ch : c.changes) {
-          std::cout << "  " << ch.column << ": " << ch.max_abs_diff << " at t = " << ch.at_t
-                    << " s\n";
+          std::cout << "  " << ch.column << ": " << FormatNumber(ch.max_abs_diff)
+                    << " at t = " << ch.at_t << " s\n";
         }
         fs::create_directories(fs::path(chk_golden).parent_path().empty()
                                    ? fs::path(".")

@@ -8,6 +8,7 @@
 
 #include "clever/build_info.h"
 #include "clever/control/manipulability_map.h"
+#include "clever/core/number_format.h"
 #include "clever/runner/trajectory_log.h"
 #include "clever/sim/arm_chain.h"
 #include "clever/sim/clever_sim.h"
@@ -84,28 +85,32 @@ int RunManipulability(const ManipulabilityOptions& o) {
   const auto parent = std::filesystem::path(csv_path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
   runner::WriteFileAtomically(csv_path, csv);
-  std::cout << "manipulability map of " << model << " at tool height " << p.z_m << " m ("
-            << (o.planar ? "planar task" : "full task") << "): " << csv_path << "\n";
+  std::cout << "manipulability map of " << model << " at tool height " << FormatQuantity(p.z_m, "m")
+            << " (" << (o.planar ? "planar task" : "full task") << "): " << csv_path << "\n";
   std::cout << "reachable cells: " << reachable << " of " << map.cells.size() << "\n";
   // The cell nearest the home TCP (the scenarios' r_pref_P_m is the home TCP, [0.85, 0]).
   const int hx = static_cast<int>(std::lround((X_P_tool.p.x() - p.x_min_m) / p.step_m));
   const int hy = static_cast<int>(std::lround((X_P_tool.p.y() - p.y_min_m) / p.step_m));
-  std::cout << "home tool position in P: (" << X_P_tool.p.x() << ", " << X_P_tool.p.y() << ")";
+  std::cout << "home tool position in P: (" << FormatNumber(X_P_tool.p.x()) << ", "
+            << FormatNumber(X_P_tool.p.y()) << ") m";
   if (hx >= 0 && hy >= 0 && hx < map.nx && hy < map.ny) {
-    std::cout << ", manipulability at (" << map.at(hx, hy).x_m << ", " << map.at(hx, hy).y_m
-              << "): " << map.at(hx, hy).manipulability;
+    std::cout << ", manipulability at (" << FormatNumber(map.at(hx, hy).x_m) << ", "
+              << FormatNumber(map.at(hx, hy).y_m)
+              << ") m: " << FormatNumber(map.at(hx, hy).manipulability);
   }
   std::cout << "\n";
   std::string proposal;
   auto report = [&](const char* what, const auto& point, const char* flag) {
     if (!point) {
-      std::cout << what << ": none (no cell with x >= " << o.proposal_x_min_m
-                << " m has every cell within " << o.margin_m << " m reachable)\n";
+      std::cout << what << ": none (no cell with x >= " << FormatQuantity(o.proposal_x_min_m, "m")
+                << " has every cell within " << FormatQuantity(o.margin_m, "m") << " reachable)\n";
       return;
     }
-    std::cout << what << " r_pref_P_m: [" << point->cell.x_m << ", " << point->cell.y_m
-              << "] (manipulability " << point->cell.manipulability << ", smallest within "
-              << o.margin_m << " m: " << point->margin_manipulability << ")\n";
+    std::cout << what << " r_pref_P_m: [" << FormatNumber(point->cell.x_m) << ", "
+              << FormatNumber(point->cell.y_m) << "] m (manipulability "
+              << FormatNumber(point->cell.manipulability) << ", smallest within "
+              << FormatQuantity(o.margin_m, "m") << ": "
+              << FormatNumber(point->margin_manipulability) << ")\n";
     proposal += std::string(" ") + flag + " " + std::to_string(point->cell.x_m) + "," +
                 std::to_string(point->cell.y_m);
   };

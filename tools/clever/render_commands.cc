@@ -7,7 +7,9 @@
 #include <iostream>
 #include <regex>
 
+#include "clever/build_info.h"
 #include "clever/core/error.h"
+#include "clever/core/number_format.h"
 
 #if CLEVER_WITH_RENDER
 #include "clever/render/replay.h"
@@ -22,12 +24,6 @@ namespace clever::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
 
 }  // namespace
 
@@ -56,12 +52,12 @@ render::RecorderOptions MakeRecorderOptions(const scenario::RenderSettings& yaml
   if (!cli.frames_dir.empty()) {
     o.every_s = std::isnan(cli.every_s) ? 1.0 : cli.every_s;
     if (!(o.every_s > 0) || !std::isfinite(o.every_s))
-      throw InputError("--every", 0, "", Fixed(cli.every_s, 3) + ": expected seconds > 0");
+      throw InputError("--every", 0, "", FormatNumber(cli.every_s) + ": expected seconds > 0");
   }
   o.fps = yaml.fps;
   if (!std::isnan(cli.fps)) {
     if (!(cli.fps > 0) || !std::isfinite(cli.fps))
-      throw InputError("--fps", 0, "", Fixed(cli.fps, 3) + ": expected frames per second > 0");
+      throw InputError("--fps", 0, "", FormatNumber(cli.fps) + ": expected frames per second > 0");
     o.fps = cli.fps;
   }
   o.render.width = yaml.width;
@@ -106,10 +102,10 @@ render::RecorderOptions MakeRecorderOptions(const scenario::RenderSettings& yaml
 }
 
 std::string TimingText(const render::FrameTiming& t, double dt, double asked_fps) {
-  std::string s = Fixed(t.effective_fps(), 2) + " fps (a frame every " +
-                  std::to_string(t.period_ticks) + " ticks of " + Fixed(dt * 1e3, 3) + " ms";
+  std::string s = FormatQuantity(t.effective_fps(), "fps") + " (a frame every " +
+                  std::to_string(t.period_ticks) + " ticks of " + FormatQuantity(dt * 1e3, "ms");
   if (std::abs(t.effective_fps() - asked_fps) > 1e-9 * asked_fps)
-    s += "; the nearest whole number of ticks to the asked " + Fixed(asked_fps, 2) + " fps";
+    s += "; the nearest whole number of ticks to the asked " + FormatQuantity(asked_fps, "fps");
   return s + ")";
 }
 
@@ -130,7 +126,7 @@ void PrintOutputs(const render::RunRecorder& rec, const render::RecorderOptions&
   }
   if (!o.frames_dir.empty()) {
     out << "  stills: " << rec.stills_written() << " PNGs in " << o.frames_dir << ", one every "
-        << Fixed(static_cast<double>(rec.still_timing().period_ticks) * dt, 3) << " s\n";
+        << FormatQuantity(static_cast<double>(rec.still_timing().period_ticks) * dt, "s") << "\n";
   }
   if (rec.dropped_overlay_geoms() > 0) {
     out << "  warning: up to " << rec.dropped_overlay_geoms()
@@ -153,7 +149,9 @@ class Recording {
 void RecordingDeleter::operator()(Recording* r) const { delete r; }
 
 void AddVideoOptions(CLI::App* command, VideoCliOptions* o, bool for_run) {
-  command->add_option("--video", o->video, "render while running: write an H.264 MP4 here");
+  command->add_option("--video", o->video,
+                      for_run ? "render while simulating: write an H.264 MP4 here"
+                              : "write the replayed run as an H.264 MP4 here");
   if (for_run) {
     command->add_flag("--no-video", o->no_video,
                       "no video, even when the scenario's output.video asks for one");
@@ -193,7 +191,8 @@ RecordingPtr AttachRecording(const VideoCliOptions& given, const scenario::Scena
     }
     return nullptr;
   }
-  const render::RecorderOptions o = MakeRecorderOptions(s.render, cli);
+  render::RecorderOptions o = MakeRecorderOptions(s.render, cli);
+  o.title = s.name;
   if (o.render.camera.kind == render::CameraMode::Kind::kNamed) {
     const sim::CleverSim probe(s.model_path, s.timestep_s);  // the camera must exist before a run
     render::CheckCamera(probe.model(), o.render.camera);
@@ -212,9 +211,11 @@ int ReportRecording(const Recording& rec, const runner::RunResult& result, bool 
   const bool failed = !rec.recorder.error().empty();
   if (quiet && !failed && result.passed) return exit_code;
   PrintOutputs(rec.recorder, rec.options, rec.dt_s, std::cout);
-  std::cout << "  with rendering: " << Fixed(result.sim_time_s, 3) << " s simulated in "
-            << Fixed(wall, 3) << " s wall (" << Fixed(wall > 0 ? result.sim_time_s / wall : 0.0, 2)
-            << "x real time; rendering " << Fixed(rec.recorder.render_seconds(), 3) << " s)\n";
+  std::cout << "  with rendering: " << FormatQuantity(result.sim_time_s, "s") << " simulated in "
+            << FormatQuantity(wall, "s") << " wall ("
+            << FormatQuantity(wall > 0 ? result.sim_time_s / wall : 0.0, "x")
+            << " real time; rendering " << FormatQuantity(rec.recorder.render_seconds(), "s")
+            << ")\n";
   return failed ? 1 : exit_code;
 }
 
@@ -228,13 +229,43 @@ CLI::App* AddRenderCommand(CLI::App* app, RenderCliOptions* o) {
   return cmd;
 }
 
+namespace {
+
+/// A directory `clever run` did not write (or none at all): say how to make it. The scenario of
+/// the same name in scenarios/ (here or in the source tree), if there is one, is named.
+void CheckIsRunDirectory(const std::string& run_dir) {
+  const std::filesystem::path dir(run_dir);
+  const bool is_dir = std::filesystem::is_directory(dir);
+  if (is_dir && std::filesystem::exists(dir / "scenario.resolved.yaml")) return;
+  const std::string name =
+      dir.filename().empty() ? dir.parent_path().filename().string() : dir.filename().string();
+  std::string scenario_file = "FILE.yaml";
+  for (const std::filesystem::path& root :
+       {std::filesystem::path("."), std::filesystem::path(CLEVER_SOURCE_ROOT)}) {
+    const std::filesystem::path candidate = root / "scenarios" / (name + ".yaml");
+    if (!name.empty() && std::filesystem::exists(candidate)) {
+      scenario_file = root == "." ? ("scenarios/" + name + ".yaml") : candidate.string();
+      break;
+    }
+  }
+  throw InputError(run_dir, 0, "",
+                   std::string(is_dir ? "not a run directory (no scenario.resolved.yaml)"
+                                      : "no such run directory") +
+                       ": run the scenario first, e.g. `clever run " + scenario_file + " --out " +
+                       run_dir + "`, then render it");
+}
+
+}  // namespace
+
 int RunRenderCommand(const RenderCliOptions& o) {
   const auto start = Clock::now();
   if (o.video.video.empty() && o.video.frames_dir.empty())
     throw InputError("render", 0, "", "nothing to render: give --video FILE and/or --frames DIR");
+  CheckIsRunDirectory(o.run_dir);
   render::RecordedRun run(o.run_dir, o.model);
   const scenario::Scenario& s = run.scenario();
   render::RecorderOptions ro = MakeRecorderOptions(s.render, o.video);
+  ro.title = s.name;
   render::CheckCamera(run.model(), ro.render.camera);
   ro.video_period_ticks = render::ReplayVideoPeriodTicks(run, ro.fps);
   render::RunRecorder rec(ro, s.timestep_s);
@@ -249,7 +280,7 @@ int RunRenderCommand(const RenderCliOptions& o) {
     std::cout << "  note: the recording holds a state every " << run.state_period_ticks()
               << " ticks; set logging.state_rate_hz for other frame rates\n";
   }
-  std::cout << "  in " << Fixed(wall, 3) << " s wall\n";
+  std::cout << "  in " << FormatQuantity(wall, "s") << " wall\n";
   return rec.error().empty() ? 0 : 1;
 }
 

@@ -32,12 +32,21 @@ struct Marker {
   Rgba rgba{1.0f, 1.0f, 0.0f, 1.0f};
 };
 
+/// A coloured swatch with its meaning, in the legend at the panel's foot.
+struct LegendEntry {
+  std::string label;
+  Rgba rgba{1.0f, 1.0f, 1.0f, 1.0f};
+};
+
 /// Everything that goes over one frame; each kind can be switched off without clearing it.
 struct Overlay {
   std::vector<Arrow> arrows;
   std::vector<Polyline> polylines;
   std::vector<Marker> markers;
   std::vector<std::string> text_lines;  ///< Top-left text panel, one entry a line.
+  std::vector<LegendEntry> legend;      ///< Bottom-left, one swatch a line (with the text panel).
+  /// A bar of this length with its label, bottom right, on the top camera only; 0: none.
+  double scale_bar_m = 0.0;
 
   double arrow_scale_m_per_unit =
       0.01;  ///< Metres of arrow per unit of Arrow::vector_W (m/N for forces).

@@ -63,18 +63,30 @@ FrameQuantities QuantitiesFrom(const runner::FrameContext& f);
 std::string ModeName(int mode);
 
 struct OverlaySwitches {
-  bool arrows = true;     ///< operator (red) and estimated user (green) force at the TCP
-  bool preferred = true;  ///< yellow sphere on the floor at the preferred point
-  bool trails = true;     ///< platform reference point (blue) and TCP (orange) on the floor
-  bool text = true;       ///< time, mode, kappa, platform velocities, force magnitudes
+  bool arrows = true;     ///< operator (red) and estimated user (green) force, from beside the
+                          ///< TCP
+  bool preferred = true;  ///< magenta sphere on the floor at the preferred point
+  bool trails = true;     ///< platform reference point (blue) and TCP (cyan) on the floor
+  bool text = true;       ///< scenario, time, mode, kappa, velocities, forces; the colour legend;
+                          ///< the scale bar of the top camera
+};
+
+/// The overlays' colours, one per kind (none of them the laser's yellow or the floor's grey).
+struct OverlayColours {
+  static constexpr Rgba kOperatorForce{0.95f, 0.12f, 0.10f, 1.0f};
+  static constexpr Rgba kUserForce{0.10f, 0.80f, 0.20f, 1.0f};
+  static constexpr Rgba kPreferredPoint{0.90f, 0.10f, 0.90f, 1.0f};
+  static constexpr Rgba kPlatformTrail{0.05f, 0.15f, 0.85f, 1.0f};
+  static constexpr Rgba kTcpTrail{0.00f, 0.85f, 0.90f, 1.0f};
 };
 
 /// Builds each frame's Overlay and keeps the trails between frames. Positions come from `data`
 /// (body `base` origin, site `tcp`), which must be current (after mj_step or mj_forward).
 class OverlayBuilder {
  public:
-  /// Throws clever::InputError when the model has no body `base` or site `tcp`.
-  OverlayBuilder(const mjModel* m, const OverlaySwitches& switches);
+  /// Throws clever::InputError when the model has no body `base` or site `tcp`. `title` (the
+  /// scenario's name) heads the text panel.
+  OverlayBuilder(const mjModel* m, const OverlaySwitches& switches, std::string title = "");
 
   /// Extends the trails with the current platform and TCP positions on the floor (FloorTrail:
   /// simplified within 2 mm, at most 1500 points).
@@ -83,9 +95,13 @@ class OverlayBuilder {
 
   static constexpr double kArrowScale_m_per_N = 0.02;  ///< 25 N: a 0.5 m arrow
   static constexpr double kTrailHeight_m = 0.005;
+  static constexpr double kScaleBar_m = 0.5;  ///< the top camera's scale bar
+  /// Each force arrow starts this far to one side of the TCP, so that two parallel ones both show.
+  static constexpr double kArrowOffset_m = 0.035;
 
  private:
   OverlaySwitches switches_;
+  std::string title_;
   int base_body_ = -1;
   int tcp_site_ = -1;
   FloorTrail platform_trail_;
@@ -100,6 +116,7 @@ struct RecorderOptions {
   std::int64_t video_period_ticks = 0;  ///< when > 0: the video's period, instead of from fps
   RenderSettings render;                ///< size, quality, camera
   OverlaySwitches overlays;
+  std::string title;  ///< heads the text panel: the scenario's name
 };
 
 /// Owns the SceneRenderer (made at the first frame, from the model it is given) and the

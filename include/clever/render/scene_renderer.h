@@ -18,19 +18,24 @@ struct CameraMode {
   Kind kind = Kind::kFollow;
   std::string name;  ///< kNamed: a <camera> of the model. kFollow, kTop: the body followed ("" in
                      ///< kTop: none).
-  double distance_m = 3.0;       ///< kFollow: from the look-at point.
-  double elevation_deg = -25.0;  ///< kFollow: negative looks down.
-  double lookat_height_m = 0.5;  ///< kFollow: look-at point above the body's origin.
+  double distance_m = 2.3;       ///< kFollow: from the look-at point.
+  double elevation_deg = -22.0;  ///< kFollow: negative looks down.
+  /// kFollow: where the camera looks from, as the direction of its view turned from the body's
+  /// heading (0: from behind, along the heading; -130: from ahead and to the left of the body,
+  /// so the arm, which is at the front, is not behind the mast).
+  double azimuth_offset_deg = -130.0;
+  double lookat_forward_m = 0.55;  ///< kFollow, kTop: look-at point ahead of the body's origin
+  double lookat_height_m = 0.6;    ///< kFollow: look-at point above the body's origin
   double half_extent_m =
-      2.0;  ///< kTop: half of the world height seen (the width follows the aspect).
+      1.5;  ///< kTop: half of the world height seen (the width follows the aspect).
 
   /// A camera defined in the model.
   static CameraMode Named(std::string camera_name);
-  /// Behind and above the body, turning with its yaw.
+  /// Obliquely from ahead and to the left of the body, above it, turning with its yaw.
   static CameraMode Follow(std::string body_name = "base");
   /// Straight down from far away with a narrow field of view (almost orthographic); world x to the
-  /// right, world y up in the image. Centred on the body, or on the model's centre when body_name
-  /// is "".
+  /// right, world y up in the image. Centred lookat_forward_m ahead of the body (between platform
+  /// and arm), or on the model's centre when body_name is "".
   static CameraMode Top(std::string body_name = "base");
 };
 
@@ -72,10 +77,15 @@ class SceneRenderer {
   int buffer_height() const { return context_.offHeight; }
   /// Overlay geoms left out of the last frame because the scene was full.
   int dropped_overlay_geoms() const { return dropped_geoms_; }
+  /// Image pixels per metre on the floor for the top camera (its view is nearly orthographic);
+  /// 0 for the other cameras.
+  double top_pixels_per_m() const;
 
  private:
   void UpdateCamera(const mjData* data);
   void AddOverlayGeoms(const Overlay& overlay);
+  /// 2D parts drawn over the rendered image: text panel, legend, scale bar.
+  void DrawPanels(const Overlay& overlay, const mjrRect& viewport);
   mjvGeom* NextGeom();
 
   const mjModel* model_;
