@@ -72,5 +72,9 @@ if(TARGET clever AND CLEVER_BUILD_E2E AND CLEVER_WITH_RENDER)
     add_test(NAME docs COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check-docs
                                --source ${PROJECT_SOURCE_DIR} --build ${PROJECT_BINARY_DIR})
     set_tests_properties(docs PROPERTIES LABELS docs TIMEOUT 600 RUN_SERIAL TRUE)
+    add_test(NAME docs.checker_fails_bad_docs_and_passes_good_ones
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs_test.sh ${PROJECT_SOURCE_DIR}
+                     ${PROJECT_BINARY_DIR})
+    set_tests_properties(docs.checker_fails_bad_docs_and_passes_good_ones PROPERTIES LABELS docs)
   endif()
 endif()
