@@ -78,3 +78,18 @@ add_test(NAME layers.includes COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURC
 add_test(NAME layers.check_includes_selftest
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_includes_test.py)
 set_tests_properties(layers.includes layers.check_includes_selftest PROPERTIES LABELS layers TIMEOUT 60)
+# The documentation's runnable commands (README.md, scenarios/README.md, docs/*.md), in the order
+# written, from a fresh work directory; fails on a failing command, a missing output the docs name
+# or an unmarked shell block (tools/check-docs). Release tree only, with the end-to-end tests.
+if(TARGET clever AND CLEVER_BUILD_E2E AND CLEVER_WITH_RENDER)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME docs COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check-docs
+                               --source ${PROJECT_SOURCE_DIR} --build ${PROJECT_BINARY_DIR})
+    set_tests_properties(docs PROPERTIES LABELS docs TIMEOUT 600 RUN_SERIAL TRUE)
+    add_test(NAME docs.checker_fails_bad_docs_and_passes_good_ones
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs_test.sh ${PROJECT_SOURCE_DIR}
+                     ${PROJECT_BINARY_DIR})
+    set_tests_properties(docs.checker_fails_bad_docs_and_passes_good_ones PROPERTIES LABELS docs)
+  endif()
+endif()
