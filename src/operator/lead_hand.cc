@@ -34,8 +34,8 @@ Wrench LeadHand::Step(const Observation& seen) {
   if (force_limited_) w_W.force_N *= shape_.force_limit_N / f_N;
 
   const double e_yaw_rad = WrapAngle(target.yaw_rad - TcpYaw(seen.X_W_tcp));
-  const double m_z_Nm =
-      shape_.rot_stiffness_Nm_per_rad * e_yaw_rad - shape_.rot_damping_Nms_per_rad * seen.w_tcp_W.z();
+  const double m_z_Nm = shape_.rot_stiffness_Nm_per_rad * e_yaw_rad -
+                        shape_.rot_damping_Nms_per_rad * seen.w_tcp_W.z();
   torque_limited_ = std::abs(m_z_Nm) > shape_.torque_limit_Nm;
   w_W.torque_Nm.z() = std::clamp(m_z_Nm, -shape_.torque_limit_Nm, shape_.torque_limit_Nm);
   return w_W;

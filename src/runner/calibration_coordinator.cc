@@ -45,8 +45,9 @@ skills::CalibrationSkillParams SkillParams(const scenario::Scenario& s,
   cp.f_c_hz = s.control.f_c_hz;
   cp.settle_s = cs.settle_s;
   cp.average_s = cs.average_s;
-  cp.pose_offsets_rad = PoseOffsets(cs.pose_offsets_rad, skills::DefaultCalibrationPoseOffsets_rad(),
-                                    s.source_file, "calibration.pose_offsets_rad");
+  cp.pose_offsets_rad =
+      PoseOffsets(cs.pose_offsets_rad, skills::DefaultCalibrationPoseOffsets_rad(), s.source_file,
+                  "calibration.pose_offsets_rad");
   cp.mass_only_pose_offsets_rad =
       PoseOffsets(cs.mass_only_pose_offsets_rad, skills::DefaultMassOnlyPoseOffsets_rad(),
                   s.source_file, "calibration.mass_only_pose_offsets_rad");
@@ -144,8 +145,8 @@ void CalibrationCoordinator::CopyDoneTick(const skills::CalibrationReport& rep) 
   }
 }
 
-SkillStatus CalibrationCoordinator::EndPeriod(const ControlInput& in, bool has_arm,
-                                              SkillHost& host, ControlOutput& out) {
+SkillStatus CalibrationCoordinator::EndPeriod(const ControlInput& in, bool has_arm, SkillHost& host,
+                                              ControlOutput& out) {
   if (!has_arm) return SkillStatus::Ok();
   out.mode = kMode;
   out.q_goal = skill_->Goal(in.tick, in.q);
@@ -235,8 +236,8 @@ void CalibrationCoordinator::AddMetrics(std::map<std::string, double>& m) {
   if (has_recalibrate_) m["recalibrations"] = static_cast<double>(recalibrations_);
   if (online_) {
     const calibration::PayloadParams e = online_->Estimate();
-    const bool carried =
-        payload_body_ >= 0 && (re_.ran ? re_.payload_carried : (!full_.ran || full_.payload_carried));
+    const bool carried = payload_body_ >= 0 &&
+                         (re_.ran ? re_.payload_carried : (!full_.ran || full_.payload_carried));
     const sim::DistalMassTruth truth = sim_.DistalMass(carried ? s_.calibration.payload_body : "");
     m["online_payload_mass_kg"] = e.mass_kg;
     m["online_payload_mass_error_kg"] = std::abs(e.mass_kg - truth.mass_kg);

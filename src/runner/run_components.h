@@ -25,8 +25,8 @@ struct RunClock {
   double dt_s = 0.001;
   std::int64_t control_ticks = 250;  ///< one control period, 1/f_c
   std::int64_t total_ticks = 0;
-  std::int64_t log_ticks = 250;    ///< trajectory rows
-  std::int64_t state_ticks = 33;   ///< state file records
+  std::int64_t log_ticks = 250;   ///< trajectory rows
+  std::int64_t state_ticks = 33;  ///< state file records
   double t_s(std::int64_t tick) const { return static_cast<double>(tick) * dt_s; }
   static RunClock FromScenario(const scenario::Scenario& s);
 };

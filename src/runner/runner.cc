@@ -40,9 +40,9 @@ struct LawReports {
 
 /// What the loop carries from tick to tick besides the components' own state.
 struct LoopState {
-  Wrench ft_reading_S;       ///< the F/T model's reading of the current instant
-  ControlOutput control;     ///< the last control tick's output
-  bool skill_has_arm = false;  ///< the current control period is under a skill
+  Wrench ft_reading_S;                 ///< the F/T model's reading of the current instant
+  ControlOutput control;               ///< the last control tick's output
+  bool skill_has_arm = false;          ///< the current control period is under a skill
   double operator_done_time_s = -1.0;  ///< when a closed-loop operator reached its goal
   double user_max_force_no_contact_N = 0.0;
   double user_max_torque_no_contact_Nm = 0.0;
@@ -196,7 +196,8 @@ void Record(const RunComponents& c, std::int64_t tick, LoopState& st, RunFiles& 
     files.trajectory->Write(st.row);
   }
   if (files.state && tick % c.clock.state_ticks == 0) files.state->Append(c.sim.data());
-  if (options.on_frame && options.frame_period_ticks > 0 && tick % options.frame_period_ticks == 0) {
+  if (options.on_frame && options.frame_period_ticks > 0 &&
+      tick % options.frame_period_ticks == 0) {
     FrameContext f;
     f.tick = tick;
     f.t_s = c.clock.t_s(tick);
@@ -237,8 +238,10 @@ void AddRunMetrics(RunComponents& c, const LoopState& st, RunResult& result) {
       result.warnings.push_back(line.str());
     }
   };
-  warn(m["ik_clamped_ticks"], "the tool goal was out of the arm's reach (goal reset to the reachable)");
-  warn(m["platform_singular_ticks"], "the preferred point was on the wheel axis (platform stopped)");
+  warn(m["ik_clamped_ticks"],
+       "the tool goal was out of the arm's reach (goal reset to the reachable)");
+  warn(m["platform_singular_ticks"],
+       "the preferred point was on the wheel axis (platform stopped)");
   warn(static_cast<double>(r.input_rejected), "a control law rejected a non-finite input");
   warn(static_cast<double>(r.odometry_jump), "odometry jumped more than plausible");
   warn(static_cast<double>(r.pref_offset_clamped), "the preferred point's offset hit its limit");

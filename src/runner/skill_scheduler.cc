@@ -31,8 +31,7 @@ SkillStatus SkillScheduler::BeginPeriod(const ControlInput& in, SkillHost& host)
   return SkillStatus::Ok();
 }
 
-SkillStatus SkillScheduler::EndPeriod(const ControlInput& in, SkillHost& host,
-                                      ControlOutput& out) {
+SkillStatus SkillScheduler::EndPeriod(const ControlInput& in, SkillHost& host, ControlOutput& out) {
   for (std::size_t i = 0; i < skills_.size(); ++i) {
     SkillStatus status = skills_[i]->EndPeriod(in, claims_[i].has_arm, host, out);
     if (!status.ok()) return status;

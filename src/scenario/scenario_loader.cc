@@ -1,8 +1,8 @@
 #include "clever/scenario/scenario_loader.h"
 
 #include <cmath>
-#include <sstream>
 #include <filesystem>
+#include <sstream>
 
 #include "clever/core/error.h"
 #include "clever/scenario/scenario_fields.h"

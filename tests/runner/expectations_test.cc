@@ -18,13 +18,11 @@ scenario::Expectation Expect(const std::string& metric, scenario::CompareOp op, 
 TEST(EvaluateExpectations, EachComparisonHoldsExactlyOnItsSideOfTheBound) {
   using scenario::CompareOp;
   const std::map<std::string, double> m = {{"x", 1.0}};
-  const auto r = EvaluateExpectations({Expect("x", CompareOp::kLess, 1.0),
-                                       Expect("x", CompareOp::kLessEqual, 1.0),
-                                       Expect("x", CompareOp::kGreater, 1.0),
-                                       Expect("x", CompareOp::kGreaterEqual, 1.0),
-                                       Expect("x", CompareOp::kLess, 1.5),
-                                       Expect("x", CompareOp::kGreater, 0.5)},
-                                      m);
+  const auto r = EvaluateExpectations(
+      {Expect("x", CompareOp::kLess, 1.0), Expect("x", CompareOp::kLessEqual, 1.0),
+       Expect("x", CompareOp::kGreater, 1.0), Expect("x", CompareOp::kGreaterEqual, 1.0),
+       Expect("x", CompareOp::kLess, 1.5), Expect("x", CompareOp::kGreater, 0.5)},
+      m);
   ASSERT_EQ(r.size(), 6u);
   EXPECT_FALSE(r[0].passed);  // 1 < 1
   EXPECT_TRUE(r[1].passed);   // 1 <= 1
@@ -48,8 +46,8 @@ TEST(EvaluateExpectations, NearPassesWithinTheToleranceInclusive) {
 }
 
 TEST(EvaluateExpectations, AMissingMetricFailsAndIsMarkedNotFound) {
-  const auto r = EvaluateExpectations({Expect("nope", scenario::CompareOp::kGreaterEqual, 0.0)},
-                                      {{"x", 1.0}});
+  const auto r =
+      EvaluateExpectations({Expect("nope", scenario::CompareOp::kGreaterEqual, 0.0)}, {{"x", 1.0}});
   ASSERT_EQ(r.size(), 1u);
   EXPECT_FALSE(r[0].found);
   EXPECT_FALSE(r[0].passed);

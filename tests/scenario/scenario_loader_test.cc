@@ -123,11 +123,11 @@ TEST_F(ScenarioFile, ARenamedKeyIsAnErrorNamingItsNewName) {
 }
 
 TEST_F(ScenarioFile, TheComponentsOwnParamsAreReadUnderTheScenarioKeys) {
-  const Scenario s = LoadScenario(Write(
-      "platform: {v_lin_max_mps: 0.4, a_rot_max_radps2: 3}\n"
-      "sensors: {odometry: {left_scale: 1.01}}\n"
-      "operator: {tremor: {force_std_N: 2, bandwidth_hz: 7}}\n"
-      "control: {platform: {g_P_per_s: 2, r_pref_P_m: [0.7, 0.1], v_rot_max_radps: 0.5}}\n"));
+  const Scenario s = LoadScenario(
+      Write("platform: {v_lin_max_mps: 0.4, a_rot_max_radps2: 3}\n"
+            "sensors: {odometry: {left_scale: 1.01}}\n"
+            "operator: {tremor: {force_std_N: 2, bandwidth_hz: 7}}\n"
+            "control: {platform: {g_P_per_s: 2, r_pref_P_m: [0.7, 0.1], v_rot_max_radps: 0.5}}\n"));
   EXPECT_EQ(s.platform.v_lin_max_mps, 0.4);
   EXPECT_EQ(s.platform.a_rot_max_radps2, 3.0);
   EXPECT_EQ(s.sensors.odometry.left_scale, 1.01);

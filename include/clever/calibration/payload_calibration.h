@@ -50,14 +50,14 @@ struct PayloadCalibrationResult {
 /// Full calibration: f_bias, t_bias, mass and centre of gravity. Needs at least 3 orientations with
 /// gravity directions in S that are not all (nearly) equal and not (nearly) confined to a line of
 /// directions.
-[[nodiscard]] PayloadCalibrationResult CalibratePayload(const std::vector<CalibrationSample>& samples,
-                                          const PayloadCalibrationParams& params = {});
+[[nodiscard]] PayloadCalibrationResult CalibratePayload(
+    const std::vector<CalibrationSample>& samples, const PayloadCalibrationParams& params = {});
 
 /// On-line re-calibration after grasping: keeps `fixed_bias` from the last full calibration and
 /// solves only m and m c_S. Needs at least 2 orientations with non-parallel gravity directions in S
 /// (one gives m, but leaves c_S along gravity unknown).
-[[nodiscard]] PayloadCalibrationResult CalibrateMassOnly(const std::vector<CalibrationSample>& samples,
-                                           const SensorBias& fixed_bias,
-                                           const PayloadCalibrationParams& params = {});
+[[nodiscard]] PayloadCalibrationResult CalibrateMassOnly(
+    const std::vector<CalibrationSample>& samples, const SensorBias& fixed_bias,
+    const PayloadCalibrationParams& params = {});
 
 }  // namespace clever::calibration

@@ -40,7 +40,8 @@ class PlatformCompensation {
   /// Equations 6-8, literally. `r_P` is (`P r_x(t)`, `P r_y(t)`), `p_prev_W` is `W p(t - 1/f_c)`,
   /// `p_now_W` is `W p(t)`. The new TCP position in P is `r_P + delta_r_P`; it equals
   /// `X_WP(t)^-1 X_WP(t - 1/f_c) r` (checked in the tests).
-  [[nodiscard]] Result Step(const Eigen::Vector2d& r_P, const Pose2& p_prev_W, const Pose2& p_now_W) const;
+  [[nodiscard]] Result Step(const Eigen::Vector2d& r_P, const Pose2& p_prev_W,
+                            const Pose2& p_now_W) const;
 
   /// Adds a Result to a TCP target: `r_P.xy += delta_r_P` and `A_P = Rz(-delta_w_z) A_P`.
   /// Sign: equation 8 gives the platform's rotation in W; to keep the TCP orientation constant in

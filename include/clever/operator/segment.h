@@ -83,16 +83,16 @@ struct LeadWaypoint {
 ///   M = (0, 0, clamp(K_r wrap(yaw_target - yaw_tcp) - C_r w_tcp_z, torque_limit_Nm))
 /// The segment's frame must be World (targets are in W).
 struct LeadShape {
-  std::vector<LeadWaypoint> waypoints;  ///< Non-empty; the last is the final target.
-  double position_tolerance_m = 0.01;   ///< > 0
-  double yaw_tolerance_rad = 0.05;      ///< > 0
-  double stiffness_N_per_m = 100.0;         ///< K, > 0
-  double damping_Ns_per_m = 10.0;           ///< C, >= 0
-  double rot_stiffness_Nm_per_rad = 5.0;    ///< K_r, >= 0 (0 = no yaw guidance)
-  double rot_damping_Nms_per_rad = 0.5;     ///< C_r, >= 0
-  double force_limit_N = 30.0;          ///< > 0, limit on |F|.
-  double torque_limit_Nm = 3.0;         ///< > 0, limit on |M|.
-  double reaction_delay_s = 0.15;       ///< In [0, 2] s; rounded to whole ticks.
+  std::vector<LeadWaypoint> waypoints;    ///< Non-empty; the last is the final target.
+  double position_tolerance_m = 0.01;     ///< > 0
+  double yaw_tolerance_rad = 0.05;        ///< > 0
+  double stiffness_N_per_m = 100.0;       ///< K, > 0
+  double damping_Ns_per_m = 10.0;         ///< C, >= 0
+  double rot_stiffness_Nm_per_rad = 5.0;  ///< K_r, >= 0 (0 = no yaw guidance)
+  double rot_damping_Nms_per_rad = 0.5;   ///< C_r, >= 0
+  double force_limit_N = 30.0;            ///< > 0, limit on |F|.
+  double torque_limit_Nm = 3.0;           ///< > 0, limit on |M|.
+  double reaction_delay_s = 0.15;         ///< In [0, 2] s; rounded to whole ticks.
   void Validate(const std::string& key) const;
 };
 

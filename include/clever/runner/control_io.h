@@ -13,8 +13,8 @@ using ArmVector = Eigen::Matrix<double, 7, 1>;  ///< the arm's seven joints, j1 
 struct ControlInput {
   std::int64_t tick = 0;
   double t_s = 0.0;
-  Pose2 p_W;    ///< odometry
-  Wrench ft_S;  ///< the sensor model's reading
+  Pose2 p_W;                                  ///< odometry
+  Wrench ft_S;                                ///< the sensor model's reading
   ArmVector q = ArmVector::Zero();            ///< joint encoders
   ArmVector q_goal_prev = ArmVector::Zero();  ///< the arm bridge's current goal
 };
@@ -28,13 +28,13 @@ struct ControlOutput {
   Wrench user_P;  ///< estimated user wrench, in P, about the TCP
   double kappa = 0.0;
   double pref_offset_y_m = 0.0;  ///< the virtual preferred point's sideways offset (equation 16)
-  Mode mode = Mode::kHold;  ///< what drives the arm this period (a skill writes its own value)
-  bool ik_clamped = false;  ///< the TCP goal was out of reach and was clamped to the reachable
+  Mode mode = Mode::kHold;       ///< what drives the arm this period (a skill writes its own value)
+  bool ik_clamped = false;       ///< the TCP goal was out of reach and was clamped to the reachable
   bool ik_step_limited =
       false;  ///< the joint speed limit kept the arm from reaching the goal this period
   bool platform_singular = false;
   // What else the control laws reported this period (each counted as a *_periods metric).
-  bool law_input_rejected = false;    ///< guidance, admittance or compensation got a non-finite input
+  bool law_input_rejected = false;  ///< guidance, admittance or compensation got a non-finite input
   bool admittance_saturated = false;  ///< the admittance law hit a velocity or step limit
   bool odometry_jump = false;         ///< compensation saw the platform move more than plausible
   bool pref_offset_clamped = false;   ///< the virtual preferred point's offset hit its limit

@@ -1,6 +1,6 @@
 #pragma once
-/// One scenario run: the explicit loop of the testbed. Per physics tick: events, the controllers and
-/// skills that are due (integer tick counts, never float time), the operator's wrench and the
+/// One scenario run: the explicit loop of the testbed. Per physics tick: events, the controllers
+/// and skills that are due (integer tick counts, never float time), the operator's wrench and the
 /// servo setpoints, mj_step, the stability check, the sensor models, the records. The parts it is
 /// built from: run_components (set-up), skill.h (the skill interface), trajectory_row_maker,
 /// run_summary, expectations.

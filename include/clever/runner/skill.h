@@ -43,8 +43,8 @@ struct PeriodClaim {
 /// The readings of one instant, after a physics step.
 struct PhysicsSample {
   std::int64_t tick = 0;  ///< the tick of this instant (the step just done was tick - 1)
-  Eigen::Matrix3d R_WS = Eigen::Matrix3d::Identity();  ///< sensor orientation (arm kinematics)
-  Wrench ft_S;                                        ///< the F/T model's reading
+  Eigen::Matrix3d R_WS = Eigen::Matrix3d::Identity();    ///< sensor orientation (arm kinematics)
+  Wrench ft_S;                                           ///< the F/T model's reading
   Eigen::Vector3d w_WS_radps = Eigen::Vector3d::Zero();  ///< angular rate of the sensor frame
   bool operator_active = false;  ///< the scripted operator touches the gripper
 };
@@ -66,8 +66,8 @@ class Skill {
   [[nodiscard]] virtual SkillStatus BeginPeriod(const ControlInput& in, SkillHost& host,
                                                 PeriodClaim& claim) = 0;
   /// After the controllers ran; `has_arm` repeats this skill's claim of the period.
-  [[nodiscard]] virtual SkillStatus EndPeriod(const ControlInput& in, bool has_arm,
-                                              SkillHost& host, ControlOutput& out) = 0;
+  [[nodiscard]] virtual SkillStatus EndPeriod(const ControlInput& in, bool has_arm, SkillHost& host,
+                                              ControlOutput& out) = 0;
   virtual void OnPhysicsTick(const PhysicsSample& /*sample*/) {}
   /// When the run ends (complete or not): the skill's metrics.
   virtual void AddMetrics(std::map<std::string, double>& /*metrics*/) {}

@@ -10,16 +10,16 @@ namespace clever::runner {
 /// Everything a row shows, as plain values.
 struct RowInputs {
   double t_s = 0.0;
-  Pose2 odometry_W;                  ///< the controllers' platform pose
-  Pose2 base_true_W;                 ///< ground truth
-  Transform X_WTcp;                  ///< the TCP (arm kinematics on the true platform)
+  Pose2 odometry_W;   ///< the controllers' platform pose
+  Pose2 base_true_W;  ///< ground truth
+  Transform X_WTcp;   ///< the TCP (arm kinematics on the true platform)
   sim::ArmVector q_rad = sim::ArmVector::Zero();
   sim::ArmVector q_goal_rad = sim::ArmVector::Zero();  ///< the arm bridge's current goal
-  Wrench ft_S;                       ///< the F/T model's reading
-  Wrench operator_P;                 ///< what the operator applied, in P about the TCP
+  Wrench ft_S;                                         ///< the F/T model's reading
+  Wrench operator_P;                       ///< what the operator applied, in P about the TCP
   const ControlOutput* control = nullptr;  ///< the last control tick's output; must be set
-  double gripper_width_m = 0.0;      ///< between the fingers
-  double tone_hz = 0.0;              ///< the hand-over tone (0: silent)
+  double gripper_width_m = 0.0;            ///< between the fingers
+  double tone_hz = 0.0;                    ///< the hand-over tone (0: silent)
 };
 
 /// Fills every column of `row` (cleared first).

@@ -162,8 +162,8 @@ struct ControlSettings {
   ShuntingSettings shunting;
 };
 
-/// The sensor models' own Params; what the model gives (wheel radius, track, sample rates) is filled
-/// in by the runner, the visit lists read the rest.
+/// The sensor models' own Params; what the model gives (wheel radius, track, sample rates) is
+/// filled in by the runner, the visit lists read the rest.
 struct SensorSettings {
   sensors::FtSensorModel::Params ft;
   sensors::WheelOdometry::Params odometry;

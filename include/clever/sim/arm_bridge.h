@@ -35,7 +35,7 @@ class ArmBridge {
 
   /// A new goal at physics tick `now_tick`, to be reached `interval_ticks` later.
   [[nodiscard]] ArmCommandResult Command(const Vector7& q_goal, std::int64_t now_tick,
-                           std::int64_t interval_ticks);
+                                         std::int64_t interval_ticks);
   /// The servo setpoint for physics tick `tick` (holds the goal after the interval).
   Vector7 Setpoint(std::int64_t tick) const;
   /// The setpoint's rate of change at physics tick `tick` (rad/s), for the servos' velocity
