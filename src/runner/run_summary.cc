@@ -35,6 +35,18 @@ std::string SummaryJson(const scenario::Scenario& s, const RunResult& result) {
     if (!e.found) je["error"] = "no such metric";
     j["expectations"].push_back(je);
   }
+  if (!result.skipped_expectations.empty()) {
+    j["skipped_expectations"] = nlohmann::ordered_json::array();
+    for (const auto& e : result.skipped_expectations) {
+      nlohmann::ordered_json je;
+      je["metric"] = e.metric;
+      je["op"] = scenario::EnumToString(e.op);
+      je["value"] = e.value;
+      if (e.op == scenario::CompareOp::kNear) je["tolerance"] = e.tolerance;
+      j["skipped_expectations"].push_back(je);
+    }
+    j["skipped_reason"] = result.skipped_reason;
+  }
   j["warnings"] = result.warnings;
   return j.dump(2) + "\n";
 }

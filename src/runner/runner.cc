@@ -302,6 +302,8 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   AddRunMetrics(c, st, result);
   result.expectations = EvaluateExpectations(s.expect, result.metrics);
+  result.skipped_expectations = options.skipped_expectations;
+  result.skipped_reason = options.skipped_reason;
   result.passed = result.complete;
   for (const auto& e : result.expectations) result.passed = result.passed && e.passed;
 

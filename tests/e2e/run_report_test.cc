@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -42,6 +44,11 @@ TEST_F(RunReport, NoExpectSkipsEveryExpectationAndTheSummarySaysSo) {
   EXPECT_THAT(r.output, HasSubstr("expect base_forward_displacement_m gt 0.800: skipped"));
   EXPECT_THAT(r.output, HasSubstr("3 expectations skipped: --no-expect"));
   EXPECT_EQ(LastLine(r.output), "PASSED");
+  std::ifstream in(Out("r") + "/summary.json");
+  const std::string summary((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(summary, HasSubstr("\"skipped_expectations\""));
+  EXPECT_THAT(summary, HasSubstr("\"metric\": \"base_forward_displacement_m\""));
+  EXPECT_THAT(summary, HasSubstr("\"skipped_reason\": \"--no-expect\""));
 }
 
 TEST_F(RunReport, AShortenedRunEvaluatesOnlyTheBoundsThatHoldOnAnyPartOfTheRun) {

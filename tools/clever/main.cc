@@ -175,6 +175,8 @@ int main(int argc, char** argv) {
           cli::PlanExpectations(run_file, run_sets, run_no_expect, &s);
       const std::string out = run_out.empty() ? DefaultOutDir(s) : run_out;
       runner::RunOptions opt;
+      opt.skipped_expectations = plan.skipped;
+      opt.skipped_reason = plan.reason;
       opt.out_dir = out;
       opt.quiet = run_quiet;
       const cli::RecordingPtr recording = cli::AttachRecording(run_video, s, &opt);

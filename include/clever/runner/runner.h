@@ -30,6 +30,8 @@ struct RunResult {
   long steps = 0;
   std::map<std::string, double> metrics;
   std::vector<ExpectationResult> expectations;
+  std::vector<scenario::Expectation> skipped_expectations;  ///< not evaluated (RunOptions)
+  std::string skipped_reason;
   std::vector<std::string> warnings;
 };
 
@@ -55,6 +57,10 @@ struct RunOptions {
   std::int64_t frame_period_ticks = 0;
   /// Called at every control tick with the simulated time and the scenario's duration (progress).
   std::function<void(double t_s, double duration_s)> on_progress;
+  /// Expectations the caller took out of the scenario (--no-expect, a shortened run), and why: the
+  /// summary lists them as skipped.
+  std::vector<scenario::Expectation> skipped_expectations;
+  std::string skipped_reason;
   /// Called once when the run ends (complete or not), e.g. to finish or discard a video.
   std::function<void(bool complete)> on_finish;
 };
