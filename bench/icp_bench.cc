@@ -152,6 +152,48 @@ void BM_Icp30PointToPlaneForeground(benchmark::State& state) {
 }
 BENCHMARK(BM_Icp30PointToPlaneForeground)->Arg(10)->Unit(benchmark::kMillisecond);
 
+// Approximate search: eps = range(1) / 10 (squared-distance factor 1 + eps).
+void BM_Icp30PointToPlaneFullScanApproximate(benchmark::State& state) {
+  IcpParams p = ThirtyIterations(IcpMetric::kPointToPlane);
+  p.search_eps = static_cast<double>(state.range(1)) / 10.0;
+  RunIcp(state, p, false);
+}
+BENCHMARK(BM_Icp30PointToPlaneFullScanApproximate)
+    ->Args({10, 5})
+    ->Args({10, 10})
+    ->Args({10, 20})
+    ->Unit(benchmark::kMillisecond);
+
+// Coarse to fine: the first range(1) of the 30 searches with every 4th model point (500 points);
+// 15 is the schedule tests/perception/icp_test.cc holds to 5 mm / 2 deg.
+IcpParams CoarseToFine(IcpMetric metric, int coarse_iterations) {
+  IcpParams p = ThirtyIterations(metric);
+  p.coarse_iterations = coarse_iterations;
+  p.coarse_stride = 4;
+  return p;
+}
+
+void BM_Icp30PointToPlaneFullScanCoarseToFine(benchmark::State& state) {
+  RunIcp(state, CoarseToFine(IcpMetric::kPointToPlane, static_cast<int>(state.range(1))), false);
+}
+BENCHMARK(BM_Icp30PointToPlaneFullScanCoarseToFine)
+    ->Args({10, 15})
+    ->Args({10, 20})
+    ->Unit(benchmark::kMillisecond);
+
+void BM_Icp30PointToPointFullScanCoarseToFine(benchmark::State& state) {
+  RunIcp(state, CoarseToFine(IcpMetric::kPointToPoint, static_cast<int>(state.range(1))), false);
+}
+BENCHMARK(BM_Icp30PointToPointFullScanCoarseToFine)->Args({10, 15})->Unit(benchmark::kMillisecond);
+
+void BM_Icp30PointToPlaneForegroundCoarseToFine(benchmark::State& state) {
+  RunIcp(state, CoarseToFine(IcpMetric::kPointToPlane, static_cast<int>(state.range(1))), true);
+}
+BENCHMARK(BM_Icp30PointToPlaneForegroundCoarseToFine)
+    ->Args({10, 15})
+    ->Args({10, 20})
+    ->Unit(benchmark::kMillisecond);
+
 void BM_SegmentPlaneAndNormals30k(benchmark::State& state) {
   const Fixture& f = GetFixture();
   for (auto _ : state) {

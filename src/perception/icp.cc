@@ -23,6 +23,17 @@ void Require(bool ok, const char* field, double value, const char* expected) {
   throw InputError(msg.str());
 }
 
+// Spreads the low 21 bits of v so that two zero bits follow each.
+std::uint64_t Spread3(std::uint64_t v) {
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+
 }  // namespace
 
 const char* ToString(IcpStatus status) {
@@ -53,37 +64,72 @@ void IcpParams::Validate() const {
           ">= 0");
   Require(rotation_tolerance_rad >= 0.0, "rotation_tolerance_rad", rotation_tolerance_rad, ">= 0");
   Require(relative_mse_tolerance >= 0.0, "relative_mse_tolerance", relative_mse_tolerance, ">= 0");
+  Require(std::isfinite(search_eps) && search_eps >= 0.0, "search_eps", search_eps, ">= 0");
+  Require(coarse_iterations >= 0 && coarse_iterations < max_iterations, "coarse_iterations",
+          coarse_iterations, ">= 0 and < max_iterations");
+  Require(coarse_stride >= 1, "coarse_stride", coarse_stride, ">= 1");
 }
 
 Icp::Icp(const IcpParams& params) : params_(params) { params_.Validate(); }
 
-std::size_t Icp::FindMatches(const KdTree& scene, const PointCloud& model, const Transform& X_SM) {
+void Icp::LoadModel(const PointCloud& model) {
+  const std::size_t n = model.size();
+  Eigen::Vector3d lo = model.points()[0];
+  Eigen::Vector3d hi = lo;
+  for (const Eigen::Vector3d& m : model.points()) {
+    lo = lo.cwiseMin(m);
+    hi = hi.cwiseMax(m);
+  }
+  // 10 bits per axis over the bounding box: finer than any leaf of the scene's tree.
+  const Eigen::Vector3d scale = (1023.0 / (hi - lo).cwiseMax(1e-9).array()).matrix();
+  morton_keys_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d c = (model.points()[i] - lo).cwiseProduct(scale);
+    const std::uint64_t code = Spread3(static_cast<std::uint64_t>(c.x())) |
+                               Spread3(static_cast<std::uint64_t>(c.y())) << 1 |
+                               Spread3(static_cast<std::uint64_t>(c.z())) << 2;
+    morton_keys_[i] = code << 32 | i;
+  }
+  std::sort(morton_keys_.begin(), morton_keys_.end());
+  model_index_.resize(n);
+  model_f_.resize(n);
+  model_normals_f_.resize(model.has_normals() ? n : 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto i = static_cast<std::uint32_t>(morton_keys_[k] & 0xffffffffu);
+    model_index_[k] = i;
+    model_f_[k] = model.points()[i].cast<float>();
+    if (model.has_normals()) model_normals_f_[k] = model.normals()[i].cast<float>();
+  }
+}
+
+std::size_t Icp::FindMatches(const KdTree& scene, const Transform& X_SM, std::size_t stride) {
   const Eigen::Matrix3f R = X_SM.R.cast<float>();
   const Eigen::Vector3f p = X_SM.p.cast<float>();
   const auto max_d2 = static_cast<float>(params_.max_correspondence_distance_m *
                                          params_.max_correspondence_distance_m);
   const bool check_normals =
-      model.has_normals() && scene.has_normals() && params_.max_normal_angle_rad < kPi;
+      !model_normals_f_.empty() && scene.has_normals() && params_.max_normal_angle_rad < kPi;
   const auto min_cos = static_cast<float>(std::cos(params_.max_normal_angle_rad));
+  const auto eps = static_cast<float>(params_.search_eps);
   std::size_t found = 0;
-  for (std::size_t i = 0; i < model_f_.size(); ++i) {
-    const Eigen::Vector3f q_S = R * model_f_[i] + p;
+  for (std::size_t k = 0; k < model_f_.size(); k += stride) {
+    const Eigen::Vector3f q_S = R * model_f_[k] + p;
     float bound = max_d2;
-    if (params_.bound_search_by_last_match && last_match_[i] != kNoMatch) {
+    if (params_.bound_search_by_last_match && last_match_[k] != kNoMatch) {
       // Slightly above the distance to the last match so that point itself still qualifies.
-      const float d2 = (scene.point(last_match_[i]) - q_S).squaredNorm();
+      const float d2 = (scene.point(last_match_[k]) - q_S).squaredNorm();
       bound = std::min(max_d2, d2 * (1.0f + 1e-5f) + 1e-12f);
     }
     std::uint32_t j = 0;
     float d2 = 0.0f;
-    if (scene.NearestWithin(q_S, bound, &j, &d2)) {
-      last_match_[i] = j;
-      if (check_normals && std::abs(scene.normal(j).dot(R * model_normals_f_[i])) < min_cos) {
+    if (scene.NearestWithin(q_S, bound, &j, &d2, eps)) {
+      last_match_[k] = j;
+      if (check_normals && std::abs(scene.normal(j).dot(R * model_normals_f_[k])) < min_cos) {
         continue;
       }
-      matches_[found++] = Match{d2, static_cast<std::uint32_t>(i), j};
+      matches_[found++] = Match{d2, model_index_[k], j};
     } else {
-      last_match_[i] = kNoMatch;
+      last_match_[k] = kNoMatch;
     }
   }
   return found;
@@ -155,27 +201,28 @@ IcpResult Icp::Align(const KdTree& scene, const PointCloud& model, const Transfo
     return result;
   }
   const std::size_t n = model.size();
-  model_f_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) model_f_[i] = model.points()[i].cast<float>();
-  model_normals_f_.resize(model.has_normals() ? n : 0);
-  for (std::size_t i = 0; i < model_normals_f_.size(); ++i) {
-    model_normals_f_[i] = model.normals()[i].cast<float>();
-  }
+  LoadModel(model);
   matches_.resize(n);
   last_match_.assign(n, kNoMatch);
-  const auto max_keep =
-      static_cast<std::size_t>(std::ceil(params_.trim_fraction * static_cast<double>(n) - 1e-9));
+  const auto coarse_stride = static_cast<std::size_t>(params_.coarse_stride);
+  const std::size_t n_coarse = (n + coarse_stride - 1) / coarse_stride;
+  const auto keep = [&](std::size_t used) {
+    return static_cast<std::size_t>(
+        std::ceil(params_.trim_fraction * static_cast<double>(used) - 1e-9));
+  };
 
   Transform X_SM = X_SM_init;
   Transform X_SM_prev = X_SM_init;
   double mse_prev = std::numeric_limits<double>::infinity();
   for (int k = 0; k < params_.max_iterations; ++k) {
-    const std::size_t found = FindMatches(scene, model, X_SM);
-    const std::size_t kept = std::min(found, max_keep);
+    const bool coarse = k < params_.coarse_iterations;
+    const std::size_t used = coarse ? n_coarse : n;
+    const std::size_t found = FindMatches(scene, X_SM, coarse ? coarse_stride : 1);
+    const std::size_t kept = std::min(found, keep(used));
     result.iterations = k + 1;
     result.X_SM = X_SM;
     result.correspondences = static_cast<int>(kept);
-    result.inlier_fraction = static_cast<double>(kept) / static_cast<double>(n);
+    result.inlier_fraction = static_cast<double>(kept) / static_cast<double>(used);
     if (kept < static_cast<std::size_t>(params_.min_correspondences)) {
       result.status = IcpStatus::kTooFewCorrespondences;
       result.mse_m2 = 0.0;
@@ -190,7 +237,7 @@ IcpResult Icp::Align(const KdTree& scene, const PointCloud& model, const Transfo
     for (std::size_t i = 0; i < kept; ++i) sum_d2 += matches_[i].dist2_m2;
     const double mse = sum_d2 / static_cast<double>(kept);
     result.mse_m2 = mse;
-    if (k > 0) {
+    if (k > params_.coarse_iterations) {
       const PoseError step = ComputePoseError(X_SM, X_SM_prev);
       const bool still = step.translation_m < params_.translation_tolerance_m &&
                          step.rotation_rad < params_.rotation_tolerance_rad;

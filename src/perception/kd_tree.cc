@@ -60,10 +60,16 @@ std::vector<float> Pack(const std::vector<Eigen::Vector3d>& v) {
 
 }  // namespace
 
+// `points` and `normals` are in the cloud's order (for point() and normal()); the tree searches
+// `tree_points`, the same points permuted into the tree's leaf order, so that a leaf's points are
+// contiguous in memory and nanoflann's index indirection is the identity (`tree_to_cloud` maps a
+// tree position back to the cloud's index). Exact: the tree's partition is unchanged.
 struct KdTree::Impl {
   std::string frame;
-  PackedPoints points;
+  std::vector<float> points;
   std::vector<float> normals;
+  PackedPoints tree_points;
+  std::vector<std::uint32_t> tree_to_cloud;
   std::unique_ptr<Tree> tree;
 };
 
@@ -79,11 +85,21 @@ KdTree::KdTree(const PointCloud& cloud, const Params& params) : impl_(std::make_
                      " (expected at least 1)");
   }
   impl_->frame = cloud.frame();
-  impl_->points.xyz = Pack(cloud.points());
+  impl_->points = Pack(cloud.points());
   if (cloud.has_normals()) impl_->normals = Pack(cloud.normals());
+  impl_->tree_points.xyz = impl_->points;
   impl_->tree = std::make_unique<Tree>(
-      3, impl_->points,
+      3, impl_->tree_points,
       nanoflann::KDTreeSingleIndexAdaptorParams(static_cast<std::size_t>(params.leaf_max_size)));
+  // Permute the tree's copy into leaf order (nodes hold ranges of vAcc, which stay valid).
+  std::vector<std::uint32_t>& order = impl_->tree->vAcc;
+  impl_->tree_to_cloud.assign(order.begin(), order.end());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    for (std::size_t d = 0; d < 3; ++d) {
+      impl_->tree_points.xyz[3 * i + d] = impl_->points[3 * std::size_t{order[i]} + d];
+    }
+    order[i] = static_cast<std::uint32_t>(i);
+  }
 }
 
 KdTree::~KdTree() = default;
@@ -91,11 +107,11 @@ KdTree::KdTree(KdTree&&) noexcept = default;
 KdTree& KdTree::operator=(KdTree&&) noexcept = default;
 
 bool KdTree::NearestWithin(const Eigen::Vector3f& q, float max_dist2_m2, std::uint32_t* index,
-                           float* dist2_m2) const {
+                           float* dist2_m2, float eps) const {
   NearestWithinSet result(max_dist2_m2);
-  impl_->tree->findNeighbors(result, q.data(), nanoflann::SearchParams(0, 0.0f, false));
+  impl_->tree->findNeighbors(result, q.data(), nanoflann::SearchParams(0, eps, false));
   if (!result.found()) return false;
-  *index = result.index();
+  *index = impl_->tree_to_cloud[result.index()];
   *dist2_m2 = result.worstDist();
   return true;
 }
@@ -109,6 +125,7 @@ void KdTree::Nearest(const Eigen::Vector3f& q, int k, std::vector<std::uint32_t>
   nanoflann::KNNResultSet<float, std::uint32_t> result(n);
   result.init(indices->data(), dist2_m2->data());
   impl_->tree->findNeighbors(result, q.data(), nanoflann::SearchParams());
+  for (std::uint32_t& i : *indices) i = impl_->tree_to_cloud[i];
 }
 
 void KdTree::SetNormals(const std::vector<Eigen::Vector3d>& normals) {
@@ -119,12 +136,12 @@ void KdTree::SetNormals(const std::vector<Eigen::Vector3d>& normals) {
   impl_->normals = Pack(normals);
 }
 
-std::size_t KdTree::size() const { return impl_->points.kdtree_get_point_count(); }
+std::size_t KdTree::size() const { return impl_->tree_to_cloud.size(); }
 const std::string& KdTree::frame() const { return impl_->frame; }
 bool KdTree::has_normals() const { return !impl_->normals.empty(); }
 
 Eigen::Map<const Eigen::Vector3f> KdTree::point(std::uint32_t i) const {
-  return Eigen::Map<const Eigen::Vector3f>(impl_->points.xyz.data() + 3 * std::size_t{i});
+  return Eigen::Map<const Eigen::Vector3f>(impl_->points.data() + 3 * std::size_t{i});
 }
 
 Eigen::Map<const Eigen::Vector3f> KdTree::normal(std::uint32_t i) const {

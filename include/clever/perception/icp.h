@@ -13,7 +13,9 @@
 /// one, whatever the metric, so recognition thresholds do not depend on it.
 ///
 /// Per-call code: statuses, no exceptions, and no allocation once the buffers have grown to the
-/// model's size (one Icp object per thread, reused).
+/// model's size (one Icp object per thread, reused). The model's points are searched in Morton
+/// (Z-curve) order, which keeps consecutive kd-tree descents in cache; results do not depend on it
+/// beyond round-off and the order of equally distant matches.
 #include <cstdint>
 #include <vector>
 
@@ -57,6 +59,14 @@ struct IcpParams {
   /// Bound each search by the distance to the point's previous match (exact: the nearest point is
   /// never farther), which prunes most of the tree once the alignment settles.
   bool bound_search_by_last_match = true;
+  /// Approximate search (KdTree::NearestWithin's eps): a match may be up to (1 + eps) times
+  /// farther, in squared distance, than the nearest point. 0 is exact.
+  double search_eps = 0.0;
+  /// Coarse to fine: the first `coarse_iterations` searches use every `coarse_stride`-th model
+  /// point only (in a space-filling-curve order, so the subset is spread over the model); the
+  /// rest use all of them. Convergence is checked in the fine iterations only. 0 disables it.
+  int coarse_iterations = 0;
+  int coarse_stride = 4;
 
   /// clever::InputError naming the field and its bounds.
   void Validate() const;
@@ -93,18 +103,24 @@ class Icp {
     std::uint32_t scene;
   };
 
-  // Finds the matches at X_SM into matches_; returns the number found.
-  std::size_t FindMatches(const KdTree& scene, const PointCloud& model, const Transform& X_SM);
+  // Finds the matches at X_SM of every `stride`-th model point into matches_; returns the number
+  // found.
+  std::size_t FindMatches(const KdTree& scene, const Transform& X_SM, std::size_t stride);
+  // Fills model_f_, model_normals_f_ and model_index_ in Morton order of the model's points, so
+  // that consecutive searches walk nearby parts of the tree (cache locality).
+  void LoadModel(const PointCloud& model);
   [[nodiscard]] bool SolvePointToPoint(const KdTree& scene, const PointCloud& model,
                                        std::size_t kept, Transform* X_SM) const;
   [[nodiscard]] bool SolvePointToPlane(const KdTree& scene, const PointCloud& model,
                                        std::size_t kept, Transform* X_SM) const;
 
   IcpParams params_;
-  std::vector<Eigen::Vector3f> model_f_;
-  std::vector<Eigen::Vector3f> model_normals_f_;
+  std::vector<Eigen::Vector3f> model_f_;          // in Morton order
+  std::vector<Eigen::Vector3f> model_normals_f_;  // in Morton order, when the model has normals
+  std::vector<std::uint32_t> model_index_;        // Morton position -> model index
+  std::vector<std::uint64_t> morton_keys_;        // (code << 32) | index, sorted
   std::vector<Match> matches_;
-  std::vector<std::uint32_t> last_match_;  // per model point; kNoMatch when none
+  std::vector<std::uint32_t> last_match_;  // per Morton position; kNoMatch when none
 };
 
 }  // namespace clever::perception

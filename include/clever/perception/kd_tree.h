@@ -29,9 +29,11 @@ class KdTree {
   KdTree& operator=(const KdTree&) = delete;
 
   /// The nearest point to `q` strictly closer than sqrt(max_dist2_m2): true and its index and
-  /// squared distance, or false when there is none. No allocation.
+  /// squared distance, or false when there is none. No allocation. With `eps` > 0 the search is
+  /// approximate (nanoflann): the point returned is at most (1 + eps) times farther, in squared
+  /// distance, than the nearest, and may be missed when the nearest is that close to the bound.
   [[nodiscard]] bool NearestWithin(const Eigen::Vector3f& q, float max_dist2_m2,
-                                   std::uint32_t* index, float* dist2_m2) const;
+                                   std::uint32_t* index, float* dist2_m2, float eps = 0.0f) const;
   /// The k nearest points (fewer when the cloud is smaller), closest first. `indices` and
   /// `dist2_m2` are resized to the count found.
   void Nearest(const Eigen::Vector3f& q, int k, std::vector<std::uint32_t>* indices,
