@@ -6,7 +6,7 @@ clever_add_layer(calibration DEPS clever::core)
 clever_add_layer(sensors     DEPS clever::core)
 clever_add_layer(operator    DEPS clever::core)
 clever_add_layer(skills      DEPS clever::core clever::calibration)
-clever_add_layer(perception  DEPS clever::core nanoflann::nanoflann)
+clever_add_layer(perception  DEPS clever::core nanoflann::nanoflann nlohmann_json::nlohmann_json)
 # Debian's libsndfile1-dev ships a pkg-config file only (no CMake config).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)

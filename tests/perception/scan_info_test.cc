@@ -1,0 +1,103 @@
+#include "clever/perception/scan_info.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "clever/core/error.h"
+
+namespace clever::perception {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+std::string TempPath(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "clever_perception_test";
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+ScanInfo Example() {
+  ScanInfo info;
+  info.cloud_file = "scan.ply";
+  info.points = 12345;
+  info.scene = "models/scenes/factory_hall.xml";
+  info.seed = 7;
+  info.written_utc = "2026-12-15T09:00:00Z";
+  info.t_first_line_s = 0.527;
+  info.t_last_line_s = 2.431;
+  info.X_W_scanner_first.R = Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  info.X_W_scanner_first.p = Eigen::Vector3d(-0.3, 0.0, 1.53);
+  info.X_W_scanner_last.p = Eigen::Vector3d(-0.3, 0.0, 1.52);
+  info.X_WP.p = Eigen::Vector3d(0.1, 0.2, 0.0);
+  info.platform_pose_W = {0.1, 0.2, 0.0};
+  info.scanner = {{"angular_resolution_deg", 0.25}, {"range_sigma_m", 0.005}};
+  info.X_W_objects["cup_2"].p = Eigen::Vector3d(1.6, 0.0, 0.75);
+  info.X_W_objects["cup_2"].R = Eigen::AngleAxisd(3.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return info;
+}
+
+TEST(ScanInfoTest, RoundTripsEveryField) {
+  const std::string path = TempPath("scan.json");
+  const ScanInfo a = Example();
+  WriteScanInfo(path, a);
+  const ScanInfo b = ReadScanInfo(path);
+  EXPECT_EQ(b.cloud_file, a.cloud_file);
+  EXPECT_EQ(b.frame, "W");
+  EXPECT_EQ(b.points, a.points);
+  EXPECT_EQ(b.scene, a.scene);
+  EXPECT_EQ(b.seed, a.seed);
+  EXPECT_EQ(b.written_utc, a.written_utc);
+  EXPECT_EQ(b.t_first_line_s, a.t_first_line_s);
+  EXPECT_EQ(b.t_last_line_s, a.t_last_line_s);
+  // Through a quaternion printed to 17 digits: round-off (1e-15).
+  EXPECT_LT((b.X_W_scanner_first.R - a.X_W_scanner_first.R).norm(), 1e-14);
+  EXPECT_EQ(b.X_W_scanner_first.p, a.X_W_scanner_first.p);
+  EXPECT_EQ(b.X_W_scanner_last.p, a.X_W_scanner_last.p);
+  EXPECT_EQ(b.X_WP.p, a.X_WP.p);
+  EXPECT_EQ(b.platform_pose_W.y_m, 0.2);
+  EXPECT_EQ(b.scanner, a.scanner);
+  ASSERT_EQ(b.X_W_objects.count("cup_2"), 1u);
+  EXPECT_LT((b.X_W_objects.at("cup_2").R - a.X_W_objects.at("cup_2").R).norm(), 1e-14);
+}
+
+TEST(ScanInfoTest, UnknownMissingOrMistypedKeysAreErrorsNamingTheKey) {
+  const std::string path = TempPath("scan.json");
+  WriteScanInfo(path, Example());
+  const std::string good = ReadText(path);
+  auto expect_error = [&](const std::string& from, const std::string& to,
+                          const std::string& message) {
+    std::string text = good;
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    std::ofstream(path) << text;
+    EXPECT_THAT([&] { (void)ReadScanInfo(path); },
+                ThrowsMessage<InputError>(HasSubstr(path + ": " + message)));
+  };
+  expect_error("\"seed\": 7", "\"seed\": -7", "seed: expected a non-negative integer");
+  expect_error("\"seed\": 7", "\"sed\": 7", "sed: unknown key");
+  expect_error("\"frame\": \"W\",", "", "frame: missing");
+  expect_error("\"format\": \"clever-scan-1\"", "\"format\": \"other\"",
+               "format: 'other' (expected clever-scan-1)");
+  expect_error("\"x_m\": 0.1", "\"x_m\": \"0.1\"", "platform_pose_W.x_m: expected a number");
+  // The first transform written (keys in order) is X_WP, the identity.
+  expect_error("\"quat_wxyz\": [\n      1.0", "\"quat_wxyz\": [\n      2.0",
+               "X_WP.quat_wxyz: norm");
+  std::ofstream(path) << "{";
+  EXPECT_THAT([&] { (void)ReadScanInfo(path); },
+              ThrowsMessage<InputError>(HasSubstr(path + ": not JSON")));
+}
+
+}  // namespace
+}  // namespace clever::perception
