@@ -138,6 +138,33 @@ std::size_t Icp::FindMatches(const KdTree& scene, const Transform& X_SM, std::si
 bool Icp::SolvePointToPoint(const KdTree& scene, const PointCloud& model, std::size_t kept,
                             Transform* X_SM) const {
   const auto& m = model.points();
+  if (params_.upright) {
+    // The increment Rz(theta), t on the moved points q = X_SM m: 2D Procrustes in x-y, z from
+    // the centroids.
+    Eigen::Vector3d c_q = Eigen::Vector3d::Zero();
+    Eigen::Vector3d c_s = Eigen::Vector3d::Zero();
+    for (std::size_t k = 0; k < kept; ++k) {
+      c_q += *X_SM * m[matches_[k].model];
+      c_s += scene.point(matches_[k].scene).cast<double>();
+    }
+    c_q /= static_cast<double>(kept);
+    c_s /= static_cast<double>(kept);
+    double sxx_syy = 0.0;
+    double sxy_syx = 0.0;
+    for (std::size_t k = 0; k < kept; ++k) {
+      const Eigen::Vector3d q = *X_SM * m[matches_[k].model] - c_q;
+      const Eigen::Vector3d s = scene.point(matches_[k].scene).cast<double>() - c_s;
+      sxx_syy += q.x() * s.x() + q.y() * s.y();
+      sxy_syx += q.x() * s.y() - q.y() * s.x();
+    }
+    if (!(std::hypot(sxx_syy, sxy_syx) > 1e-12)) return false;
+    const Eigen::Matrix3d dR =
+        Eigen::AngleAxisd(std::atan2(sxy_syx, sxx_syy), Eigen::Vector3d::UnitZ())
+            .toRotationMatrix();
+    X_SM->R = dR * X_SM->R;
+    X_SM->p = dR * (X_SM->p - c_q) + c_s;
+    return X_SM->R.allFinite() && X_SM->p.allFinite();
+  }
   Eigen::Vector3d c_M = Eigen::Vector3d::Zero();
   Eigen::Vector3d c_S = Eigen::Vector3d::Zero();
   for (std::size_t k = 0; k < kept; ++k) {
@@ -164,8 +191,13 @@ bool Icp::SolvePointToPoint(const KdTree& scene, const PointCloud& model, std::s
 
 bool Icp::SolvePointToPlane(const KdTree& scene, const PointCloud& model, std::size_t kept,
                             Transform* X_SM) const {
-  // Linearised about the current transform: q = X_SM m, residual n.(q + w x q + v - s).
+  // Linearised about the current transform and about the centroid c of the moved model points
+  // (a rotation about S's origin, metres away, would be ill-conditioned and its linearisation
+  // error |q| angle^2 / 2 large): q = X_SM m, residual n.(c + (q - c) + w x (q - c) + v - s).
   const auto& m = model.points();
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < kept; ++k) c += *X_SM * m[matches_[k].model];
+  c /= static_cast<double>(kept);
   Eigen::Matrix<double, 6, 6> AtA = Eigen::Matrix<double, 6, 6>::Zero();
   Eigen::Matrix<double, 6, 1> Atb = Eigen::Matrix<double, 6, 1>::Zero();
   for (std::size_t k = 0; k < kept; ++k) {
@@ -173,20 +205,30 @@ bool Icp::SolvePointToPlane(const KdTree& scene, const PointCloud& model, std::s
     const Eigen::Vector3d s = scene.point(matches_[k].scene).cast<double>();
     const Eigen::Vector3d n = scene.normal(matches_[k].scene).cast<double>();
     Eigen::Matrix<double, 6, 1> a;
-    a << q.cross(n), n;
+    a << (q - c).cross(n), n;
     AtA.selfadjointView<Eigen::Lower>().rankUpdate(a);
     Atb += a * n.dot(s - q);
   }
   AtA = AtA.selfadjointView<Eigen::Lower>();
-  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(AtA);
-  if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-12)) return false;
-  const Eigen::Matrix<double, 6, 1> delta = ldlt.solve(Atb);
+  Eigen::Matrix<double, 6, 1> delta = Eigen::Matrix<double, 6, 1>::Zero();
+  if (params_.upright) {
+    // Only w_z and v: rows and columns 2..5.
+    const Eigen::Matrix4d A4 = AtA.bottomRightCorner<4, 4>();
+    const Eigen::LDLT<Eigen::Matrix4d> ldlt(A4);
+    if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-12)) return false;
+    delta.tail<4>() = ldlt.solve(Eigen::Vector4d(Atb.tail<4>()));
+  } else {
+    const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(AtA);
+    if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-12)) return false;
+    delta = ldlt.solve(Atb);
+  }
   const Eigen::Vector3d w = delta.head<3>();
   const double angle = w.norm();
   const Eigen::Matrix3d dR = angle > 0.0 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix()
                                          : Eigen::Matrix3d::Identity();
+  // q' = c + dR (q - c) + v.
   X_SM->R = dR * X_SM->R;
-  X_SM->p = dR * X_SM->p + delta.tail<3>();
+  X_SM->p = dR * (X_SM->p - c) + c + delta.tail<3>();
   // Keep R orthonormal against round-off over many steps.
   X_SM->R = Eigen::Quaterniond(X_SM->R).normalized().toRotationMatrix();
   return X_SM->R.allFinite() && X_SM->p.allFinite();

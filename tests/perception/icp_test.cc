@@ -116,6 +116,62 @@ TEST(IcpTest, CoarseToFineLocalisesTheCupAsWellFromThreeCentimetresOff) {
   ExpectCupLocalisedWithinFiveMillimetresAndTwoDegrees(params);
 }
 
+TEST(IcpTest, PointToPlaneLocalisesACupMetresFromTheSceneOrigin) {
+  // The table scene moved to where the factory hall's table stands (1.6 m ahead of W's origin):
+  // the Gauss-Newton step rotates about the model's centroid, so the distance from the origin
+  // does not matter. Same errors as at the origin (seed 1: 1.29 mm, 1.29 deg) within 0.1 mm /
+  // 0.1 deg; the 5 mm / 2 deg.
+  const testing::CupScene s = testing::MakeCupScene(1);
+  Transform X_FW;  // moves the scene from W to a frame F far from its origin
+  X_FW.p = Eigen::Vector3d(1.6, 0.3, 0.0);
+  PointCloud far_F = s.foreground_W.Transformed(X_FW, "F");
+  const KdTree tree(far_F);
+  const Transform X_FO = X_FW * s.table.X_WO[1];
+  Icp icp(testing::PointToPlaneParams());
+  for (const Transform& X_init : testing::OffsetStarts(X_FO, 0.03, 15.0 * kDeg)) {
+    const IcpResult r = icp.Align(tree, s.model_O, X_init);
+    const PoseError e = ComputePoseError(r.X_SM, X_FO);
+    EXPECT_TRUE(r.usable()) << ToString(r.status);
+    EXPECT_LE(e.translation_m, 5e-3);
+    EXPECT_LE(e.rotation_rad, 2.0 * kDeg);
+  }
+}
+
+TEST(IcpTest, UprightFitsTurnOnlyAboutTheVerticalAndLocaliseTheCup) {
+  // Starts 3 cm off and turned 15 deg about the vertical, both metrics: the fitted rotation is
+  // the truth's turned about z only (the truth is upright: its tilt is kept exactly, to
+  // round-off); point-to-plane within 5 mm / 2 deg (point-to-point slides about the cup's axis,
+  // which only the handle pins: measured up to 2.07 deg here, printed).
+  const testing::CupScene s = testing::MakeCupScene(1);
+  const Transform& X_WO = s.table.X_WO[1];
+  for (IcpMetric metric : {IcpMetric::kPointToPlane, IcpMetric::kPointToPoint}) {
+    IcpParams params = testing::PointToPlaneParams();
+    params.metric = metric;
+    params.upright = true;
+    Icp icp(params);
+    for (double yaw_deg : {15.0, -15.0}) {
+      for (const Eigen::Vector3d& dir : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 1)}) {
+        Transform X_init = X_WO;
+        X_init.R =
+            Eigen::AngleAxisd(yaw_deg * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix() * X_WO.R;
+        X_init.p += 0.03 * dir.normalized();
+        const IcpResult r = icp.Align(*s.tree, s.model_O, X_init);
+        ASSERT_TRUE(r.usable()) << ToString(r.status);
+        const Eigen::Matrix3d dR = r.X_SM.R * X_WO.R.transpose();
+        EXPECT_NEAR(dR(2, 2), 1.0, 1e-12) << "a rotation about z only";
+        const PoseError e = ComputePoseError(r.X_SM, X_WO);
+        std::printf("upright %s, yaw %+.0f deg: %.2f mm %.2f deg\n",
+                    metric == IcpMetric::kPointToPlane ? "point-to-plane" : "point-to-point",
+                    yaw_deg, 1e3 * e.translation_m, e.rotation_rad / kDeg);
+        if (metric == IcpMetric::kPointToPlane) {
+          EXPECT_LE(e.translation_m, 5e-3);
+          EXPECT_LE(e.rotation_rad, 2.0 * kDeg);
+        }
+      }
+    }
+  }
+}
+
 TEST(IcpTest, BoundingTheSearchByTheLastMatchChangesNothing) {
   const testing::CupScene s = testing::MakeCupScene(4);
   IcpParams bounded = testing::PointToPlaneParams();

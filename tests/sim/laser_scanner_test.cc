@@ -20,6 +20,7 @@
 #include "clever/core/error.h"
 #include "clever/sensors/head_sweep_plan.h"
 #include "clever/sim/clever_sim.h"
+#include "clever/sim/head_sweep.h"
 #include "clever/sim/mujoco_handles.h"
 #include "mujoco_fixture.h"
 
@@ -260,31 +261,12 @@ TEST_F(LaserScannerTest, AMissingSiteOrBodyIsAnInputErrorNamingIt) {
 
 // --- the robot in the factory hall ---
 
-struct HallSweep {
-  std::vector<ScanLine> lines;
-  std::vector<double> tilt_rad;    ///< tilt joint angle at each line
-  std::vector<double> tilt_radps;  ///< tilt joint rate at each line
-};
+using HallSweep = HeadSweep;
 
-/// The 3D scan as Clever took it: the head's tilt servo follows the sweep plan, one line per
-/// planned tick at the state of that tick.
+/// The 3D scan as Clever took it (sim/head_sweep.h): the head's tilt servo follows the sweep
+/// plan, one line per planned tick at the state of that tick.
 HallSweep SweepTheTable(CleverSim* sim, const HeadSweepPlan& plan, std::uint64_t seed) {
-  const mjModel* m = sim->model();
-  const int tilt_act = RequireId(m, mjOBJ_ACTUATOR, "tilt_act", "");
-  const int tilt_jnt = RequireId(m, mjOBJ_JOINT, "tilt", "");
-  LaserScanner head(m, "scanner3d", LaserRangeModel::Params(), seed);
-  HallSweep sweep;
-  sweep.lines.resize(plan.lines().size());
-  for (int i = 0; i < plan.duration_ticks(); ++i) {
-    sim->mutable_data()->ctrl[tilt_act] = plan.GoalAtTick_rad(i);
-    sim->Step();
-    const int k = plan.LineAtTick(i);
-    if (k < 0) continue;
-    head.Scan(sim->data(), &sweep.lines[static_cast<std::size_t>(k)]);
-    sweep.tilt_rad.push_back(sim->data()->qpos[m->jnt_qposadr[tilt_jnt]]);
-    sweep.tilt_radps.push_back(sim->data()->qvel[m->jnt_dofadr[tilt_jnt]]);
-  }
-  return sweep;
+  return TakeHeadSweep(sim, plan, LaserRangeModel::Params(), seed);
 }
 
 /// Distance of p to the surface of the solid upright cylinder of radius R from z0 to z1 about the

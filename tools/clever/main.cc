@@ -16,10 +16,13 @@
 #include "clever/scenario/scenario_fields.h"
 #include "clever/scenario/scenario_loader.h"
 #include "kappa_map_command.h"
+#include "localise_command.h"
 #include "manipulability_command.h"
+#include "model_from_scan_command.h"
 #include "progress_line.h"
 #include "render_commands.h"
 #include "run_plots.h"
+#include "scan_command.h"
 #include "sweep_command.h"
 
 namespace fs = std::filesystem;
@@ -157,6 +160,10 @@ int main(int argc, char** argv) {
   cli::KappaMapOptions kappa_opts;
   auto* kappa_cmd = cli::AddKappaMapCommand(&app, &kappa_opts);
 
+  // scan, model-from-scan, localise (tools/clever/<name>_command.cc)
+  const cli::Command perception_cmds[] = {
+      cli::AddScanCommand(&app), cli::AddModelFromScanCommand(&app), cli::AddLocaliseCommand(&app)};
+
   // schema
   auto* schema = app.add_subcommand(
       "schema", "print every scenario key with type, unit, default and bounds (Markdown)");
@@ -268,6 +275,9 @@ int main(int argc, char** argv) {
     if (sweep_cmd->selected()) return cli::RunSweepCommand(*sweep_cmd);
     if (*kappa_cmd) return cli::RunKappaMap(kappa_opts);
     if (*manip_cmd) return cli::RunManipulability(manip_opts);
+    for (const cli::Command& c : perception_cmds) {
+      if (c.app->parsed()) return c.run();
+    }
     if (*schema) {
       std::cout << scenario::ScenarioSchemaMarkdown();
       return kExitOk;

@@ -67,6 +67,10 @@ struct IcpParams {
   /// rest use all of them. Convergence is checked in the fine iterations only. 0 disables it.
   int coarse_iterations = 0;
   int coarse_stride = 4;
+  /// Objects standing on a level support: the fit changes the model's pose by rotations about the
+  /// scene frame's z axis only (four degrees of freedom: x, y, z, yaw), so the tilt of the initial
+  /// guess is kept. For a scene frame with z up (W, P) and a model cut the same way up.
+  bool upright = false;
 
   /// clever::InputError naming the field and its bounds.
   void Validate() const;

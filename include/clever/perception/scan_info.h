@@ -28,7 +28,7 @@ struct ScanInfo {
   Transform X_WP;                                ///< platform (body base) pose at the first line
   Pose2 platform_pose_W;                         ///< the same as x, y, yaw
   std::map<std::string, double> scanner;         ///< settings: name (with unit) -> value
-  std::map<std::string, Transform> X_W_objects;  ///< body name -> true pose at the first line
+  std::map<std::string, Transform> X_W_objects;  ///< body name -> true pose at the last line
 };
 
 /// Written under `path + ".tmp"`, renamed onto `path` when complete.

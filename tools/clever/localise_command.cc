@@ -1,0 +1,149 @@
+#include "localise_command.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <vector>
+
+#include "clever/core/error.h"
+#include "clever/perception/cloud_file.h"
+#include "clever/perception/crop_box.h"
+#include "clever/perception/icp.h"
+#include "clever/perception/kd_tree.h"
+#include "clever/perception/normal_estimation.h"
+#include "clever/perception/recognition.h"
+#include "clever/perception/table_removal.h"
+#include "scan_viewpoint.h"
+
+namespace clever::cli {
+namespace {
+
+constexpr double kDeg = kPi / 180.0;
+
+Transform ParseGuess(const std::string& text) {
+  const std::string expected = " (expected x,y,z,yaw: metres and degrees in the scan's frame)";
+  std::vector<double> v;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    const std::string tok = text.substr(start, comma == std::string::npos ? comma : comma - start);
+    char* end = nullptr;
+    const double x = std::strtod(tok.c_str(), &end);
+    if (tok.empty() || end != tok.c_str() + tok.size() || !std::isfinite(x)) {
+      throw InputError("--guess '" + text + "': '" + tok + "' is not a number" + expected);
+    }
+    v.push_back(x);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (v.size() != 4) {
+    throw InputError("--guess '" + text + "' has " + std::to_string(v.size()) + " numbers" +
+                     expected);
+  }
+  Transform X;
+  X.p = Eigen::Vector3d(v[0], v[1], v[2]);
+  X.R = Eigen::AngleAxisd(v[3] * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return X;
+}
+
+}  // namespace
+
+Command AddLocaliseCommand(CLI::App* app) {
+  auto o = std::make_shared<LocaliseOptions>();
+  auto* cmd = app->add_subcommand(
+      "localise",
+      "recognise and localise a model in a scan by ICP from an initial guess (exit 0 recognised, "
+      "1 not recognised, 2 bad input)");
+  cmd->add_option("MODEL", o->model, "model cloud (.ply or .pcd, from model-from-scan)")
+      ->required();
+  cmd->add_option("SCAN", o->scan, "scan cloud (.ply or .pcd)")->required();
+  cmd->add_option("--guess", o->guess, "initial pose of the model frame: x,y,z,yaw (m, deg)")
+      ->required();
+  cmd->add_option("--threshold", o->threshold_m2,
+                  "recognised when the MSE is at most this, m^2 (default 2.1e-5, for 5 mm noise)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--min-inliers", o->min_inliers, "minimum inlier fraction (default 0.5)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--roi", o->roi_half_size_m,
+                  "half side of the cube of the scan kept around the guess, m (default 0.25)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", o->seed, "seed of RANSAC (default 1)");
+  cmd->add_option("--metric", o->metric, "ICP metric (default point-to-plane)")
+      ->check(CLI::IsMember({"point-to-plane", "point-to-point"}));
+  cmd->add_option("--max-iterations", o->max_iterations, "ICP iterations at most (default 60)")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_flag(
+      "--six-dof", o->six_dof,
+      "fit all six degrees of freedom (default: upright, x y z yaw, as an object standing "
+      "on the table)");
+  return {cmd, [o] { return RunLocalise(*o); }};
+}
+
+int RunLocalise(const LocaliseOptions& o) {
+  const Transform X_SO_guess = ParseGuess(o.guess);
+  perception::RecognitionParams rp;
+  if (o.threshold_m2 > 0.0) rp.max_mse_m2 = o.threshold_m2;
+  if (o.min_inliers > 0.0) rp.min_inlier_fraction = o.min_inliers;
+  rp.Validate();
+  const perception::PointCloud model_O = perception::ReadCloudFile(o.model);
+  if (model_O.size() < 10) {
+    throw InputError(o.model + ": " + std::to_string(model_O.size()) +
+                     " points (expected at least 10 for a model)");
+  }
+  const perception::PointCloud scan = perception::ReadCloudFile(o.scan);
+  const Eigen::Vector3d viewpoint = ScanViewpoint(o.scan);
+
+  // The region of interest: a cube about the guess, axes of the scan's frame.
+  perception::CropBox roi;
+  roi.min_B_m = X_SO_guess.p - Eigen::Vector3d::Constant(o.roi_half_size_m);
+  roi.max_B_m = X_SO_guess.p + Eigen::Vector3d::Constant(o.roi_half_size_m);
+  const perception::PointCloud near = perception::Crop(scan, roi);
+  perception::TableRemovalParams tp;
+  tp.plane.viewpoint = viewpoint;
+  Rng rng(o.seed, "ransac");
+  perception::TableRemoval table = perception::RemoveTablePlane(near, tp, rng);
+  perception::PointCloud scene = std::move(table.foreground);
+  perception::NormalEstimationParams np;
+  np.viewpoint = viewpoint;
+  if (scene.size() < static_cast<std::size_t>(np.k)) {
+    std::cout << "localise " << o.model << " in " << o.scan << ": " << scene.size()
+              << " scan points near the guess\nrecognised: no (nothing to align to)\n";
+    return 1;
+  }
+  {
+    const perception::KdTree normals_tree(scene);
+    scene.SetNormals(perception::EstimateNormals(scene, normals_tree, np));
+  }
+  const perception::KdTree tree(scene);
+  perception::IcpParams ip;
+  ip.metric = o.metric == "point-to-point" ? perception::IcpMetric::kPointToPoint
+                                           : perception::IcpMetric::kPointToPlane;
+  ip.max_iterations = o.max_iterations;
+  ip.upright = !o.six_dof;
+  perception::Icp icp(ip);
+  const perception::IcpResult r = icp.Align(tree, model_O, X_SO_guess);
+  const perception::Recognition rec = perception::Recognise(r, rp);
+
+  const Eigen::Vector3d ypr = r.X_SM.R.eulerAngles(2, 1, 0);
+  std::printf("localise %s in %s: %zu scan points near the guess, %zu after the table plane (%s)\n",
+              o.model.c_str(), o.scan.c_str(), near.size(), scene.size(),
+              table.removed ? "removed" : "none found");
+  std::printf("icp: %s, %s, %s after %d iterations, %d matches\n", o.metric.c_str(),
+              ip.upright ? "upright" : "six dof", perception::ToString(r.status), r.iterations,
+              r.correspondences);
+  std::printf("pose X_SO: p = %.5f %.5f %.5f m, yaw pitch roll = %.3f %.3f %.3f deg\n",
+              r.X_SM.p.x(), r.X_SM.p.y(), r.X_SM.p.z(), ypr[0] / kDeg, ypr[1] / kDeg,
+              ypr[2] / kDeg);
+  const Eigen::Quaterniond q(r.X_SM.R);
+  std::printf("quat_wxyz: %.9f %.9f %.9f %.9f\n", q.w(), q.x(), q.y(), q.z());
+  std::printf("mse: %.4g m^2 (threshold %.4g)\ninlier fraction: %.3f (minimum %.3f)\n", r.mse_m2,
+              rp.max_mse_m2, r.inlier_fraction, rp.min_inlier_fraction);
+  std::printf("recognised: %s (%s)\n", rec.recognised() ? "yes" : "no",
+              perception::ToString(rec.status));
+  return rec.recognised() ? 0 : 1;
+}
+
+}  // namespace clever::cli

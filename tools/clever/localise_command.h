@@ -1,0 +1,33 @@
+#pragma once
+// `clever localise MODEL.ply SCAN.ply --guess x,y,z,yaw [--threshold MSE]`: recognition and
+// localisation as in the paper's section 5. The scan is cut to a cube around the guess (beyond
+// ICP's reach nothing counts), its table plane removed, normals estimated; point-to-plane ICP from
+// the guess; the MSE after convergence decides recognition. Prints the fitted pose X_SO (model
+// frame O in the scan's frame S), MSE, inlier fraction and "recognised: yes|no".
+// Exit 0 recognised, 1 not recognised, 2 bad input.
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <string>
+
+#include "command.h"
+
+namespace clever::cli {
+
+struct LocaliseOptions {
+  std::string model;
+  std::string scan;
+  std::string guess;
+  double threshold_m2 = 0.0;      // 0: perception::RecognitionParams' default
+  double min_inliers = 0.0;       // 0: the default
+  double roi_half_size_m = 0.25;  // of the cube around the guess
+  std::uint64_t seed = 1;         // of RANSAC
+  std::string metric = "point-to-plane";
+  int max_iterations = 60;
+  bool six_dof = false;  // default: upright (x, y, z, yaw), the object stands on the table
+};
+
+/// Adds the subcommand with options of its own.
+Command AddLocaliseCommand(CLI::App* app);
+int RunLocalise(const LocaliseOptions& options);
+
+}  // namespace clever::cli
