@@ -125,24 +125,30 @@ TEST_F(PerceptionCli, TheModelIsCutFromTheScanAboveTheTable) {
 TEST_F(PerceptionCli, LocalisesTheCupInASecondScanWithinFiveMillimetresAndTwoDegrees) {
   ASSERT_EQ(scene_scan_.exit_code, 0) << scene_scan_.output;
   ASSERT_EQ(model_.exit_code, 0) << model_.output;
-  // The guess 2.8 cm and 10 deg off the truth (1.6, 0, 0.74, yaw 0).
-  const auto r = RunClever(Localise("1.62,-0.02,0.74,10"));
-  std::cout << r.output;
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("recognised: yes"), std::string::npos);
-  Eigen::Isometry3d X_SO;
-  ASSERT_TRUE(ParsePose(r.output, &X_SO)) << r.output;
-  const Eigen::Isometry3d X_true = TrueModelPose("cup_2");
-  const double err_m = (X_SO.translation() - X_true.translation()).norm();
-  const double err_rad = Eigen::AngleAxisd(X_SO.linear() * X_true.linear().transpose()).angle();
-  std::printf("pose error %.2f mm %.2f deg\n", 1e3 * err_m, err_rad / kDeg);
-  EXPECT_LT(err_m, 5e-3);
-  EXPECT_LT(err_rad, 2.0 * kDeg);
+  // Guesses 2.8 cm / 10 deg and 3 cm / 15 deg off the truth (1.6, 0, 0.74, yaw 0). Measured
+  // 0.65 mm / 0.48 deg (upright point-to-plane); the bound is the 5 mm / 2 deg, tighter
+  // than ten times that.
+  for (const char* guess : {"1.62,-0.02,0.74,10", "1.63,0,0.74,15"}) {
+    SCOPED_TRACE(guess);
+    const auto r = RunClever(Localise(guess));
+    std::cout << r.output;
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("recognised: yes"), std::string::npos);
+    Eigen::Isometry3d X_SO = Eigen::Isometry3d::Identity();
+    ASSERT_TRUE(ParsePose(r.output, &X_SO)) << r.output;
+    const Eigen::Isometry3d X_true = TrueModelPose("cup_2");
+    const double err_m = (X_SO.translation() - X_true.translation()).norm();
+    const double err_rad = Eigen::AngleAxisd(X_SO.linear() * X_true.linear().transpose()).angle();
+    std::printf("pose error %.2f mm %.2f deg\n", 1e3 * err_m, err_rad / kDeg);
+    EXPECT_LT(err_m, 5e-3);
+    EXPECT_LT(err_rad, 2.0 * kDeg);
+  }
 }
 
 TEST_F(PerceptionCli, TheWorkpieceIsNotRecognisedAsTheCup) {
   ASSERT_EQ(model_.exit_code, 0) << model_.output;
-  // The workpiece block (160 x 100 x 60 mm) at (1.95, -0.3, 0.78) on the table.
+  // The workpiece block (160 x 100 x 60 mm) at (1.95, -0.3, 0.78) on the table: measured MSE
+  // 3.1e-4 m^2, 15 times the threshold 2.1e-5.
   const auto r = RunClever(Localise("1.95,-0.3,0.75,0"));
   std::cout << r.output;
   EXPECT_EQ(r.exit_code, 1) << r.output;
