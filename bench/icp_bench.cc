@@ -88,11 +88,24 @@ void BM_KdTreeBuild30k(benchmark::State& state) {
 }
 BENCHMARK(BM_KdTreeBuild30k)->Arg(10)->Unit(benchmark::kMillisecond);
 
+// The scene's tree with each point's 16 nearest neighbours listed (KdTree::NearestWithinNear).
+void BM_KdTreeBuild30kWithNeighbourLists(benchmark::State& state) {
+  const Fixture& f = GetFixture();
+  KdTree::Params tp;
+  tp.neighbour_list_size = 16;
+  for (auto _ : state) {
+    KdTree tree(f.scene.scene_W, tp);
+    benchmark::DoNotOptimize(tree);
+  }
+}
+BENCHMARK(BM_KdTreeBuild30kWithNeighbourLists)->Unit(benchmark::kMillisecond);
+
 // 30 correspondence searches every call (convergence criteria off).
-void RunIcp(benchmark::State& state, IcpParams params, bool foreground) {
+void RunIcp(benchmark::State& state, IcpParams params, bool foreground, int neighbour_lists = 0) {
   const Fixture& f = GetFixture();
   KdTree::Params tp;
   tp.leaf_max_size = static_cast<int>(state.range(0));
+  tp.neighbour_list_size = neighbour_lists;
   const PointCloud& scene = foreground ? f.foreground_W : f.scene.scene_W;
   const KdTree tree(scene, tp);
   PointCloud model = f.model_O;
@@ -192,6 +205,29 @@ void BM_Icp30PointToPlaneForegroundCoarseToFine(benchmark::State& state) {
 BENCHMARK(BM_Icp30PointToPlaneForegroundCoarseToFine)
     ->Args({10, 15})
     ->Args({10, 20})
+    ->Unit(benchmark::kMillisecond);
+
+// Exact searches that start from the last match's neighbour list (16 neighbours).
+void BM_Icp30PointToPlaneFullScanNeighbourLists(benchmark::State& state) {
+  RunIcp(state, ThirtyIterations(IcpMetric::kPointToPlane), false, 16);
+}
+BENCHMARK(BM_Icp30PointToPlaneFullScanNeighbourLists)->Arg(10)->Unit(benchmark::kMillisecond);
+
+void BM_Icp30PointToPointFullScanNeighbourLists(benchmark::State& state) {
+  RunIcp(state, ThirtyIterations(IcpMetric::kPointToPoint), false, 16);
+}
+BENCHMARK(BM_Icp30PointToPointFullScanNeighbourLists)->Arg(10)->Unit(benchmark::kMillisecond);
+
+void BM_Icp30PointToPlaneForegroundNeighbourLists(benchmark::State& state) {
+  RunIcp(state, ThirtyIterations(IcpMetric::kPointToPlane), true, 16);
+}
+BENCHMARK(BM_Icp30PointToPlaneForegroundNeighbourLists)->Arg(10)->Unit(benchmark::kMillisecond);
+
+void BM_Icp30PointToPlaneFullScanCoarseToFineNeighbourLists(benchmark::State& state) {
+  RunIcp(state, CoarseToFine(IcpMetric::kPointToPlane, 15), false, 16);
+}
+BENCHMARK(BM_Icp30PointToPlaneFullScanCoarseToFineNeighbourLists)
+    ->Arg(10)
     ->Unit(benchmark::kMillisecond);
 
 void BM_SegmentPlaneAndNormals30k(benchmark::State& state) {

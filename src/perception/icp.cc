@@ -122,7 +122,10 @@ std::size_t Icp::FindMatches(const KdTree& scene, const Transform& X_SM, std::si
     }
     std::uint32_t j = 0;
     float d2 = 0.0f;
-    if (scene.NearestWithin(q_S, bound, &j, &d2, eps)) {
+    const bool hit = bound < max_d2 && eps == 0.0f
+                         ? scene.NearestWithinNear(q_S, bound, last_match_[k], &j, &d2)
+                         : scene.NearestWithin(q_S, bound, &j, &d2, eps);
+    if (hit) {
       last_match_[k] = j;
       if (check_normals && std::abs(scene.normal(j).dot(R * model_normals_f_[k])) < min_cos) {
         continue;

@@ -1,5 +1,6 @@
 #include "clever/perception/kd_tree.h"
 
+#include <algorithm>
 #include <limits>
 #include <nanoflann.hpp>
 #include <utility>
@@ -71,6 +72,11 @@ struct KdTree::Impl {
   PackedPoints tree_points;
   std::vector<std::uint32_t> tree_to_cloud;
   std::unique_ptr<Tree> tree;
+  // Neighbour lists: point i's list is neighbours[i * list_size, (i + 1) * list_size) (cloud
+  // indices, closest first); every point strictly closer to i than sqrt(list_radius2[i]) is in it.
+  std::size_t list_size = 0;
+  std::vector<std::uint32_t> neighbours;
+  std::vector<float> list_radius2;
 };
 
 KdTree::KdTree(const PointCloud& cloud) : KdTree(cloud, Params{}) {}
@@ -79,6 +85,10 @@ KdTree::KdTree(const PointCloud& cloud, const Params& params) : impl_(std::make_
   if (cloud.empty()) throw InputError("kd-tree: the cloud (frame " + cloud.frame() + ") is empty");
   if (cloud.size() > std::numeric_limits<std::uint32_t>::max()) {
     throw InputError("kd-tree: more than 2^32 points");
+  }
+  if (params.neighbour_list_size < 0) {
+    throw InputError("kd-tree: neighbour_list_size " + std::to_string(params.neighbour_list_size) +
+                     " (expected at least 0)");
   }
   if (params.leaf_max_size < 1) {
     throw InputError("kd-tree: leaf_max_size " + std::to_string(params.leaf_max_size) +
@@ -100,6 +110,23 @@ KdTree::KdTree(const PointCloud& cloud, const Params& params) : impl_(std::make_
     }
     order[i] = static_cast<std::uint32_t>(i);
   }
+  if (params.neighbour_list_size > 0 && cloud.size() > 1) {
+    const std::size_t k =
+        std::min(static_cast<std::size_t>(params.neighbour_list_size), cloud.size());
+    impl_->list_size = k;
+    impl_->neighbours.resize(k * cloud.size());
+    impl_->list_radius2.resize(cloud.size());
+    std::vector<std::uint32_t> idx;
+    std::vector<float> d2;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      Nearest(point(static_cast<std::uint32_t>(i)), static_cast<int>(k), &idx, &d2);
+      std::copy(idx.begin(), idx.end(),
+                impl_->neighbours.begin() + static_cast<std::ptrdiff_t>(i * k));
+      // With the whole cloud listed nothing is left out: an infinite radius.
+      impl_->list_radius2[i] =
+          k == cloud.size() ? std::numeric_limits<float>::infinity() : d2.back();
+    }
+  }
 }
 
 KdTree::~KdTree() = default;
@@ -114,6 +141,36 @@ bool KdTree::NearestWithin(const Eigen::Vector3f& q, float max_dist2_m2, std::ui
   *index = impl_->tree_to_cloud[result.index()];
   *dist2_m2 = result.worstDist();
   return true;
+}
+
+bool KdTree::NearestWithinNear(const Eigen::Vector3f& q, float max_dist2_m2, std::uint32_t hint,
+                               std::uint32_t* index, float* dist2_m2) const {
+  const Impl& im = *impl_;
+  // Every p with |p - q| < r has |p - hint| < |q - hint| + r; with |q - hint| <= r (the caller's
+  // bound covers the hint) that is < 2 r. The list holds all points closer than its radius, so
+  // 4 r^2 below the list's squared radius (with a margin for round-off) makes the list enough.
+  if (im.list_size == 0 || hint >= im.list_radius2.size() ||
+      !(4.0f * max_dist2_m2 * (1.0f + 1e-4f) < im.list_radius2[hint]) ||
+      (point(hint) - q).squaredNorm() > max_dist2_m2) {
+    return NearestWithin(q, max_dist2_m2, index, dist2_m2);
+  }
+  float best = max_dist2_m2;
+  bool found = false;
+  const std::uint32_t* list = im.neighbours.data() + std::size_t{hint} * im.list_size;
+  for (std::size_t k = 0; k < im.list_size; ++k) {
+    const float* p = im.points.data() + 3 * std::size_t{list[k]};
+    const float dx = p[0] - q.x();
+    const float dy = p[1] - q.y();
+    const float dz = p[2] - q.z();
+    const float d2 = dx * dx + dy * dy + dz * dz;
+    if (d2 < best) {
+      best = d2;
+      *index = list[k];
+      found = true;
+    }
+  }
+  if (found) *dist2_m2 = best;
+  return found;
 }
 
 void KdTree::Nearest(const Eigen::Vector3f& q, int k, std::vector<std::uint32_t>* indices,

@@ -189,6 +189,23 @@ TEST(IcpTest, BoundingTheSearchByTheLastMatchChangesNothing) {
   }
 }
 
+TEST(IcpTest, NeighbourListsOfTheSceneChangeNothing) {
+  // The list search is exact: the same matches, iterations and transform as the tree's.
+  const testing::CupScene s = testing::MakeCupScene(4);
+  KdTree::Params params;
+  params.neighbour_list_size = 16;
+  const KdTree listed(s.foreground_W, params);
+  Icp icp(testing::PointToPlaneParams());
+  for (const Transform& X_init : testing::OffsetStarts(s.table.X_WO[1], 0.03, 15.0 * kDeg)) {
+    const IcpResult a = icp.Align(listed, s.model_O, X_init);
+    const IcpResult b = icp.Align(*s.tree, s.model_O, X_init);
+    EXPECT_EQ(a.iterations, b.iterations);
+    EXPECT_EQ(a.correspondences, b.correspondences);
+    EXPECT_EQ(a.mse_m2, b.mse_m2);
+    EXPECT_LT(ComputePoseError(a.X_SM, b.X_SM).translation_m, 1e-12);
+  }
+}
+
 TEST(IcpTest, SearchingInMortonOrderFindsTheSameMatchesAsAnyOrder) {
   // The same model with its points reversed: Align sorts both into the same order, so the result
   // is identical, not only close.

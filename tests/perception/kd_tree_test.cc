@@ -94,6 +94,37 @@ TEST(KdTreeTest, KNearestAreTheClosestCloudIndicesInOrder) {
   }
 }
 
+TEST(KdTreeTest, SearchingFromANearbyPointThroughItsNeighbourListFindsTheTrueNearest) {
+  // A scan-like cloud: a noisy plane, 4 mm spacing. Queries a few mm from a point, bounded by
+  // the distance to it (as ICP asks): the list search must agree with the tree's.
+  Rng rng(4, "kd_tree_test");
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 100; ++i) {
+    for (int j = 0; j < 100; ++j) {
+      points.emplace_back(0.004 * i, 0.004 * j, rng.Normal(0.0, 0.002));
+    }
+  }
+  const PointCloud cloud("W", points);
+  KdTree::Params params;
+  params.neighbour_list_size = 16;
+  const KdTree listed(cloud, params);
+  const KdTree plain(cloud);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const auto hint = static_cast<std::uint32_t>(rng.Uniform(0, 9999.99));
+    const Eigen::Vector3f q =
+        listed.point(hint) + Eigen::Vector3f(static_cast<float>(rng.Normal(0, 0.002)),
+                                             static_cast<float>(rng.Normal(0, 0.002)),
+                                             static_cast<float>(rng.Normal(0, 0.002)));
+    const float bound = (listed.point(hint) - q).squaredNorm() * (1.0f + 1e-5f) + 1e-12f;
+    std::uint32_t i_list = 0, i_tree = 0;
+    float d2_list = 0.0f, d2_tree = 0.0f;
+    ASSERT_TRUE(listed.NearestWithinNear(q, bound, hint, &i_list, &d2_list));
+    ASSERT_TRUE(plain.NearestWithin(q, bound, &i_tree, &d2_tree));
+    EXPECT_EQ(i_list, i_tree) << "trial " << trial;
+    EXPECT_FLOAT_EQ(d2_list, d2_tree);
+  }
+}
+
 TEST(KdTreeTest, AnEmptyCloudIsAnInputError) {
   EXPECT_THROW(KdTree(PointCloud("W", {})), InputError);
 }

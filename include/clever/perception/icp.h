@@ -57,7 +57,10 @@ struct IcpParams {
   /// it.
   double max_normal_angle_rad = 0.7853981633974483;
   /// Bound each search by the distance to the point's previous match (exact: the nearest point is
-  /// never farther), which prunes most of the tree once the alignment settles.
+  /// never farther), which prunes most of the tree once the alignment settles; on a scene tree
+  /// built with neighbour lists (KdTree::Params::neighbour_list_size) the search then starts from
+  /// the previous match's list and skips the tree whenever that is exact
+  /// (KdTree::NearestWithinNear).
   bool bound_search_by_last_match = true;
   /// Approximate search (KdTree::NearestWithin's eps): a match may be up to (1 + eps) times
   /// farther, in squared distance, than the nearest point. 0 is exact.

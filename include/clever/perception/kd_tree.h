@@ -17,6 +17,9 @@ class KdTree {
   struct Params {
     /// Points per leaf: smaller is a deeper tree and fewer distance evaluations per query.
     int leaf_max_size = 10;
+    /// When > 0, each point's this many nearest neighbours (itself included) are listed at build
+    /// time, for NearestWithinNear (exact searches that start from a nearby point). 0: none.
+    int neighbour_list_size = 0;
   };
 
   /// Throws clever::InputError on an empty cloud or a leaf size below 1.
@@ -34,6 +37,14 @@ class KdTree {
   /// distance, than the nearest, and may be missed when the nearest is that close to the bound.
   [[nodiscard]] bool NearestWithin(const Eigen::Vector3f& q, float max_dist2_m2,
                                    std::uint32_t* index, float* dist2_m2, float eps = 0.0f) const;
+  /// NearestWithin, exact, starting from a point `hint` of the cloud near q (e.g. q's match in the
+  /// last ICP iteration): when the neighbour lists are built and the ball of radius
+  /// sqrt(max_dist2_m2) about q lies inside the ball about `hint` that its list covers (twice
+  /// the radius less than the distance to its farthest listed neighbour), only the list is
+  /// searched, for every closer point is in it; otherwise the tree is. No allocation.
+  [[nodiscard]] bool NearestWithinNear(const Eigen::Vector3f& q, float max_dist2_m2,
+                                       std::uint32_t hint, std::uint32_t* index,
+                                       float* dist2_m2) const;
   /// The k nearest points (fewer when the cloud is smaller), closest first. `indices` and
   /// `dist2_m2` are resized to the count found.
   void Nearest(const Eigen::Vector3f& q, int k, std::vector<std::uint32_t>* indices,
