@@ -2,7 +2,8 @@
 // shortened run, the verdict as the last line, three significant digits, help text, and what
 // `clever render` says about a directory that is not a run. demo_push is 12 s long; its
 // expectations: base_forward_displacement_m gt 0.8 and odometry_final_error_m lt 0.05 need the
-// whole run, operator_max_force_N lt 40 (a running maximum) holds on any shorter one too.
+// whole run; operator_max_force_N lt 40 and the two no-contact user wrench bounds (running maxima)
+// hold on any shorter one too.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -42,7 +43,7 @@ TEST_F(RunReport, NoExpectSkipsEveryExpectationAndTheSummarySaysSo) {
   const auto r = RunClever("run " + kDemo + " --set duration_s=1 --no-expect --out " + Out("r"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("expect base_forward_displacement_m gt 0.800: skipped"));
-  EXPECT_THAT(r.output, HasSubstr("3 expectations skipped: --no-expect"));
+  EXPECT_THAT(r.output, HasSubstr("5 expectations skipped: --no-expect"));
   EXPECT_EQ(LastLine(r.output), "PASSED");
   std::ifstream in(Out("r") + "/summary.json");
   const std::string summary((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

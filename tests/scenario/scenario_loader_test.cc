@@ -117,7 +117,7 @@ TEST_F(ScenarioFile, PreferredPointOnTheWheelAxisIsRefusedAsSingular) {
 
 TEST_F(ScenarioFile, ARenamedKeyIsAnErrorNamingItsNewName) {
   const std::string msg = ErrorOf("platform:\n  max_v_lin_mps: 0.4\n");
-  EXPECT_THAT(msg, HasSubstr(":2:"));
+  EXPECT_THAT(msg, HasSubstr("s.yaml:3:"));  // line 1 is the model written by Write()
   EXPECT_THAT(msg, HasSubstr("platform.max_v_lin_mps"));
   EXPECT_THAT(msg, HasSubstr("renamed (did you mean 'v_lin_max_mps'?)"));
 }
