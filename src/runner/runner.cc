@@ -168,6 +168,7 @@ void ReadSensors(RunComponents& c, std::int64_t tick, LoopState& st, MetricsAccu
   c.odometry->Update(enc[0], enc[1]);
   st.ft_reading_S = c.ft_sensor->Measure(c.sim.FtIdeal_S());
   metrics.OnStep(c.sim, c.odometry->pose(), c.ft_sensor->saturated(), c.op->last_wrench_W());
+  if (!c.skills->WantsPhysicsTicks()) return;
   PhysicsSample sample;
   sample.tick = tick;
   sample.R_WS = c.sim.X_WS().R;

@@ -39,8 +39,17 @@ SkillStatus SkillScheduler::EndPeriod(const ControlInput& in, SkillHost& host, C
   return SkillStatus::Ok();
 }
 
+bool SkillScheduler::WantsPhysicsTicks() const {
+  for (const auto& skill : skills_) {
+    if (skill->WantsPhysicsTicks()) return true;
+  }
+  return false;
+}
+
 void SkillScheduler::OnPhysicsTick(const PhysicsSample& sample) {
-  for (auto& skill : skills_) skill->OnPhysicsTick(sample);
+  for (auto& skill : skills_) {
+    if (skill->WantsPhysicsTicks()) skill->OnPhysicsTick(sample);
+  }
 }
 
 void SkillScheduler::AddMetrics(std::map<std::string, double>& metrics) {

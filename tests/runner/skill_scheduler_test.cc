@@ -45,7 +45,9 @@ class FakeSkill final : public Skill {
     }
     return SkillStatus::Ok();
   }
+  bool WantsPhysicsTicks() const override { return wants_ticks; }
   void OnPhysicsTick(const PhysicsSample& s) override { last_tick = s.tick; }
+  bool wants_ticks = true;
   void AddMetrics(std::map<std::string, double>& m) override { m[name_ + "_ran"] = 1.0; }
   std::int64_t fail_at_ = -1;
   std::int64_t last_tick = -1;
@@ -135,6 +137,19 @@ TEST(SkillScheduler, ASkillsFailureStopsThePeriodWithItsCause) {
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.failure, "a gave up");
   EXPECT_THAT(f.log, ElementsAre("a.begin"));  // b is not asked after a failed
+}
+
+TEST(SkillScheduler, PhysicsTicksReachOnlyTheSkillsThatWantThem) {
+  Fixture f(0, 0, 0, 0);
+  f.a->wants_ticks = false;
+  EXPECT_TRUE(f.scheduler->WantsPhysicsTicks());
+  PhysicsSample sample;
+  sample.tick = 7;
+  f.scheduler->OnPhysicsTick(sample);
+  EXPECT_EQ(f.a->last_tick, -1);
+  EXPECT_EQ(f.b->last_tick, 7);
+  f.b->wants_ticks = false;
+  EXPECT_FALSE(f.scheduler->WantsPhysicsTicks());
 }
 
 TEST(SkillScheduler, PassesEventsPhysicsTicksAndMetricsToEverySkill) {

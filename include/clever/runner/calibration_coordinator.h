@@ -31,6 +31,8 @@ class CalibrationCoordinator final : public Skill {
   SkillStatus BeginPeriod(const ControlInput& in, SkillHost& host, PeriodClaim& claim) override;
   SkillStatus EndPeriod(const ControlInput& in, bool has_arm, SkillHost& host,
                         ControlOutput& out) override;
+  /// While the skill has a job (samples to average) or the on-line estimator exists.
+  bool WantsPhysicsTicks() const override { return SkillActive() || online_.has_value(); }
   void OnPhysicsTick(const PhysicsSample& sample) override;
   void AddMetrics(std::map<std::string, double>& metrics) override;
 

@@ -68,6 +68,9 @@ class Skill {
   /// After the controllers ran; `has_arm` repeats this skill's claim of the period.
   [[nodiscard]] virtual SkillStatus EndPeriod(const ControlInput& in, bool has_arm, SkillHost& host,
                                               ControlOutput& out) = 0;
+  /// Whether the skill needs OnPhysicsTick() now (the sample costs kinematics every physics tick,
+  /// so it is made only when some skill wants it).
+  virtual bool WantsPhysicsTicks() const { return false; }
   virtual void OnPhysicsTick(const PhysicsSample& /*sample*/) {}
   /// When the run ends (complete or not): the skill's metrics.
   virtual void AddMetrics(std::map<std::string, double>& /*metrics*/) {}

@@ -22,7 +22,8 @@ class SkillScheduler {
   [[nodiscard]] SkillStatus BeginPeriod(const ControlInput& in, SkillHost& host);
   /// After the controllers: the skill with the arm writes its goal and mode into `out`.
   [[nodiscard]] SkillStatus EndPeriod(const ControlInput& in, SkillHost& host, ControlOutput& out);
-  void OnPhysicsTick(const PhysicsSample& sample);
+  bool WantsPhysicsTicks() const;                   ///< some skill wants OnPhysicsTick() now
+  void OnPhysicsTick(const PhysicsSample& sample);  ///< to the skills that want it
   void AddMetrics(std::map<std::string, double>& metrics);
 
   bool has_arm() const { return arm_owner_ >= 0; }  ///< a skill has the arm this period
