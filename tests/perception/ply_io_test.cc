@@ -10,6 +10,7 @@
 #include "clever/core/error.h"
 #include "clever/core/rng.h"
 #include "clever/perception/synthetic_shapes.h"
+#include "temp_path.h"
 
 namespace clever::perception {
 namespace {
@@ -17,11 +18,7 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-std::string TempPath(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "clever_perception_test";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
+using test::TempPath;
 
 void WriteText(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "clever/core/error.h"
+#include "temp_path.h"
 
 namespace clever::perception {
 namespace {
@@ -16,11 +17,7 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-std::string TempPath(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "clever_perception_test";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
+using test::TempPath;
 
 std::string ReadText(const std::string& path) {
   std::ifstream in(path);
