@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "clever/core/error.h"
+#include "clever/core/number_list.h"
 
 namespace clever::perception {
 
@@ -29,24 +30,7 @@ bool CropBox::Contains(const Eigen::Vector3d& p_F) const {
 CropBox CropBox::Parse(const std::string& text, const std::string& what) {
   const std::string expected =
       " (expected six numbers xmin,ymin,zmin,xmax,ymax,zmax in metres, min < max)";
-  std::vector<double> v;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = text.find(',', start);
-    const std::string tok = text.substr(start, comma == std::string::npos ? comma : comma - start);
-    char* end = nullptr;
-    const double x = std::strtod(tok.c_str(), &end);
-    if (tok.empty() || end != tok.c_str() + tok.size()) {
-      throw InputError(what + ": '" + text + "': '" + tok + "' is not a number" + expected);
-    }
-    v.push_back(x);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  if (v.size() != 6) {
-    throw InputError(what + ": '" + text + "' has " + std::to_string(v.size()) + " numbers" +
-                     expected);
-  }
+  const std::vector<double> v = ParseNumberList(text, 6, what + ":", expected);
   CropBox box;
   box.min_B_m = Eigen::Vector3d(v[0], v[1], v[2]);
   box.max_B_m = Eigen::Vector3d(v[3], v[4], v[5]);

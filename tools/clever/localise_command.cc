@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "clever/core/error.h"
+#include "clever/core/number_list.h"
 #include "clever/perception/cloud_file.h"
 #include "clever/perception/crop_box.h"
 #include "clever/perception/icp.h"
@@ -25,24 +26,7 @@ constexpr double kDeg = kPi / 180.0;
 
 Transform ParseGuess(const std::string& text) {
   const std::string expected = " (expected x,y,z,yaw: metres and degrees in the scan's frame)";
-  std::vector<double> v;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = text.find(',', start);
-    const std::string tok = text.substr(start, comma == std::string::npos ? comma : comma - start);
-    char* end = nullptr;
-    const double x = std::strtod(tok.c_str(), &end);
-    if (tok.empty() || end != tok.c_str() + tok.size() || !std::isfinite(x)) {
-      throw InputError("--guess '" + text + "': '" + tok + "' is not a number" + expected);
-    }
-    v.push_back(x);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  if (v.size() != 4) {
-    throw InputError("--guess '" + text + "' has " + std::to_string(v.size()) + " numbers" +
-                     expected);
-  }
+  const std::vector<double> v = ParseNumberList(text, 4, "--guess", expected);
   Transform X;
   X.p = Eigen::Vector3d(v[0], v[1], v[2]);
   X.R = Eigen::AngleAxisd(v[3] * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
