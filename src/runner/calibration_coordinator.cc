@@ -54,8 +54,8 @@ skills::CalibrationSkillParams SkillParams(const scenario::Scenario& s,
   cp.q_min_rad = geo.q_min_rad;
   cp.q_max_rad = geo.q_max_rad;
   // The skill's goals must pass the bridge unclamped.
-  cp.qd_max_radps = cp.qd_max_radps.cwiseMin(s.arm_bridge.qd_max_radps);
-  cp.limit_margin_rad = std::max(cp.limit_margin_rad, s.arm_bridge.limit_margin_rad);
+  cp.qd_max_radps = cp.qd_max_radps.cwiseMin(s.arm_bridge.bridge.qd_max_radps);
+  cp.limit_margin_rad = std::max(cp.limit_margin_rad, s.arm_bridge.bridge.limit_margin_rad);
   return cp;
 }
 

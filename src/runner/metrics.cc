@@ -14,7 +14,7 @@ MetricsAccumulator::MetricsAccumulator(const scenario::Scenario&, const sim::Cle
   base_prev_W_ = Eigen::Vector2d(base_start_W_.x_m, base_start_W_.y_m);
 }
 
-void MetricsAccumulator::OnArmCommand(const sim::ArmCommandResult& r) {
+void MetricsAccumulator::OnArmCommand(const sensors::ArmCommandResult& r) {
   arm_position_clamps_ += r.position_clamped;
   arm_velocity_clamps_ += r.velocity_clamped;
   arm_refusals_ += r.refused;

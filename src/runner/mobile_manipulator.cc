@@ -23,38 +23,26 @@ MobileManipulator::MobileManipulator(const scenario::Scenario& s, const sim::Cle
       control::DlsIk::Params ikp;
       ikp.q_pref_rad = Eigen::VectorXd(q_home);
       // One call per control period; the arm bridge enforces the joint speed limit again.
-      ikp.max_joint_step_rad = s.arm_bridge.qd_max_radps / s.control.f_c_hz;
+      ikp.max_joint_step_rad = s.arm_bridge.bridge.qd_max_radps / s.control.f_c_hz;
       ik_.emplace(*chain_, ikp);
-      control::ForceGuidance::Params gp;
+      // The laws' own Params from the scenario, with what they share filled in.
+      control::ForceGuidance::Params gp = g.paper;
       gp.f_c_hz = s.control.f_c_hz;
-      gp.v_max_mps = g.v_max_mps;
-      gp.omega_max_radps = g.omega_max_radps;
-      gp.F_max_N = g.F_max_N;
-      gp.M_max_Nm = g.M_max_Nm;
       gp.axes = axes;
       guidance_.emplace(gp);
       if (g.law == scenario::GuidanceLaw::kAdmittance) {
-        control::Admittance::Params ap;
+        control::Admittance::Params ap = g.admittance;
         ap.f_c_hz = s.control.f_c_hz;
-        ap.mass_kg = Eigen::Vector3d::Constant(g.mass_kg);
-        ap.damping_Ns_per_m = Eigen::Vector3d::Constant(g.damping_Ns_per_m);
-        ap.inertia_kgm2 = Eigen::Vector3d::Constant(g.inertia_kgm2);
-        ap.damping_Nms_per_rad = Eigen::Vector3d::Constant(g.rot_damping_Nms_per_rad);
-        ap.v_max_mps = g.v_max_mps;
-        ap.omega_max_radps = g.omega_max_radps;
+        ap.v_max_mps = g.paper.v_max_mps;
+        ap.omega_max_radps = g.paper.omega_max_radps;
         ap.axes = axes;
         admittance_.emplace(ap);
       }
       compensation_.emplace(control::PlatformCompensation::Params{});
       platform_.emplace(pc.law);
-      control::Intention::Params ip;
-      ip.rho_per_N2m = s.control.shunting.rho_per_N2m;
-      ip.epsilon_N2m = s.control.shunting.epsilon_N2m;
-      intention_.emplace(ip);
-      control::VirtualPreferredPoint::Params vp;
-      vp.h_m = s.control.shunting.h_m;
-      vp.F_max_N = g.F_max_N;
-      vp.offset_limit_m = s.control.shunting.offset_limit_m;
+      intention_.emplace(s.control.shunting.intention);
+      control::VirtualPreferredPoint::Params vp = s.control.shunting.preferred_point;
+      vp.F_max_N = g.paper.F_max_N;
       virtual_pref_.emplace(vp);
     } catch (const InputError& e) {
       throw InputError(s.source_file, 0, "control", e.what());

@@ -47,16 +47,11 @@ RunComponents::RunComponents(const scenario::Scenario& scen)
   sim.SetWheelRateCommand(0.0, 0.0);  // the wheel servo holds the platform from the first tick
 
   const auto& geo = sim.geometry();
-  sim::ArmBridgeParams abp;
+  sensors::ArmBridge::Params abp = s.arm_bridge.bridge;
   abp.q_min_rad = geo.q_min_rad;
   abp.q_max_rad = geo.q_max_rad;
-  abp.qd_max_radps = s.arm_bridge.qd_max_radps;
-  abp.limit_margin_rad = s.arm_bridge.limit_margin_rad;
-  abp.policy = s.arm_bridge.limit_policy == scenario::LimitPolicyChoice::kClamp
-                   ? sim::LimitPolicy::kClamp
-                   : sim::LimitPolicy::kRefuse;
   abp.tick_period_s = dt;
-  arm_bridge = std::make_unique<sim::ArmBridge>(abp, q_init);
+  arm_bridge = std::make_unique<sensors::ArmBridge>(abp, q_init);
 
   sensors::WheelKinematics::Params wkp;
   wkp.wheel_radius_m = geo.wheel_radius_m;

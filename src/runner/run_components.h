@@ -10,11 +10,11 @@
 #include "clever/runner/mobile_manipulator.h"
 #include "clever/runner/skill_scheduler.h"
 #include "clever/scenario/scenario.h"
+#include "clever/sensors/arm_bridge.h"
 #include "clever/sensors/ft_sensor_model.h"
 #include "clever/sensors/platform_velocity_limiter.h"
 #include "clever/sensors/wheel_kinematics.h"
 #include "clever/sensors/wheel_odometry.h"
-#include "clever/sim/arm_bridge.h"
 #include "clever/sim/clever_sim.h"
 #include "clever/sim/stability_monitor.h"
 
@@ -52,7 +52,7 @@ class RunComponents final : public SkillHost {
   sim::CleverSim sim;
   sim::ArmVector q_init;
   Pose2 base_init_W;
-  std::unique_ptr<sim::ArmBridge> arm_bridge;
+  std::unique_ptr<sensors::ArmBridge> arm_bridge;
   std::unique_ptr<sensors::WheelKinematics> wheels;
   std::unique_ptr<sensors::PlatformVelocityLimiter> limiter;
   std::unique_ptr<sensors::WheelOdometry> odometry;

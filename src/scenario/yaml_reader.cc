@@ -88,8 +88,7 @@ void YamlReader::Renamed(const char* old_key, const char* new_key) const {
   if (!node_.IsMap()) return;
   for (const auto& kv : node_) {
     if (kv.first.as<std::string>() != old_key) continue;
-    Fail(kv.first, path_.empty() ? old_key : path_ + "." + old_key,
-         std::string("this key was renamed (did you mean '") + new_key + "'?)");
+    Fail(kv.first, Join(old_key), "this key was renamed (did you mean '" + Join(new_key) + "'?)");
   }
 }
 

@@ -48,7 +48,7 @@ TEST_F(ScenarioFile, DefaultsApplyWhenKeysAreMissing) {
   const Scenario s = LoadScenario(Write("duration_s: 2\n"));
   EXPECT_EQ(s.duration_s, 2.0);
   EXPECT_EQ(s.control.f_c_hz, 4.0);  // the paper's control rate
-  EXPECT_EQ(s.control.shunting.epsilon_N2m, -50.0);
+  EXPECT_EQ(s.control.shunting.intention.epsilon_N2m, -50.0);
   EXPECT_EQ(s.name, "s");  // from the file name
 }
 
@@ -119,7 +119,7 @@ TEST_F(ScenarioFile, ARenamedKeyIsAnErrorNamingItsNewName) {
   const std::string msg = ErrorOf("platform:\n  max_v_lin_mps: 0.4\n");
   EXPECT_THAT(msg, HasSubstr("s.yaml:3:"));  // line 1 is the model written by Write()
   EXPECT_THAT(msg, HasSubstr("platform.max_v_lin_mps"));
-  EXPECT_THAT(msg, HasSubstr("renamed (did you mean 'v_lin_max_mps'?)"));
+  EXPECT_THAT(msg, HasSubstr("renamed (did you mean 'platform.v_lin_max_mps'?)"));
 }
 
 TEST_F(ScenarioFile, TheComponentsOwnParamsAreReadUnderTheScenarioKeys) {
@@ -136,6 +136,27 @@ TEST_F(ScenarioFile, TheComponentsOwnParamsAreReadUnderTheScenarioKeys) {
   EXPECT_EQ(s.control.platform.law.g_P_per_s, 2.0);
   EXPECT_EQ(s.control.platform.law.r_pref_P, Eigen::Vector2d(0.7, 0.1));
   EXPECT_EQ(s.control.platform.law.v_rot_max_radps, 0.5);
+}
+
+TEST_F(ScenarioFile, TheControlLawsParamsAreReadUnderGuidanceShuntingAndArmBridge) {
+  const Scenario s = LoadScenario(
+      Write("arm_bridge: {qd_max_radps: 0.8, limit_policy: refuse}\n"
+            "control:\n"
+            "  guidance: {F_max_N: 30, law: admittance, admittance: {mass_kg: [20, 20, 40]}}\n"
+            "  shunting: {epsilon_N2m: -40, h_m: 0.03}\n"));
+  EXPECT_EQ(s.arm_bridge.bridge.qd_max_radps, 0.8);
+  EXPECT_EQ(s.arm_bridge.bridge.policy, sensors::ArmBridge::LimitPolicy::kRefuse);
+  EXPECT_EQ(s.control.guidance.paper.F_max_N, 30.0);
+  EXPECT_EQ(s.control.guidance.admittance.mass_kg, Eigen::Vector3d(20, 20, 40));
+  EXPECT_EQ(s.control.shunting.intention.epsilon_N2m, -40.0);
+  EXPECT_EQ(s.control.shunting.preferred_point.h_m, 0.03);
+}
+
+TEST_F(ScenarioFile, AnAdmittanceKeyAtTheGuidanceLevelNamesItsNewPlace) {
+  const std::string msg = ErrorOf("control:\n  guidance:\n    rot_damping_Nms_per_rad: 10\n");
+  EXPECT_THAT(msg, HasSubstr("control.guidance.rot_damping_Nms_per_rad"));
+  EXPECT_THAT(
+      msg, HasSubstr("renamed (did you mean 'control.guidance.admittance.damping_Nms_per_rad'?)"));
 }
 
 TEST_F(ScenarioFile, APreferredPointNeedsExactlyTwoCoordinates) {

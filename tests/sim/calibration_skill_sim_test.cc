@@ -20,8 +20,8 @@
 #include "clever/calibration/online_payload_estimator.h"
 #include "clever/calibration/payload_model.h"
 #include "clever/core/rng.h"
+#include "clever/sensors/arm_bridge.h"
 #include "clever/sensors/ft_sensor_model.h"
-#include "clever/sim/arm_bridge.h"
 #include "clever/sim/clever_sim.h"
 #include "clever/skills/calibration_skill.h"
 #include "mujoco_fixture.h"
@@ -82,12 +82,13 @@ class Rig {
     if (!payload_body.empty()) distal_.insert(sim_.BodyId(payload_body));
   }
 
-  static sim::ArmBridgeParams BridgeParams(const sim::CleverSim& s) {
-    sim::ArmBridgeParams p;
+  static sensors::ArmBridge::Params BridgeParams(const sim::CleverSim& s) {
+    sensors::ArmBridge::Params p;
     p.q_min_rad = s.geometry().q_min_rad;
     p.q_max_rad = s.geometry().q_max_rad;
     p.tick_period_s = s.model()->opt.timestep;
-    p.policy = sim::LimitPolicy::kRefuse;  // the skill's goals must never need clamping
+    p.policy =
+        sensors::ArmBridge::LimitPolicy::kRefuse;  // the skill's goals must never need clamping
     return p;
   }
 
@@ -177,7 +178,7 @@ class Rig {
  private:
   sim::CleverSim sim_;
   std::string payload_body_;
-  sim::ArmBridge bridge_;
+  sensors::ArmBridge bridge_;
   sensors::FtSensorModel raw_, filtered_;
   CalibrationSkill skill_;
   ArmVector hold_;

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "clever/runner/mobile_manipulator.h"
-#include "clever/sim/arm_bridge.h"
+#include "clever/sensors/arm_bridge.h"
 
 namespace clever::runner {
 
@@ -14,7 +14,7 @@ class MetricsAccumulator {
  public:
   MetricsAccumulator(const scenario::Scenario& s, const sim::CleverSim& sim,
                      const Pose2& base_start_W);
-  void OnArmCommand(const sim::ArmCommandResult& r);
+  void OnArmCommand(const sensors::ArmCommandResult& r);
   void OnPlatformCommand(const ControlOutput& out, bool limited);
   void OnStep(const sim::CleverSim& sim, const Pose2& odometry_W, bool ft_saturated,
               const Wrench& hand_W);

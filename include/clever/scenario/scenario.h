@@ -7,8 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "clever/control/admittance.h"
+#include "clever/control/force_guidance.h"
+#include "clever/control/intention.h"
 #include "clever/control/platform_controller.h"
+#include "clever/control/virtual_preferred_point.h"
 #include "clever/operator/tremor.h"
+#include "clever/sensors/arm_bridge.h"
 #include "clever/sensors/ft_sensor_model.h"
 #include "clever/sensors/platform_velocity_limiter.h"
 #include "clever/sensors/wheel_odometry.h"
@@ -23,7 +28,6 @@ enum class ControlMode {
 };
 
 enum class GuidanceLaw { kPaper, kAdmittance };
-enum class LimitPolicyChoice { kClamp, kRefuse };
 enum class OperatorFrame { kWorld, kPlatform, kTool };
 enum class OperatorShape { kConstant, kRamp, kSine, kZigzag, kLead, kSideways };
 enum class SidewaysStrategy { kClassic, kShunting };
@@ -36,10 +40,10 @@ struct InitialState {
   double gripper_opening_m = 0.03;
 };
 
+/// The arm's position-mode interface: the bridge's own Params (its joint limits and tick period
+/// are filled in by the runner from the model and the timestep; the visit list reads the rest).
 struct ArmBridgeSettings {
-  double qd_max_radps = 1.0;
-  double limit_margin_rad = 0.01;
-  LimitPolicyChoice limit_policy = LimitPolicyChoice::kClamp;
+  sensors::ArmBridge::Params bridge;
   /// The servos feed forward the weight of the payload model beyond the arm's own bodies (load
   /// data, as industrial arms are given).
   bool load_feed_forward = true;
@@ -126,18 +130,14 @@ struct OperatorSettings {
   std::vector<OperatorSegment> segments;
 };
 
+/// Force-guided motion: the laws' own Params. What the scenario sets elsewhere is filled in by the
+/// runner: f_c_hz from `control.f_c_hz`, the axes from `planar`, and for the admittance law its
+/// speed limits from the paper law's v_max_mps and omega_max_radps (one set of TCP limits).
 struct GuidanceSettings {
   GuidanceLaw law = GuidanceLaw::kPaper;
-  double v_max_mps = 0.15;
-  double omega_max_radps = 0.4;
-  double F_max_N = 40.0;
-  double M_max_Nm = 8.0;
   bool planar = false;  ///< the arm restricted to the platform's x-y plane (section 4.7)
-  // admittance law (law: admittance)
-  double mass_kg = 10.0;
-  double damping_Ns_per_m = 200.0;
-  double inertia_kgm2 = 1.0;
-  double rot_damping_Nms_per_rad = 10.0;
+  control::ForceGuidance::Params paper;    ///< equations 1-3; read at the level of `law`
+  control::Admittance::Params admittance;  ///< law: admittance; read from `admittance:`
 };
 
 /// The platform controller (equations 10-14): its own Params, read at the same level as `enabled`.
@@ -147,11 +147,11 @@ struct PlatformControlSettings {
   control::PlatformController::Params law;
 };
 
+/// Intention detection and the virtual preferred point: their own Params, both read at the level of
+/// `shunting:`. The preferred point's F_max_N is the guidance law's (filled in by the runner).
 struct ShuntingSettings {
-  double rho_per_N2m = 1.0;
-  double epsilon_N2m = -50.0;
-  double h_m = 0.025;
-  double offset_limit_m = 1.0;
+  control::Intention::Params intention;
+  control::VirtualPreferredPoint::Params preferred_point;
 };
 
 struct ControlSettings {

@@ -57,10 +57,11 @@ struct EnumNames<RenderQuality> {
   }
 };
 template <>
-struct EnumNames<LimitPolicyChoice> {
-  static const std::vector<std::pair<LimitPolicyChoice, const char*>>& Get() {
-    static const std::vector<std::pair<LimitPolicyChoice, const char*>> names = {
-        {LimitPolicyChoice::kClamp, "clamp"}, {LimitPolicyChoice::kRefuse, "refuse"}};
+struct EnumNames<sensors::ArmBridge::LimitPolicy> {
+  using P = sensors::ArmBridge::LimitPolicy;
+  static const std::vector<std::pair<P, const char*>>& Get() {
+    static const std::vector<std::pair<P, const char*>> names = {{P::kClamp, "clamp"},
+                                                                 {P::kRefuse, "refuse"}};
     return names;
   }
 };
@@ -148,11 +149,17 @@ void VisitFields(V& v, SensorSettings& s) {
 }
 
 template <class V>
-void VisitFields(V& v, ArmBridgeSettings& s) {
+void VisitFields(V& v, sensors::ArmBridge::Params& s) {
+  // q_min_rad, q_max_rad come from the model, tick_period_s is the timestep.
   v.Field("qd_max_radps", s.qd_max_radps, "rad/s", "joint velocity limit", Range(0.01, 10));
   v.Field("limit_margin_rad", s.limit_margin_rad, "rad",
           "goals are kept this far inside joint limits", Range(0, 0.5));
-  v.Field("limit_policy", s.limit_policy, "", "clamp or refuse a goal beyond the limits");
+  v.Field("limit_policy", s.policy, "", "clamp or refuse a goal beyond the limits");
+}
+
+template <class V>
+void VisitFields(V& v, ArmBridgeSettings& s) {
+  VisitFields(v, s.bridge);  // the bridge's Params, at this level
   v.Field("load_feed_forward", s.load_feed_forward, "",
           "the servos feed forward the weight of the payload model beyond the arm's own bodies");
 }
@@ -292,19 +299,38 @@ void VisitFields(V& v, OperatorSettings& s) {
 }
 
 template <class V>
-void VisitFields(V& v, GuidanceSettings& s) {
-  v.Field("law", s.law, "", "paper (equations 1-3) or admittance");
+void VisitFields(V& v, control::ForceGuidance::Params& s) {
+  // f_c_hz is control.f_c_hz, axes follow guidance.planar.
   v.Field("v_max_mps", s.v_max_mps, "m/s", "P v_max: TCP speed at |F| >= F_max", Range(0.001, 2));
   v.Field("omega_max_radps", s.omega_max_radps, "rad/s", "P omega_max", Range(0.001, 5));
   v.Field("F_max_N", s.F_max_N, "N", "force of full speed", Range(1, 500));
   v.Field("M_max_Nm", s.M_max_Nm, "N m", "moment of full rotation speed", Range(0.1, 100));
-  v.Field("planar", s.planar, "", "arm restricted to the platform's x-y plane (x, y, yaw)");
-  v.Field("mass_kg", s.mass_kg, "kg", "admittance: virtual mass", Positive());
-  v.Field("damping_Ns_per_m", s.damping_Ns_per_m, "N s/m", "admittance: virtual damping",
+}
+
+template <class V>
+void VisitFields(V& v, control::Admittance::Params& s) {
+  // f_c_hz, v_max_mps, omega_max_radps and axes are the guidance's (control.f_c_hz, the paper
+  // law's limits, planar). The springs stay 0: a run sets no reference pose for them to pull to.
+  v.Field("mass_kg", s.mass_kg, "kg", "virtual mass per axis of P (x, y, z)", Positive());
+  v.Field("damping_Ns_per_m", s.damping_Ns_per_m, "N s/m", "virtual damping per axis",
+          NonNegative());
+  v.Field("inertia_kgm2", s.inertia_kgm2, "kg m^2", "virtual inertia per rotation axis",
           Positive());
-  v.Field("inertia_kgm2", s.inertia_kgm2, "kg m^2", "admittance: virtual inertia", Positive());
-  v.Field("rot_damping_Nms_per_rad", s.rot_damping_Nms_per_rad, "N m s/rad",
-          "admittance: rotational damping", Positive());
+  v.Field("damping_Nms_per_rad", s.damping_Nms_per_rad, "N m s/rad", "rotational damping per axis",
+          NonNegative());
+}
+
+template <class V>
+void VisitFields(V& v, GuidanceSettings& s) {
+  v.Field("law", s.law, "", "paper (equations 1-3) or admittance");
+  VisitFields(v, s.paper);  // the paper law's Params, at this level
+  v.Field("planar", s.planar, "", "arm restricted to the platform's x-y plane (x, y, yaw)");
+  v.Field("admittance", s.admittance, "",
+          "the admittance law (law: admittance), its speed limits those above");
+  v.Renamed("mass_kg", "admittance.mass_kg");
+  v.Renamed("damping_Ns_per_m", "admittance.damping_Ns_per_m");
+  v.Renamed("inertia_kgm2", "admittance.inertia_kgm2");
+  v.Renamed("rot_damping_Nms_per_rad", "admittance.damping_Nms_per_rad");
 }
 
 template <class V>
@@ -327,15 +353,26 @@ void VisitFields(V& v, PlatformControlSettings& s) {
 }
 
 template <class V>
-void VisitFields(V& v, ShuntingSettings& s) {
+void VisitFields(V& v, control::Intention::Params& s) {
   v.Field("rho_per_N2m", s.rho_per_N2m, "1/(N^2 m)", "smoothness rho of kappa (equation 15)",
           Positive());
   v.Field("epsilon_N2m", s.epsilon_N2m, "N^2 m", "threshold epsilon of kappa",
           Range(-10000, 10000));
+}
+
+template <class V>
+void VisitFields(V& v, control::VirtualPreferredPoint::Params& s) {
+  // F_max_N is the guidance law's.
   v.Field("h_m", s.h_m, "m", "gain h of the preferred point offset per period (equation 16)",
           Range(0, 1));
   v.Field("offset_limit_m", s.offset_limit_m, "m", "largest sideways offset of the preferred point",
           Positive());
+}
+
+template <class V>
+void VisitFields(V& v, ShuntingSettings& s) {
+  VisitFields(v, s.intention);        // kappa (equation 15), at this level
+  VisitFields(v, s.preferred_point);  // the offset (equation 16), at this level
 }
 
 template <class V>

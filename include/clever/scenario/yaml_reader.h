@@ -40,7 +40,8 @@ class YamlReader {
     Read(child, Join(key), value, bounds);
   }
 
-  /// A key that a struct no longer has under this name: its use is an error naming the new one.
+  /// A key that a struct no longer has under this name: its use is an error naming the new one
+  /// (`new_key` relative to this map, named in the message by its full path).
   void Renamed(const char* old_key, const char* new_key) const;
 
   /// The reader visits every field a struct can have only when documenting; reading visits what

@@ -1,10 +1,10 @@
-#include "clever/sim/arm_bridge.h"
+#include "clever/sensors/arm_bridge.h"
 
 #include <algorithm>
 
-namespace clever::sim {
+namespace clever::sensors {
 
-ArmBridge::ArmBridge(ArmBridgeParams params, const Vector7& q_start)
+ArmBridge::ArmBridge(Params params, const Vector7& q_start)
     : params_(std::move(params)), start_(q_start), goal_(q_start) {}
 
 ArmCommandResult ArmBridge::Command(const Vector7& q_goal, std::int64_t now_tick,
@@ -56,4 +56,4 @@ ArmBridge::Vector7 ArmBridge::Setpoint(std::int64_t tick) const {
   return start_ + s * (goal_ - start_);
 }
 
-}  // namespace clever::sim
+}  // namespace clever::sensors

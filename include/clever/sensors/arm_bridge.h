@@ -7,18 +7,7 @@
 #include <cstdint>
 #include <string>
 
-namespace clever::sim {
-
-enum class LimitPolicy { kClamp, kRefuse };
-
-struct ArmBridgeParams {
-  Eigen::Matrix<double, 7, 1> q_min_rad = Eigen::Matrix<double, 7, 1>::Constant(-3.0);
-  Eigen::Matrix<double, 7, 1> q_max_rad = Eigen::Matrix<double, 7, 1>::Constant(3.0);
-  double limit_margin_rad = 0.01;  ///< goals are kept this far inside the limits
-  double qd_max_radps = 1.0;       ///< per joint; PowerCube modules are rated about 1-2 rad/s
-  LimitPolicy policy = LimitPolicy::kClamp;
-  double tick_period_s = 0.001;  ///< the physics timestep: ticks are counted at this period
-};
+namespace clever::sensors {
 
 struct ArmCommandResult {
   bool position_clamped = false;  ///< the goal was outside the joint limits
@@ -31,7 +20,22 @@ struct ArmCommandResult {
 class ArmBridge {
  public:
   using Vector7 = Eigen::Matrix<double, 7, 1>;
-  ArmBridge(ArmBridgeParams params, const Vector7& q_start);
+  /// What a clamped or too fast goal does: kClamp carries the arm to the nearest allowed goal,
+  /// kRefuse holds it where it is.
+  enum class LimitPolicy { kClamp, kRefuse };
+
+  /// The joint limits and tick period come from the model; the scenario's `arm_bridge:` map sets
+  /// the rest.
+  struct Params {
+    Eigen::Matrix<double, 7, 1> q_min_rad = Eigen::Matrix<double, 7, 1>::Constant(-3.0);
+    Eigen::Matrix<double, 7, 1> q_max_rad = Eigen::Matrix<double, 7, 1>::Constant(3.0);
+    double limit_margin_rad = 0.01;  ///< goals are kept this far inside the limits
+    double qd_max_radps = 1.0;       ///< per joint; PowerCube modules are rated about 1-2 rad/s
+    LimitPolicy policy = LimitPolicy::kClamp;
+    double tick_period_s = 0.001;  ///< the physics timestep: ticks are counted at this period
+  };
+
+  ArmBridge(Params params, const Vector7& q_start);
 
   /// A new goal at physics tick `now_tick`, to be reached `interval_ticks` later.
   [[nodiscard]] ArmCommandResult Command(const Vector7& q_goal, std::int64_t now_tick,
@@ -48,10 +52,10 @@ class ArmBridge {
   long refusals() const { return refusals_; }
 
  private:
-  ArmBridgeParams params_;
+  Params params_;
   Vector7 start_, goal_;
   std::int64_t start_tick_ = 0, end_tick_ = 0;
   long position_clamps_ = 0, velocity_clamps_ = 0, refusals_ = 0;
 };
 
-}  // namespace clever::sim
+}  // namespace clever::sensors

@@ -2,11 +2,11 @@
 // the velocity clamp, the joint-limit clamp and the refuse policy, and their counts. The measured
 // residuals of every value below are 0 (the arithmetic happens to be exact in double); the 1e-15
 // tolerances allow one rounding.
-#include "clever/sim/arm_bridge.h"
+#include "clever/sensors/arm_bridge.h"
 
 #include <gtest/gtest.h>
 
-namespace clever::sim {
+namespace clever::sensors {
 namespace {
 
 using Vector7 = ArmBridge::Vector7;
@@ -15,8 +15,8 @@ using Vector7 = ArmBridge::Vector7;
 // control period is 250 ticks and allows a joint step of 1 rad/s x 0.25 s = 0.25 rad.
 constexpr std::int64_t kPeriodTicks = 250;
 
-ArmBridgeParams Params(LimitPolicy policy = LimitPolicy::kClamp) {
-  ArmBridgeParams p;
+ArmBridge::Params Params(ArmBridge::LimitPolicy policy = ArmBridge::LimitPolicy::kClamp) {
+  ArmBridge::Params p;
   p.q_min_rad = Vector7::Constant(-1.0);
   p.q_max_rad = Vector7::Constant(1.0);
   p.limit_margin_rad = 0.01;
@@ -124,7 +124,7 @@ TEST(ArmBridge, ClampsPositionBeforeVelocity) {
 }
 
 TEST(ArmBridge, RefusePolicyKeepsThePreviousGoalAndCountsTheRefusal) {
-  ArmBridge bridge(Params(LimitPolicy::kRefuse), Vector7::Zero());
+  ArmBridge bridge(Params(ArmBridge::LimitPolicy::kRefuse), Vector7::Zero());
   (void)bridge.Command(Joint(4, 0.2), 0, kPeriodTicks);
   // At the end of the interval the arm is at the goal; a goal beyond the limit is refused and
   // the arm stays at 0.2 (the setpoint holds still over the next interval).
@@ -150,7 +150,7 @@ TEST(ArmBridge, RefusePolicyKeepsThePreviousGoalAndCountsTheRefusal) {
 }
 
 TEST(ArmBridge, RefusedMidIntervalTheArmHoldsWhereItsSetpointIs) {
-  ArmBridge bridge(Params(LimitPolicy::kRefuse), Vector7::Zero());
+  ArmBridge bridge(Params(ArmBridge::LimitPolicy::kRefuse), Vector7::Zero());
   (void)bridge.Command(Joint(4, 0.2), 0, kPeriodTicks);
   // Refused half way, at tick 125: the arm stops at the setpoint 0.1 there, not at the goal 0.2
   // it was heading for (the runner commands only at interval ends, where the two are the same).
@@ -170,4 +170,4 @@ TEST(ArmBridge, AZeroIntervalCountsAsOneTick) {
 }
 
 }  // namespace
-}  // namespace clever::sim
+}  // namespace clever::sensors
