@@ -76,21 +76,54 @@ ControlOutput MobileManipulator::Initial() const {
   return out;
 }
 
-Wrench MobileManipulator::EstimateUserWrench_P(const ControlInput& in) const {
+MobileManipulator::FtSample MobileManipulator::MakeFtSample(const Pose2& p_W,
+                                                            const Wrench& ft_S) const {
   // The arm's kinematics relative to the platform (what joint encoders give), and the platform's
   // heading from odometry: the controllers never see ground truth.
   const Transform X_WB = sim_.X_WBase();
   const Transform X_PS = X_WB.inverse() * sim_.X_WS();
   const Transform X_PT = X_WB.inverse() * sim_.X_WTcp();
-  const Eigen::Matrix3d R_WP = PlatformTransform(in.p_W).R;
-  const Eigen::Matrix3d R_WS = R_WP * X_PS.R;
-  const Eigen::Vector3d p_S_tcp = X_PS.inverse() * X_PT.p;
-  return calibration::UserWrench_P_aboutTcp(payload_, R_WS, in.ft_S, X_PS, p_S_tcp);
+  FtSample sample;
+  sample.ft_S = ft_S;
+  sample.R_PS = X_PS.R;
+  sample.R_WS = PlatformTransform(p_W).R * X_PS.R;
+  sample.p_S_tcp = X_PS.inverse() * X_PT.p;
+  return sample;
+}
+
+Wrench MobileManipulator::EstimateUserWrench_P(const FtSample& sample) const {
+  Transform X_PS;
+  X_PS.R = sample.R_PS;  // only its rotation is used
+  return calibration::UserWrench_P_aboutTcp(payload_, sample.R_WS, sample.ft_S, X_PS,
+                                            sample.p_S_tcp);
+}
+
+void MobileManipulator::SampleFt(const Pose2& p_W, const Wrench& ft_S) {
+  if (s_.control.ft_input != scenario::FtInput::kPeriodMean) return;
+  period_samples_.push_back(MakeFtSample(p_W, ft_S));
+}
+
+Wrench MobileManipulator::UserWrenchOfPeriod_P(const ControlInput& in) {
+  if (s_.control.ft_input != scenario::FtInput::kPeriodMean || period_samples_.empty())
+    return EstimateUserWrench_P(MakeFtSample(in.p_W, in.ft_S));
+  // Each reading compensated with its own pose and the payload model of now (a model that changed
+  // within the period, e.g. the calibration's result, applies to all of its readings).
+  Wrench mean;
+  for (const FtSample& sample : period_samples_) {
+    const Wrench w = EstimateUserWrench_P(sample);
+    mean.force_N += w.force_N;
+    mean.torque_Nm += w.torque_Nm;
+  }
+  const double n = static_cast<double>(period_samples_.size());
+  mean.force_N /= n;
+  mean.torque_Nm /= n;
+  period_samples_.clear();  // keeps its capacity: no allocation after the first period
+  return mean;
 }
 
 ControlOutput MobileManipulator::Step(const ControlInput& in) {
   ControlOutput out = last_;
-  out.user_P = EstimateUserWrench_P(in);
+  out.user_P = UserWrenchOfPeriod_P(in);
   if (s_.control.mode == scenario::ControlMode::kHold) {
     StepHold(in, out);
   } else {
@@ -102,7 +135,7 @@ ControlOutput MobileManipulator::Step(const ControlInput& in) {
 
 ControlOutput MobileManipulator::EstimateOnly(const ControlInput& in) {
   ControlOutput out = last_;
-  out.user_P = EstimateUserWrench_P(in);
+  out.user_P = UserWrenchOfPeriod_P(in);
   out.v_lin_mps = 0.0;
   out.v_rot_radps = 0.0;
   out.kappa = 0.0;

@@ -167,6 +167,7 @@ void ReadSensors(RunComponents& c, std::int64_t tick, LoopState& st, MetricsAccu
   const auto enc = c.sim.WheelEncoders_rad();
   c.odometry->Update(enc[0], enc[1]);
   st.ft_reading_S = c.ft_sensor->Measure(c.sim.FtIdeal_S());
+  c.controller->SampleFt(c.odometry->pose(), st.ft_reading_S);
   metrics.OnStep(c.sim, c.odometry->pose(), c.ft_sensor->saturated(), c.op->last_wrench_W());
   if (!c.skills->WantsPhysicsTicks()) return;
   PhysicsSample sample;
@@ -260,6 +261,7 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
   MetricsAccumulator metrics(s, c.sim, c.base_init_W);
   LoopState st;
   st.ft_reading_S = c.ft_sensor->Measure(c.sim.FtIdeal_S());
+  c.controller->SampleFt(c.odometry->pose(), st.ft_reading_S);
   st.control = c.controller->Initial();
   c.limiter->Reset();
   RunResult result;

@@ -84,4 +84,40 @@ TEST_F(StandingStill, AGuidedRobotWithATenKilogramPayloadThatNobodyTouchesDoesNo
   EXPECT_LT(user_N, 2.5);  // 5 sigma of the noise, as in the scenario's expectation
 }
 
+// Each control period's user wrench (columns user_fx, user_fy, user_fz) at and after `from_s`.
+double LargestUserForceFrom_N(const std::map<std::string, std::vector<double>>& c, double from_s) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < c.at("t").size(); ++i) {
+    if (c.at("t")[i] < from_s) continue;
+    worst = std::max(worst, std::hypot(c.at("user_fx")[i], c.at("user_fy")[i], c.at("user_fz")[i]));
+  }
+  return worst;
+}
+
+TEST_F(StandingStill, AveragedOverThePeriodTheUserForceOfNobodyIsTheNoiseOfTheMeanOf250Readings) {
+  const std::string scenario = std::string(kSourceDir) + "/scenarios/guidance_lead_10kg.yaml";
+  auto run = [&](const std::string& input) {
+    const auto r = RunClever("run " + scenario + " --out " + Out(input) +
+                             " --quiet --no-video --no-plot --set duration_s=5"
+                             " --set 'operator.segments=[]' --set 'expect=[]'"
+                             " --set control.ft_input=" +
+                             input);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return ReadColumns(Out(input + "/trajectory.csv"));
+  };
+  const auto sample = run("sample");
+  const auto mean = run("period_mean");
+  const double sample_N = LargestUserForceFrom_N(sample, 0.5);
+  const double mean_N = LargestUserForceFrom_N(mean, 0.5);
+  std::printf(
+      "largest user force from 0.5 s: one sample %.3f N, period mean %.3f N; first period "
+      "%.3f N, %.3f N\n",
+      sample_N, mean_N, LargestUserForceFrom_N(sample, 0.25), LargestUserForceFrom_N(mean, 0.25));
+  // 0.5 N per axis over the 250 readings of a 4 Hz period at 1 kHz: sigma 0.5 / sqrt(250) = 0.032 N
+  // per axis. 0.2 N is 6.3 sigma of the norm (chi, 3 dof: 1e-8 a period). One sample has sigma
+  // 0.5 N: its 5 sigma bound is 2.5 N, and it exceeds 0.2 N in nearly every period.
+  EXPECT_LT(mean_N, 0.2);
+  EXPECT_GT(sample_N, 0.2);
+}
+
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "clever/calibration/payload_model.h"
 #include "clever/control/admittance.h"
@@ -34,6 +35,11 @@ class MobileManipulator {
   /// controllers' state (tool goal, IK) stays as it was and the platform command is zero. The skill
   /// writes its goal and mode into the output.
   ControlOutput EstimateOnly(const ControlInput& in);
+  /// With `control.ft_input: period_mean`, every F/T reading of the period (`ft_S` at the instant
+  /// the simulation is at, `p_W` the odometry's pose of it) is kept with the arm's pose of its
+  /// instant; the next Step or EstimateOnly compensates each with the payload model it has then
+  /// and takes their mean. Otherwise nothing.
+  void SampleFt(const Pose2& p_W, const Wrench& ft_S);
   /// The payload model the user wrench is compensated with (calibration.source: the MJCF's for
   /// ideal, zero for none and for skill until the calibration succeeds).
   const calibration::PayloadParams& payload() const { return payload_; }
@@ -43,7 +49,17 @@ class MobileManipulator {
   void ResumeAt(const ControlInput& in, const sim::ArmVector& q_rad);
 
  private:
-  Wrench EstimateUserWrench_P(const ControlInput& in) const;
+  /// One F/T reading with the arm's pose of its instant (joint encoders and odometry).
+  struct FtSample {
+    Wrench ft_S;
+    Eigen::Matrix3d R_WS;     ///< sensor orientation, platform heading from odometry
+    Eigen::Matrix3d R_PS;     ///< sensor orientation in P
+    Eigen::Vector3d p_S_tcp;  ///< TCP in S
+  };
+  FtSample MakeFtSample(const Pose2& p_W, const Wrench& ft_S) const;
+  Wrench EstimateUserWrench_P(const FtSample& sample) const;
+  /// The user wrench of this control tick: the period mean of SampleFt's, or the reading's own.
+  Wrench UserWrenchOfPeriod_P(const ControlInput& in);
   void StepHold(const ControlInput& in, ControlOutput& out) const;
   void StepGuidance(const ControlInput& in, ControlOutput& out);
 
@@ -52,6 +68,7 @@ class MobileManipulator {
   sim::ArmVector q_home_;
   calibration::PayloadParams payload_;
   ControlOutput last_;
+  std::vector<FtSample> period_samples_;  ///< since the last control tick (ft_input: period_mean)
 
   // Guidance and shunting (sections 4.1-4.6).
   std::optional<control::SerialChain> chain_;

@@ -28,6 +28,14 @@ enum class ControlMode {
 };
 
 enum class GuidanceLaw { kPaper, kAdmittance };
+
+/// What the controllers take of the F/T sensor, which is read at every physics tick (1 kHz).
+enum class FtInput {
+  kSample,      ///< the user wrench of the control instant's reading alone (one sample a period)
+  kPeriodMean,  ///< the user wrench of every reading, compensated with its own arm pose, averaged
+                ///< over the control period: what a 4 Hz loop on a 1 kHz sensor would filter
+                ///< (noise / sqrt(samples), half a period of delay)
+};
 enum class OperatorFrame { kWorld, kPlatform, kTool };
 enum class OperatorShape { kConstant, kRamp, kSine, kZigzag, kLead, kSideways };
 enum class SidewaysStrategy { kClassic, kShunting };
@@ -157,6 +165,7 @@ struct ShuntingSettings {
 struct ControlSettings {
   double f_c_hz = 4.0;
   ControlMode mode = ControlMode::kHold;
+  FtInput ft_input = FtInput::kSample;
   GuidanceSettings guidance;
   PlatformControlSettings platform;
   ShuntingSettings shunting;

@@ -37,6 +37,15 @@ struct EnumNames<EventAction> {
   }
 };
 template <>
+struct EnumNames<FtInput> {
+  static const std::vector<std::pair<FtInput, const char*>>& Get() {
+    static const std::vector<std::pair<FtInput, const char*>> names = {
+        {FtInput::kSample, "sample"}, {FtInput::kPeriodMean, "period_mean"}};
+    return names;
+  }
+};
+
+template <>
 struct EnumNames<CalibrationSource> {
   static const std::vector<std::pair<CalibrationSource, const char*>>& Get() {
     static const std::vector<std::pair<CalibrationSource, const char*>> names = {
@@ -380,6 +389,10 @@ void VisitFields(V& v, ControlSettings& s) {
   v.Field("f_c_hz", s.f_c_hz, "Hz", "control rate of arm and platform bridges (the paper's 4 Hz)",
           Range(0.5, 500));
   v.Field("mode", s.mode, "", "hold, guidance or shunting");
+  v.Field("ft_input", s.ft_input, "",
+          "user wrench the controllers take: sample (of the control instant's F/T reading) or "
+          "period_mean (of every reading, each compensated with its own arm pose, averaged over "
+          "the control period)");
   v.Field("guidance", s.guidance, "", "force-guided motion of the TCP (section 4.1)");
   v.Field("platform", s.platform, "", "closed-loop platform controller (section 4.4)");
   v.Field("shunting", s.shunting, "", "intention and virtual preferred point (sections 4.5-4.6)");
