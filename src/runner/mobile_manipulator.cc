@@ -219,11 +219,12 @@ void MobileManipulator::StepGuidance(const ControlInput& in, ControlOutput& out)
     out.v_rot_radps = 0.0;
   }
 
-  // Compensation of platform motion (equations 4-8), for the motion the platform makes until the
-  // arm reaches the goal: the platform pose at t + 1/f_c predicted from the command just given
-  // (unicycle, exact arc).
+  // Compensation of platform motion (equations 4-8). The last period's motion is already in goal_P
+  // (the goal kept in W, seen from the platform's pose now). Predictive: also the motion the
+  // platform makes until the arm reaches the goal, the pose at t + 1/f_c predicted from the command
+  // just given (unicycle, exact arc); as written, none (zero offsets).
   Pose2 p_next = in.p_W;
-  {
+  if (s_.control.compensation == scenario::Compensation::kPredictive) {
     const double dphi = out.v_rot_radps * T;
     const double ds = out.v_lin_mps * T;
     const double chord = std::abs(dphi) < 1e-9 ? ds : ds * std::sin(dphi / 2) / (dphi / 2);

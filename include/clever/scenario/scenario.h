@@ -162,10 +162,22 @@ struct ShuntingSettings {
   control::VirtualPreferredPoint::Params preferred_point;
 };
 
+/// Compensation of platform motion (equations 4-8). The tool goal is kept in W and re-expressed in
+/// P from odometry at every control tick, which is equations 6-8 over the last period
+/// (PlatformCompensation's tests check the equality); the choice is whether the arm's goal also
+/// anticipates the platform's motion until the arm gets there.
+enum class Compensation {
+  kLastPeriod,  ///< as the paper writes it: the motion of the last period only; the arm lags the
+                ///< platform by one period of its motion
+  kPredictive,  ///< also the motion of the coming period, predicted from the platform command just
+                ///< given (unicycle arc)
+};
+
 struct ControlSettings {
   double f_c_hz = 4.0;
   ControlMode mode = ControlMode::kHold;
   FtInput ft_input = FtInput::kSample;
+  Compensation compensation = Compensation::kPredictive;
   GuidanceSettings guidance;
   PlatformControlSettings platform;
   ShuntingSettings shunting;

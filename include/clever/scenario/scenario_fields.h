@@ -46,6 +46,15 @@ struct EnumNames<FtInput> {
 };
 
 template <>
+struct EnumNames<Compensation> {
+  static const std::vector<std::pair<Compensation, const char*>>& Get() {
+    static const std::vector<std::pair<Compensation, const char*>> names = {
+        {Compensation::kLastPeriod, "last_period"}, {Compensation::kPredictive, "predictive"}};
+    return names;
+  }
+};
+
+template <>
 struct EnumNames<CalibrationSource> {
   static const std::vector<std::pair<CalibrationSource, const char*>>& Get() {
     static const std::vector<std::pair<CalibrationSource, const char*>> names = {
@@ -393,6 +402,10 @@ void VisitFields(V& v, ControlSettings& s) {
           "user wrench the controllers take: sample (of the control instant's F/T reading) or "
           "period_mean (of every reading, each compensated with its own arm pose, averaged over "
           "the control period)");
+  v.Field("compensation", s.compensation, "",
+          "platform motion compensation (equations 4-8): last_period (as written: the motion of "
+          "the last period) or predictive (also the coming period's, from the command just "
+          "given)");
   v.Field("guidance", s.guidance, "", "force-guided motion of the TCP (section 4.1)");
   v.Field("platform", s.platform, "", "closed-loop platform controller (section 4.4)");
   v.Field("shunting", s.shunting, "", "intention and virtual preferred point (sections 4.5-4.6)");
