@@ -63,6 +63,21 @@ const Entry kBefore[] = {
      "smallest distance of an arm joint from its limit at a control period end (1e9 when no "
      "period ended)",
      P::kAlways},
+    {"joint_limit_min_margin_rad", "rad",
+     "smallest distance of a measured arm joint angle from the model's joint limits (`jnt_range`), "
+     "over every physics step from the start (skills included); negative beyond a limit",
+     P::kAlways},
+    {"elbow_singularity_crossings", "count",
+     "passes of the elbow (`arm_j4`) through the straight arm: physics steps, from the start, at "
+     "which its angle has the sign opposite to its last non-zero value (an angle of exactly 0 "
+     "keeps "
+     "the sign before it)",
+     P::kAlways},
+    {"tool_height_max_deviation_m", "m",
+     "largest |TCP height in W - its height at the first control tick in guidance or shunting "
+     "mode| over the control ticks in those modes (true TCP, measured at the tick); 0 without "
+     "such ticks",
+     P::kAlways},
     {"arm_position_clamps", "count",
      "control ticks whose arm goal lay beyond the joint limits less `arm_bridge.limit_margin_rad`",
      P::kAlways},

@@ -1,6 +1,9 @@
 #include "clever/runner/metrics.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "clever/sim/arm_chain.h"
 
 namespace clever::runner {
 
@@ -12,6 +15,15 @@ MetricsAccumulator::MetricsAccumulator(const scenario::Scenario&, const sim::Cle
       tcp_prev_W_(tcp_start_W_),
       base_prev_W_(base_start_W.x_m, base_start_W.y_m) {
   base_prev_W_ = Eigen::Vector2d(base_start_W_.x_m, base_start_W_.y_m);
+  OnArmPosture(sim);
+}
+
+void MetricsAccumulator::OnArmPosture(const sim::CleverSim& sim) {
+  const sim::ArmVector q = sim.ArmQ_rad();
+  const auto& g = sim.geometry();
+  joint_limit_min_margin_rad_ =
+      std::min(joint_limit_min_margin_rad_, MinLimitMargin_rad(q, g.q_min_rad, g.q_max_rad));
+  elbow_sign_changes_.Add(q[sim::kArmElbowJoint]);
 }
 
 void MetricsAccumulator::OnArmCommand(const sim::ArmCommandResult& r) {
@@ -25,6 +37,12 @@ void MetricsAccumulator::OnPlatformCommand(const ControlOutput& out, bool limite
   max_user_force_N_ = std::max(max_user_force_N_, out.user_P.force_N.norm());
   max_user_torque_Nm_ = std::max(max_user_torque_Nm_, out.user_P.torque_Nm.norm());
   max_abs_kappa_ = std::max(max_abs_kappa_, std::abs(out.kappa));
+}
+
+void MetricsAccumulator::OnControlTick(const sim::CleverSim& sim, const ControlOutput& out) {
+  if (out.mode == Mode::kGuidance || out.mode == Mode::kShunting) {
+    tool_height_W_.Add(sim.X_WTcp().p.z());
+  }
 }
 
 void MetricsAccumulator::OnStep(const sim::CleverSim& sim, const Pose2& odometry_W,
@@ -41,6 +59,7 @@ void MetricsAccumulator::OnStep(const sim::CleverSim& sim, const Pose2& odometry
   max_op_force_N_ = std::max(max_op_force_N_, hand_W.force_N.norm());
   max_op_torque_Nm_ = std::max(max_op_torque_Nm_, hand_W.torque_Nm.norm());
   ft_saturated_steps_ += ft_saturated;
+  OnArmPosture(sim);
 }
 
 void MetricsAccumulator::OnControlPeriodEnd(const sim::CleverSim& sim, const Pose2& odometry_W,
@@ -96,6 +115,9 @@ std::map<std::string, double> MetricsAccumulator::Finish(const sim::CleverSim& s
   m["tcp_max_goal_error_m"] = max_tcp_goal_error_m_;
   m["tcp_max_goal_error_true_m"] = max_tcp_goal_error_true_m_;
   m["arm_min_limit_margin_rad"] = min_limit_margin_rad_;
+  m["joint_limit_min_margin_rad"] = joint_limit_min_margin_rad_;
+  m["elbow_singularity_crossings"] = static_cast<double>(elbow_sign_changes_.count());
+  m["tool_height_max_deviation_m"] = tool_height_W_.value();
   m["ik_clamped_ticks"] = static_cast<double>(ik_clamped_ticks_);
   m["ik_step_limited_ticks"] = static_cast<double>(ik_step_limited_ticks_);
   m["platform_singular_ticks"] = static_cast<double>(platform_singular_ticks_);

@@ -136,6 +136,7 @@ SkillStatus ControlTick(RunComponents& c, std::int64_t tick, LoopState& st,
   status = c.skills->EndPeriod(in, c, st.control);
   if (!status.ok()) return status;
   st.reports.Count(st.control);
+  metrics.OnControlTick(c.sim, st.control);
   metrics.OnArmCommand(c.arm_bridge->Command(st.control.q_goal, tick, c.clock.control_ticks));
   const sensors::PlatformVelocity v =
       c.limiter->Limit({st.control.v_lin_mps, st.control.v_rot_radps});

@@ -42,8 +42,11 @@ constexpr std::string_view kGrowing[] = {
     "platform_saturated_periods",
     "odometry_jump_periods",
     "pref_offset_clamped_periods",
+    "tool_height_max_deviation_m",
+    "elbow_singularity_crossings",
 };
-constexpr std::string_view kShrinking[] = {"arm_min_limit_margin_rad"};
+constexpr std::string_view kShrinking[] = {"arm_min_limit_margin_rad",
+                                           "joint_limit_min_margin_rad"};
 
 template <std::size_t N>
 bool In(const std::string_view (&names)[N], const std::string& name) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "clever/runner/mobile_manipulator.h"
+#include "clever/runner/posture_metrics.h"
 #include "clever/sim/arm_bridge.h"
 
 namespace clever::runner {
@@ -16,6 +17,9 @@ class MetricsAccumulator {
                      const Pose2& base_start_W);
   void OnArmCommand(const sim::ArmCommandResult& r);
   void OnPlatformCommand(const ControlOutput& out, bool limited);
+  /// At a control tick, with the controllers' (or the skill's) output of this tick; the TCP as
+  /// measured at the tick.
+  void OnControlTick(const sim::CleverSim& sim, const ControlOutput& out);
   void OnStep(const sim::CleverSim& sim, const Pose2& odometry_W, bool ft_saturated,
               const Wrench& hand_W);
   /// At the end of a control period the TCP should be where the last control tick's goal put it.
@@ -28,6 +32,8 @@ class MetricsAccumulator {
   const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
+  void OnArmPosture(const sim::CleverSim& sim);
+
   Pose2 base_start_W_;
   Eigen::Vector3d tcp_start_W_;
   double tcp_start_yaw_rad_ = 0.0;
@@ -40,6 +46,11 @@ class MetricsAccumulator {
   double max_odometry_error_m_ = 0;
   double max_tcp_goal_error_m_ = 0, max_tcp_goal_error_true_m_ = 0;
   double min_limit_margin_rad_ = 1e9;
+  // Arm posture: every physics step (from the start), and the tool height at control ticks in
+  // guidance or shunting mode.
+  double joint_limit_min_margin_rad_ = 1e9;
+  SignChangeCounter elbow_sign_changes_;
+  MaxDeviationFromFirst tool_height_W_;
   long ik_step_limited_ticks_ = 0, ik_clamped_ticks_ = 0, platform_singular_ticks_ = 0;
   double max_abs_pref_offset_m_ = 0;
   double max_abs_kappa_ = 0;
