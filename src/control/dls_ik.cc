@@ -1,5 +1,6 @@
 #include "clever/control/dls_ik.h"
 
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
@@ -31,22 +32,48 @@ Eigen::Vector3d ClampNorm(const Eigen::Vector3d& v, double max) {
   return n > max ? Eigen::Vector3d(v * (max / n)) : v;
 }
 
+// The two task levels as masks over (x, y, z, ω_x, ω_y, ω_z): the weighted primary axes, and
+// the rest. Without primary axes the second level is every axis (the weights remove the unused).
+struct Levels {
+  DlsIk::Vector6d primary = DlsIk::Vector6d::Zero();
+  DlsIk::Vector6d secondary = DlsIk::Vector6d::Ones();
+  bool has_primary = false;
+};
+
+Levels MakeLevels(const DlsIk::Params& P) {
+  Levels levels;
+  for (int i = 0; i < 6; ++i) {
+    if (P.primary_axes[static_cast<std::size_t>(i)] && P.task_weights[i] > 0) {
+      levels.primary[i] = 1.0;
+      levels.secondary[i] = 0.0;
+      levels.has_primary = true;
+    }
+  }
+  return levels;
+}
+
 struct TaskError {
   DlsIk::Vector6d e = DlsIk::Vector6d::Zero();  // (p_target - p, rotation vector of R_target Rᵀ)
-  double position_m = 0.0;
+  double position_m = 0.0;                      // over the weighted axes
   double orientation_rad = 0.0;
+  double primary_position_m = 0.0;  // over the weighted primary axes
+  double primary_orientation_rad = 0.0;
 };
 
 TaskError ComputeError(const Transform& X_target, const Transform& X_tip,
-                       const DlsIk::Vector6d& weights) {
+                       const DlsIk::Vector6d& weights, const Levels& levels) {
   TaskError err;
   err.e << X_target.p - X_tip.p, RotationVector(X_target.R * X_tip.R.transpose());
   for (int i = 0; i < 3; ++i) {
     if (weights[i] > 0) err.position_m += err.e[i] * err.e[i];
     if (weights[i + 3] > 0) err.orientation_rad += err.e[i + 3] * err.e[i + 3];
+    if (levels.primary[i] > 0) err.primary_position_m += err.e[i] * err.e[i];
+    if (levels.primary[i + 3] > 0) err.primary_orientation_rad += err.e[i + 3] * err.e[i + 3];
   }
   err.position_m = std::sqrt(err.position_m);
   err.orientation_rad = std::sqrt(err.orientation_rad);
+  err.primary_position_m = std::sqrt(err.primary_position_m);
+  err.primary_orientation_rad = std::sqrt(err.primary_orientation_rad);
   return err;
 }
 
@@ -55,22 +82,47 @@ bool WithinTolerance(const TaskError& err, const DlsIk::Params& P) {
          err.orientation_rad <= P.orientation_tolerance_rad;
 }
 
+bool PrimaryWithinTolerance(const TaskError& err, const DlsIk::Params& P) {
+  return err.primary_position_m <= P.position_tolerance_m &&
+         err.primary_orientation_rad <= P.orientation_tolerance_rad;
+}
+
 // The box for one call: joint limits intersected with the per-call step bound.
 struct JointBox {
   Eigen::VectorXd lo, hi;        // the box
-  Eigen::VectorXd q_min, q_max;  // the joint limits
+  Eigen::VectorXd q_min, q_max;  // the joint limits (the elbow's bound on its side included)
 };
 
-JointBox MakeBox(const SerialChain& chain, const Eigen::VectorXd& q_start,
-                 double max_joint_step_rad) {
+// The elbow's side: the sign of its start, or of q_pref at a start of exactly 0 (+ without one).
+// The side's bound is elbow_min_bend_rad from 0, or the start itself when that is nearer 0 (no
+// jump, never further in).
+void BoundElbow(const DlsIk::Params& P, const Eigen::VectorXd& q_start, JointBox& box) {
+  const int e = P.elbow_joint;
+  if (e < 0) return;
+  const double q = std::clamp(q_start[e], box.q_min[e], box.q_max[e]);
+  double side = q > 0 ? 1.0 : (q < 0 ? -1.0 : 0.0);
+  if (side == 0.0) {
+    side = (P.q_pref_rad.size() == q_start.size() && P.q_pref_rad[e] < 0) ? -1.0 : 1.0;
+  }
+  if (side > 0) {
+    box.q_min[e] = std::max(box.q_min[e], std::min(q, P.elbow_min_bend_rad));
+  } else {
+    box.q_max[e] = std::min(box.q_max[e], std::max(q, -P.elbow_min_bend_rad));
+  }
+}
+
+JointBox MakeBox(const SerialChain& chain, const DlsIk::Params& P, const Eigen::VectorXd& q_start) {
   const int n = chain.num_joints();
   JointBox box{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n)};
   for (int i = 0; i < n; ++i) {
     box.q_min[i] = chain.joints()[i].q_min_rad;
     box.q_max[i] = chain.joints()[i].q_max_rad;
+  }
+  BoundElbow(P, q_start, box);
+  for (int i = 0; i < n; ++i) {
     const double start = std::clamp(q_start[i], box.q_min[i], box.q_max[i]);
-    box.lo[i] = std::max(box.q_min[i], start - max_joint_step_rad);
-    box.hi[i] = std::min(box.q_max[i], start + max_joint_step_rad);
+    box.lo[i] = std::max(box.q_min[i], start - P.max_joint_step_rad);
+    box.hi[i] = std::min(box.q_max[i], start + P.max_joint_step_rad);
   }
   return box;
 }
@@ -93,14 +145,50 @@ Eigen::VectorXd NullSpaceGoal(const DlsIk::Params& P, bool has_posture, const Ei
 }
 
 struct Step {
-  Eigen::VectorXd dq;            // task + null-space step, scaled to max_iteration_step_rad
-  Eigen::VectorXd dq_null;       // its null-space part
-  double gradient_cosine = 1.0;  // |J_lᵀ e_w| / (σ_max |e_w|): 0 when e_w is orthogonal to J_l
+  Eigen::VectorXd dq;       // task + null-space step, scaled to max_iteration_step_rad
+  Eigen::VectorXd dq_null;  // its null-space part
+  // |Jᵀ e| / (σ_max |e|) of each level (J projected for the second): 0 when its error is
+  // orthogonal to every motion left to it. 1 for a level without axes.
+  double primary_gradient_cosine = 1.0;
+  double gradient_cosine = 1.0;
 };
 
-// One damped least-squares step with the columns of the frozen joints removed.
-Step DampedStep(const DlsIk::Params& P, const SerialChain::Jacobian6& Jw, const DlsIk::Vector6d& ew,
-                const Eigen::VectorXd& goal, const std::vector<bool>& frozen, int active_rows) {
+// Adds to `dq` the damped least-squares solution of `J dq = e` (J: the level's rows, columns of
+// frozen joints zero, already projected into what higher levels leave free) and removes J's row
+// space from `N`. `rank_max` is the rank J has away from singularities. Returns the level's
+// gradient cosine.
+double AddLevel(const DlsIk::Params& P, const Eigen::MatrixXd& J, const Eigen::VectorXd& e,
+                int rank_max, Eigen::VectorXd& dq, Eigen::MatrixXd& N, int* rank = nullptr) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeFullV);
+  const Eigen::VectorXd& sigma = svd.singularValues();
+  const double sigma_min = rank_max > 0 ? sigma[rank_max - 1] : 0.0;
+  double lambda2 = 0.0;
+  if (sigma_min < P.singular_value_threshold) {
+    const double ratio = sigma_min / P.singular_value_threshold;
+    lambda2 = P.damping_max * P.damping_max * (1.0 - ratio * ratio);
+  }
+  const Eigen::VectorXd uTe = svd.matrixU().transpose() * e;
+  const double sigma_tol = 1e-9 * std::max(1.0, sigma.size() > 0 ? sigma[0] : 0.0);
+  int r = 0;
+  for (int k = 0; k < sigma.size(); ++k) {
+    if (sigma[k] <= sigma_tol) continue;
+    const Eigen::VectorXd v = svd.matrixV().col(k);
+    dq += v * (sigma[k] / (sigma[k] * sigma[k] + lambda2) * uTe[k]);
+    N -= v * v.transpose();
+    ++r;
+  }
+  if (rank) *rank = r;
+  const double e_norm = e.norm();
+  return (e_norm > 0 && sigma.size() > 0 && sigma[0] > 0)
+             ? (J.transpose() * e).norm() / (sigma[0] * e_norm)
+             : 0.0;
+}
+
+// One damped least-squares step, primary level first, with the columns of the frozen joints
+// removed. `ew` is the weighted error of all axes.
+Step DampedStep(const DlsIk::Params& P, const Levels& levels, const SerialChain::Jacobian6& Jw,
+                const DlsIk::Vector6d& ew, const Eigen::VectorXd& goal,
+                const std::vector<bool>& frozen) {
   const int n = static_cast<int>(frozen.size());
   Step step;
   Eigen::MatrixXd Jl = Jw;
@@ -112,24 +200,28 @@ Step DampedStep(const DlsIk::Params& P, const SerialChain::Jacobian6& Jw, const 
       ++free_cols;
     }
   }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jl, Eigen::ComputeThinU | Eigen::ComputeFullV);
-  const Eigen::VectorXd& sigma = svd.singularValues();
-  const int rank_max = std::min(active_rows, free_cols);
-  const double sigma_min = rank_max > 0 ? sigma[rank_max - 1] : 0.0;
-  double lambda2 = 0.0;
-  if (sigma_min < P.singular_value_threshold) {
-    const double ratio = sigma_min / P.singular_value_threshold;
-    lambda2 = P.damping_max * P.damping_max * (1.0 - ratio * ratio);
-  }
-  const Eigen::VectorXd uTe = svd.matrixU().transpose() * ew;
+  auto rows = [&](const DlsIk::Vector6d& mask) {
+    int count = 0;
+    for (int i = 0; i < 6; ++i) count += (mask[i] > 0 && P.task_weights[i] > 0) ? 1 : 0;
+    return count;
+  };
   Eigen::VectorXd dq_task = Eigen::VectorXd::Zero(n);
   Eigen::MatrixXd N = Eigen::MatrixXd::Identity(n, n);
-  const double sigma_tol = 1e-9 * std::max(1.0, sigma.size() > 0 ? sigma[0] : 0.0);
-  for (int k = 0; k < sigma.size(); ++k) {
-    if (sigma[k] <= sigma_tol) continue;
-    const Eigen::VectorXd v = svd.matrixV().col(k);
-    dq_task += v * (sigma[k] / (sigma[k] * sigma[k] + lambda2) * uTe[k]);
-    N -= v * v.transpose();
+  if (levels.has_primary) {
+    const Eigen::MatrixXd J1 = levels.primary.asDiagonal() * Jl;
+    const Eigen::VectorXd e1 = levels.primary.asDiagonal() * ew;
+    int rank1 = 0;
+    step.primary_gradient_cosine =
+        AddLevel(P, J1, e1, std::min(rows(levels.primary), free_cols), dq_task, N, &rank1);
+    // What the primary leaves free: J_2 N_1, toward the error the primary step leaves.
+    const Eigen::MatrixXd J2 = levels.secondary.asDiagonal() * Jl;
+    const Eigen::VectorXd e2 = levels.secondary.asDiagonal() * ew - J2 * dq_task;
+    step.gradient_cosine =
+        AddLevel(P, Eigen::MatrixXd(J2 * N), e2,
+                 std::min(rows(levels.secondary), free_cols - rank1), dq_task, N);
+  } else {
+    step.gradient_cosine =
+        AddLevel(P, Jl, ew, std::min(rows(levels.secondary), free_cols), dq_task, N);
   }
   Eigen::VectorXd g = goal;
   for (int i = 0; i < n; ++i) {
@@ -142,23 +234,19 @@ Step DampedStep(const DlsIk::Params& P, const SerialChain::Jacobian6& Jw, const 
   step.dq = dq_task + step.dq_null;
   const double largest = step.dq.cwiseAbs().maxCoeff();
   if (largest > P.max_iteration_step_rad) step.dq *= P.max_iteration_step_rad / largest;
-  const double ew_norm = ew.norm();
-  step.gradient_cosine = (ew_norm > 0 && sigma.size() > 0 && sigma[0] > 0)
-                             ? (Jl.transpose() * ew).norm() / (sigma[0] * ew_norm)
-                             : 0.0;
   return step;
 }
 
 // The step of one iteration within the box. Sets `step_limited` when a joint is frozen on the
 // per-call step bound.
-Step StepWithinBox(const DlsIk::Params& P, const SerialChain::Jacobian6& Jw,
+Step StepWithinBox(const DlsIk::Params& P, const Levels& levels, const SerialChain::Jacobian6& Jw,
                    const DlsIk::Vector6d& ew, const Eigen::VectorXd& goal, const Eigen::VectorXd& q,
-                   const JointBox& box, int active_rows, bool& step_limited) {
+                   const JointBox& box, bool& step_limited) {
   const int n = static_cast<int>(q.size());
   std::vector<bool> frozen(n, false);
-  Step step{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n), 1.0};
+  Step step{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n), 1.0, 1.0};
   for (int pass = 0; pass <= n; ++pass) {
-    step = DampedStep(P, Jw, ew, goal, frozen, active_rows);
+    step = DampedStep(P, levels, Jw, ew, goal, frozen);
     // Freeze the joints that sit on a bound of the box and push out of it, then solve again.
     bool newly_frozen = false;
     for (int i = 0; i < n; ++i) {
@@ -184,19 +272,76 @@ struct Trial {
   TaskError err;
 };
 
-// Backtracking: a step is taken only if it does not increase the weighted error, or keeps the
-// task within tolerance (posture steps). So the error never grows over a call.
+// The error of one iteration: the position and orientation parts of each level clamped to the
+// per-iteration bounds (one level: the whole position and orientation errors).
+DlsIk::Vector6d ClampedError(const DlsIk::Params& P, const Levels& levels,
+                             const DlsIk::Vector6d& e) {
+  DlsIk::Vector6d out;
+  if (!levels.has_primary) {
+    out << ClampNorm(e.head<3>(), P.max_position_error_per_iteration_m),
+        ClampNorm(e.tail<3>(), P.max_orientation_error_per_iteration_rad);
+    return out;
+  }
+  out.setZero();
+  for (const DlsIk::Vector6d* mask : {&levels.primary, &levels.secondary}) {
+    const DlsIk::Vector6d part = mask->asDiagonal() * e;
+    out.head<3>() += ClampNorm(part.head<3>(), P.max_position_error_per_iteration_m);
+    out.tail<3>() += ClampNorm(part.tail<3>(), P.max_orientation_error_per_iteration_rad);
+  }
+  return out;
+}
+
+// Back onto the primary axes after a step: the step is of first order in the primary's null
+// space, but its curvature moves the primary axes by O(|dq|²), which would make the line search
+// halve every step that makes progress on the other axes. A few damped Gauss-Newton steps on the
+// primary axes alone (within the box) remove that before the step is judged.
+void RestorePrimary(const SerialChain& chain, const Transform& X_base_target,
+                    const DlsIk::Params& P, const Levels& levels, const JointBox& box,
+                    Eigen::VectorXd& q, TaskError& err) {
+  const int n = static_cast<int>(q.size());
+  for (int pass = 0; pass < 3 && !PrimaryWithinTolerance(err, P); ++pass) {
+    const Eigen::MatrixXd J1 =
+        levels.primary.asDiagonal() * (P.task_weights.asDiagonal() * chain.Jacobian(q));
+    const Eigen::VectorXd e1 = levels.primary.asDiagonal() *
+                               (P.task_weights.asDiagonal() * ClampedError(P, levels, err.e));
+    Eigen::VectorXd dq = Eigen::VectorXd::Zero(n);
+    Eigen::MatrixXd N = Eigen::MatrixXd::Identity(n, n);
+    int rows = 0;
+    for (int i = 0; i < 6; ++i) rows += levels.primary[i] > 0 ? 1 : 0;
+    AddLevel(P, J1, e1, std::min(rows, n), dq, N);
+    const double largest = dq.cwiseAbs().maxCoeff();
+    if (largest > P.max_iteration_step_rad) dq *= P.max_iteration_step_rad / largest;
+    q = (q + dq).cwiseMax(box.lo).cwiseMin(box.hi);
+    err = ComputeError(X_base_target, chain.ForwardKinematics(q), P.task_weights, levels);
+  }
+}
+
+// Backtracking, level by level (each trial first restored onto the primary axes): a step is
+// taken if it keeps the task within tolerance (posture steps); or if it decreases the weighted
+// primary error while that is not yet within tolerance; or if it does not increase the weighted
+// error of the other axes while the primary error does not grow (or stays within tolerance). So
+// over a call the primary error never grows beyond max(its start, tolerance), and the other error
+// never grows while the primary is met. Without primary axes: a step is taken if it does not
+// increase the weighted error.
 Trial Backtrack(const SerialChain& chain, const Transform& X_base_target, const DlsIk::Params& P,
-                const Eigen::VectorXd& q, Eigen::VectorXd dq, const TaskError& err,
-                const JointBox& box) {
+                const Levels& levels, const Eigen::VectorXd& q, Eigen::VectorXd dq,
+                const TaskError& err, const JointBox& box) {
   const DlsIk::Vector6d& weights = P.task_weights;
-  const double old_weighted = (weights.asDiagonal() * err.e).norm();
+  const DlsIk::Vector6d w1 = weights.cwiseProduct(levels.primary);
+  const DlsIk::Vector6d w2 = weights.cwiseProduct(levels.secondary);
+  const double old_primary = (w1.asDiagonal() * err.e).norm();
+  const double old_secondary = (w2.asDiagonal() * err.e).norm();
+  const bool primary_was_met = PrimaryWithinTolerance(err, P);
   Trial trial{false, q, err};
   for (int halving = 0; halving < 12 && !trial.accepted; ++halving, dq *= 0.5) {
     trial.q = (q + dq).cwiseMax(box.lo).cwiseMin(box.hi);
-    trial.err = ComputeError(X_base_target, chain.ForwardKinematics(trial.q), weights);
-    trial.accepted = WithinTolerance(trial.err, P) ||
-                     (weights.asDiagonal() * trial.err.e).norm() <= old_weighted;
+    trial.err = ComputeError(X_base_target, chain.ForwardKinematics(trial.q), weights, levels);
+    if (levels.has_primary)
+      RestorePrimary(chain, X_base_target, P, levels, box, trial.q, trial.err);
+    const double primary = (w1.asDiagonal() * trial.err.e).norm();
+    const bool primary_holds = primary <= old_primary || PrimaryWithinTolerance(trial.err, P);
+    trial.accepted = WithinTolerance(trial.err, P) || (!primary_was_met && primary < old_primary) ||
+                     (primary_holds && (w2.asDiagonal() * trial.err.e).norm() <= old_secondary);
   }
   return trial;
 }
@@ -242,6 +387,11 @@ void DlsIk::Params::Validate() const {
   RequireNonNegative("limit_avoidance_gain", limit_avoidance_gain);
   RequirePositive("null_space_tolerance_rad", null_space_tolerance_rad);
   if (!q_pref_rad.allFinite()) throw InputError("DlsIk.q_pref_rad must be finite");
+  if (elbow_joint < -1) {
+    throw InputError("DlsIk.elbow_joint must be a joint index or -1 (none), got " +
+                     std::to_string(elbow_joint));
+  }
+  RequireNonNegative("elbow_min_bend_rad", elbow_min_bend_rad);
 }
 
 DlsIk::DlsIk(const SerialChain& chain, const Params& params) : chain_(chain), params_(params) {
@@ -249,6 +399,21 @@ DlsIk::DlsIk(const SerialChain& chain, const Params& params) : chain_(chain), pa
   if (params_.q_pref_rad.size() != 0 && params_.q_pref_rad.size() != chain_.num_joints()) {
     throw InputError("DlsIk.q_pref_rad has " + std::to_string(params_.q_pref_rad.size()) +
                      " entries, the chain has " + std::to_string(chain_.num_joints()) + " joints");
+  }
+  const int e = params_.elbow_joint;
+  if (e >= chain_.num_joints()) {
+    throw InputError("DlsIk.elbow_joint is " + std::to_string(e) + ", the chain has " +
+                     std::to_string(chain_.num_joints()) + " joints");
+  }
+  if (e >= 0) {
+    const RevoluteJoint& elbow = chain_.joints()[static_cast<std::size_t>(e)];
+    if (!(elbow.q_min_rad < -params_.elbow_min_bend_rad &&
+          elbow.q_max_rad > params_.elbow_min_bend_rad)) {
+      throw InputError("DlsIk.elbow_min_bend_rad " + std::to_string(params_.elbow_min_bend_rad) +
+                       " leaves the elbow (joint " + std::to_string(e) + ", limits " +
+                       std::to_string(elbow.q_min_rad) + " .. " + std::to_string(elbow.q_max_rad) +
+                       ") no room on one side");
+    }
   }
 }
 
@@ -267,14 +432,12 @@ DlsIk::Result DlsIk::Solve(const Transform& X_base_target, const Eigen::VectorXd
   const Params& P = params_;
   const Vector6d& weights = P.task_weights;
   const bool has_posture = P.q_pref_rad.size() == n;
+  const Levels levels = MakeLevels(P);
 
-  const JointBox box = MakeBox(chain_, q_start, P.max_joint_step_rad);
+  const JointBox box = MakeBox(chain_, P, q_start);
   Eigen::VectorXd q = q_start.cwiseMax(box.lo).cwiseMin(box.hi);
 
-  int active_rows = 0;
-  for (int i = 0; i < 6; ++i) active_rows += weights[i] > 0 ? 1 : 0;
-
-  TaskError err = ComputeError(X_base_target, chain_.ForwardKinematics(q), weights);
+  TaskError err = ComputeError(X_base_target, chain_.ForwardKinematics(q), weights, levels);
   bool stalled = false;
   bool step_limited = false;
   int it = 0;
@@ -283,23 +446,23 @@ DlsIk::Result DlsIk::Solve(const Transform& X_base_target, const Eigen::VectorXd
     if (task_done && !has_posture) break;
 
     const SerialChain::Jacobian6 Jw = weights.asDiagonal() * chain_.Jacobian(q);
-    Vector6d e_step;
-    e_step << ClampNorm(err.e.head<3>(), P.max_position_error_per_iteration_m),
-        ClampNorm(err.e.tail<3>(), P.max_orientation_error_per_iteration_rad);
-    const Vector6d ew = weights.asDiagonal() * e_step;
+    const Vector6d ew = weights.asDiagonal() * ClampedError(P, levels, err.e);
     const Eigen::VectorXd goal = NullSpaceGoal(P, has_posture, q, box);
 
-    const Step step = StepWithinBox(P, Jw, ew, goal, q, box, active_rows, step_limited);
+    const Step step = StepWithinBox(P, levels, Jw, ew, goal, q, box, step_limited);
     if (task_done && step.dq_null.cwiseAbs().maxCoeff() < P.null_space_tolerance_rad) break;
-    const Trial trial = Backtrack(chain_, X_base_target, P, q, step.dq, err, box);
+    const Trial trial = Backtrack(chain_, X_base_target, P, levels, q, step.dq, err, box);
     const double moved = trial.accepted ? (trial.q - q).cwiseAbs().maxCoeff() : 0.0;
     if (trial.accepted) {
       q = trial.q;
       err = trial.err;
     }
-    // A local minimum of the error: the error is orthogonal to every feasible motion, or nothing
-    // moves.
-    if (!WithinTolerance(err, P) && (step.gradient_cosine < 1e-6 || moved < 1e-12)) {
+    // A local minimum of the error: on each level the error is met or orthogonal to every
+    // feasible motion left to it, or nothing moves.
+    const bool primary_stuck =
+        PrimaryWithinTolerance(err, P) || step.primary_gradient_cosine < 1e-6;
+    if (!WithinTolerance(err, P) &&
+        ((primary_stuck && step.gradient_cosine < 1e-6) || moved < 1e-12)) {
       stalled = true;
       ++it;
       break;
@@ -311,12 +474,25 @@ DlsIk::Result DlsIk::Solve(const Transform& X_base_target, const Eigen::VectorXd
   result.position_error_m = err.position_m;
   result.orientation_error_rad = err.orientation_rad;
   result.converged = WithinTolerance(err, P);
+  result.primary_position_error_m = err.primary_position_m;
+  result.primary_orientation_error_rad = err.primary_orientation_rad;
+  result.primary_converged = PrimaryWithinTolerance(err, P);
   result.step_limited = step_limited && !result.converged;
   if (!result.converged) {
     const bool beyond_reach = BeyondReach(chain_, X_base_target, weights);
     result.clamped_to_reach = beyond_reach || (stalled && !result.step_limited);
   }
   return result;
+}
+
+Transform WithPlanarPartOf(const Transform& X_goal, const Transform& X_reached) {
+  // The twist about z of R_reached R_goalᵀ: with its quaternion (w, x, y, z), 2 atan2(z, w).
+  const Eigen::Quaterniond turn(Eigen::Matrix3d(X_reached.R * X_goal.R.transpose()));
+  const double twist_rad = 2.0 * std::atan2(turn.z(), turn.w());
+  Transform out;
+  out.R = Eigen::AngleAxisd(twist_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() * X_goal.R;
+  out.p = Eigen::Vector3d(X_reached.p.x(), X_reached.p.y(), X_goal.p.z());
+  return out;
 }
 
 }  // namespace clever::control

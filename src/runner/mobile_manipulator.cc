@@ -22,6 +22,11 @@ MobileManipulator::MobileManipulator(const scenario::Scenario& s, const sim::Cle
       chain_.emplace(sim::BuildArmChain(sim));
       control::DlsIk::Params ikp;
       ikp.q_pref_rad = Eigen::VectorXd(q_home);
+      // Height and tilt before x, y and yaw: out of reach, the tool keeps its height and tilt and
+      // only the planar goal is given up (the platform can make that up, not those). The elbow
+      // stays bent on its side (never through the straight arm).
+      ikp.primary_axes = control::DlsIk::HeightAndTilt();
+      ikp.elbow_joint = sim::kArmElbowJoint;
       // One call per control period; the arm bridge enforces the joint speed limit again.
       ikp.max_joint_step_rad = s.arm_bridge.qd_max_radps / s.control.f_c_hz;
       ik_.emplace(*chain_, ikp);
@@ -222,10 +227,15 @@ void MobileManipulator::StepGuidance(const ControlInput& in, ControlOutput& out)
   out.law_input_rejected |= ik.status != control::DlsIk::Status::kOk;
   q_goal_ = ik.q;
   if (ik.clamped_to_reach) {
-    // Never wind up beyond the reachable: the goal becomes what the arm can reach.
+    // Never wind up beyond the reachable: the goal becomes what the arm can reach. Where the IK
+    // met the height and tilt (its primary axes), only the planar part (x, y, yaw) is reduced and
+    // the height and tilt goals are kept exactly; else the whole goal is what was reached.
     const Transform X_P_reached = chain_->ForwardKinematics(ik.q);
+    const Transform X_P_goal{arm_goal_P.A_P, arm_goal_P.r_P};
     const Transform X_WP_next = PlatformTransform(p_next);
-    X_W_tool_goal_ = X_WP_next * X_P_reached;
+    X_W_tool_goal_ =
+        X_WP_next *
+        (ik.primary_converged ? control::WithPlanarPartOf(X_P_goal, X_P_reached) : X_P_reached);
   }
   out.q_goal = q_goal_;
   out.tcp_goal_W = X_W_tool_goal_.p;

@@ -3,7 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "clever/control/rotations.h"
 #include "clever/core/error.h"
@@ -12,6 +14,8 @@
 namespace clever::control {
 namespace {
 
+using testing::AnthropomorphicChain;
+using testing::AnthropomorphicHome;
 using ::testing::HasSubstr;
 using testing::PlanarChain;
 using testing::RandomChain;
@@ -188,6 +192,158 @@ TEST(DlsIk, AStartAtASingularityStillConverges) {
   EXPECT_LT(result.position_error_m, 1e-4);
 }
 
+// The arm's IK as the runner configures it: height and tilt first, the elbow kept bent, posture
+// toward home, 0.25 rad per call (1 rad/s at 4 Hz).
+DlsIk::Params ArmParams() {
+  DlsIk::Params params;
+  params.primary_axes = DlsIk::HeightAndTilt();
+  params.elbow_joint = 3;
+  params.q_pref_rad = AnthropomorphicHome();
+  return params;
+}
+
+// The tilt error of R_tip against R_target: the x and y parts of the rotation vector.
+double TiltError_rad(const Transform& target, const Transform& tip) {
+  return RotationVector(target.R * tip.R.transpose()).head<2>().norm();
+}
+
+TEST(DlsIk, OutOfReachTheHeightAndTiltAreKeptAndOnlyThePlanarGoalIsGivenUp) {
+  // The tool at home pushed 0.5 m further forward (1.31 m from the shoulder, which reaches 0.995 m)
+  // and turned 0.3 rad in yaw, at home's height and tilt. With height and tilt first, the arm
+  // stretches forward at the same height and tilt and reports the rest out of reach.
+  const SerialChain chain = AnthropomorphicChain();
+  const Eigen::VectorXd home = AnthropomorphicHome();
+  const Transform X_home = chain.ForwardKinematics(home);
+  Transform target = X_home;
+  target.p.x() += 0.5;
+  target.R = RotationXYZ(0.0, 0.0, 0.3) * X_home.R;
+  const DlsIk ik(chain, ArmParams());
+  const DlsIk::Result result = SolveOverPeriods(ik, target, home, 40);
+  ASSERT_TRUE(result.clamped_to_reach);
+  EXPECT_FALSE(result.converged);
+  EXPECT_TRUE(result.primary_converged);
+  const Transform reached = chain.ForwardKinematics(result.q);
+  // Kept: within the solver's tolerances (1e-5 m, 1e-4 rad).
+  EXPECT_LT(std::abs(reached.p.z() - target.p.z()), 1e-5);
+  EXPECT_LT(TiltError_rad(target, reached), 1e-4);
+  EXPECT_LT(result.primary_position_error_m, 1e-5);
+  // Given up: the tool went forward as far as it can, short of the goal.
+  EXPECT_GT(reached.p.x(), X_home.p.x() + 0.1);
+  EXPECT_GT(result.position_error_m, 0.1);
+
+  // One task level spreads the miss over every axis: the tool sinks (by 5.1 cm) and tilts.
+  DlsIk::Params one_level = ArmParams();
+  one_level.primary_axes = DlsIk::AxisSet{};
+  const DlsIk::Result flat = SolveOverPeriods(DlsIk(chain, one_level), target, home, 40);
+  const Transform flat_reached = chain.ForwardKinematics(flat.q);
+  EXPECT_GT(target.p.z() - flat_reached.p.z(), 0.01);
+}
+
+TEST(DlsIk, TheGoalReducedToThePlanarPartKeepsHeightAndTiltExactly) {
+  // Goal: tilted 0.2 rad about x and 0.1 rad about y, yaw 0.5. Reached: elsewhere in x, y, z and
+  // in every angle. The reduced goal has the reached x, y and yaw and the goal's z and tilt.
+  Transform goal;
+  goal.R = RotationXYZ(0.0, 0.0, 0.5) * RotationXYZ(0.2, 0.1, 0.0);
+  goal.p = Eigen::Vector3d(1.0, 0.2, 0.95);
+  Transform reached;
+  reached.R = RotationXYZ(0.0, 0.0, 0.3) * RotationXYZ(0.21, 0.09, 0.0);
+  reached.p = Eigen::Vector3d(0.8, 0.1, 0.90);
+  const Transform reduced = WithPlanarPartOf(goal, reached);
+  EXPECT_EQ(reduced.p.x(), 0.8);
+  EXPECT_EQ(reduced.p.y(), 0.1);
+  EXPECT_EQ(reduced.p.z(), 0.95);
+  // The same tilt: the reduced goal is the goal turned about the vertical only.
+  const Eigen::Vector3d turn = RotationVector(reduced.R * goal.R.transpose());
+  EXPECT_NEAR(turn.head<2>().norm(), 0.0, 1e-12);
+  // And the reached yaw up to the tilt difference: where reached has the goal's tilt, exactly.
+  EXPECT_NEAR(turn.z(), -0.2, 0.02);
+  Transform reached_at_goal_tilt;
+  reached_at_goal_tilt.R = RotationXYZ(0.0, 0.0, -0.2) * goal.R;
+  reached_at_goal_tilt.p = reached.p;
+  const Transform exact = WithPlanarPartOf(goal, reached_at_goal_tilt);
+  EXPECT_LT((exact.R - reached_at_goal_tilt.R).norm(), 1e-12);
+}
+
+TEST(DlsIk, ThePostureTaskReturnsToThePreferredPostureWithoutMovingTheTip) {
+  // Home's tool pose reached with another posture (the elbow swung out about the shoulder-wrist
+  // line: the one redundant direction of a 6D task on 7 joints), then q_pref = home: the
+  // posture goes back to home while the tool stays within the solver's tolerance.
+  const SerialChain chain = AnthropomorphicChain();
+  const Eigen::VectorXd home = AnthropomorphicHome();
+  const Transform target = chain.ForwardKinematics(home);
+  DlsIk::Params swung = ArmParams();
+  swung.q_pref_rad = home;
+  swung.q_pref_rad[0] += 0.6;
+  swung.q_pref_rad[2] -= 0.6;
+  Eigen::VectorXd q = home;
+  for (int c = 0; c < 20; ++c) q = DlsIk(chain, swung).Solve(target, q).q;
+  const double start_distance = (q - home).norm();
+  ASSERT_GT(start_distance, 0.2) << "the elbow did not swing out";
+
+  const DlsIk ik(chain, ArmParams());
+  for (int c = 0; c < 40; ++c) {
+    const DlsIk::Result result = ik.Solve(target, q);
+    ASSERT_TRUE(result.converged) << "call " << c;
+    EXPECT_LT((chain.ForwardKinematics(result.q).p - target.p).norm(), 1e-5) << "call " << c;
+    q = result.q;
+  }
+  EXPECT_LT((q - home).norm(), 1e-3) << "from " << start_distance << " rad";
+}
+
+TEST(DlsIk, AToolPathPastTheReachNeverFlipsTheElbowThroughTheStraightArm) {
+  // The tool goal moves 2 cm per call from home's tool pose, forward and to the side, 0.8 m (the
+  // arm reaches about 0.25 m of it), then back: the arm stretches, stops bent at the elbow bound,
+  // and comes back to home's side. Without the bound the same path carries the elbow through 0.
+  const SerialChain chain = AnthropomorphicChain();
+  const Eigen::VectorXd home = AnthropomorphicHome();
+  const Transform X_home = chain.ForwardKinematics(home);
+  const Eigen::Vector3d direction = Eigen::Vector3d(1.0, -0.6, 0.0).normalized();
+  std::vector<Transform> path;
+  for (int k = 0; k <= 40; ++k) path.push_back({X_home.R, X_home.p + 0.02 * k * direction});
+  for (int k = 40; k >= 0; --k) path.push_back({X_home.R, X_home.p + 0.02 * k * direction});
+
+  auto min_elbow = [&](const DlsIk& ik, Eigen::VectorXd* q_end) {
+    Eigen::VectorXd q = home;
+    double lowest = q[3];
+    bool clamped = false;
+    for (const Transform& target : path) {
+      const DlsIk::Result result = ik.Solve(target, q);
+      q = result.q;
+      lowest = std::min(lowest, q[3]);
+      clamped = clamped || result.clamped_to_reach;
+    }
+    EXPECT_TRUE(clamped) << "the path should leave the reach";
+    *q_end = q;
+    return lowest;
+  };
+  const DlsIk ik(chain, ArmParams());
+  Eigen::VectorXd q_end;
+  EXPECT_GE(min_elbow(ik, &q_end), ik.params().elbow_min_bend_rad - 1e-12);
+  EXPECT_GT(q_end[3], 1.0) << "back at home's tool pose with the elbow bent as at home";
+  EXPECT_LT((chain.ForwardKinematics(q_end).p - X_home.p).norm(), 1e-4);
+
+  DlsIk::Params unbounded = ArmParams();
+  unbounded.elbow_joint = -1;
+  EXPECT_LT(min_elbow(DlsIk(chain, unbounded), &q_end), 0.0) << "the path does not test the bound";
+}
+
+TEST(DlsIk, AnElbowStartingInsideItsBoundIsNeverCarriedFurtherIn) {
+  // Start at q4 = 0.1, inside the 0.3 rad bound, with a target beyond reach that pulls the arm
+  // straight: the elbow may bend more, never less.
+  const SerialChain chain = AnthropomorphicChain();
+  Eigen::VectorXd q = AnthropomorphicHome();
+  q[3] = 0.1;
+  Transform target = chain.ForwardKinematics(q);
+  target.p.x() += 0.3;
+  const DlsIk ik(chain, ArmParams());
+  for (int c = 0; c < 10; ++c) {
+    const DlsIk::Result result = ik.Solve(target, q);
+    EXPECT_GE(result.q[3], q[3] - 1e-12) << "call " << c;
+    EXPECT_GE(result.q[3], 0.1 - 1e-12) << "call " << c;
+    q = result.q;
+  }
+}
+
 TEST(DlsIk, BadInputsGiveAStatusAndBadParamsThrow) {
   const SerialChain chain = PlanarChain({0.5, 0.4});
   const DlsIk ik(chain, DlsIk::Params{});
@@ -203,6 +359,14 @@ TEST(DlsIk, BadInputsGiveAStatusAndBadParamsThrow) {
   params.max_joint_step_rad = 0.0;
   EXPECT_THAT([&] { DlsIk bad(chain, params); },
               ThrowsMessage<InputError>(HasSubstr("max_joint_step_rad")));
+  params = DlsIk::Params{};
+  params.elbow_joint = 2;
+  EXPECT_THAT([&] { DlsIk bad(chain, params); },
+              ThrowsMessage<InputError>(HasSubstr("elbow_joint is 2, the chain has 2 joints")));
+  params.elbow_joint = 1;
+  params.elbow_min_bend_rad = 3.2;  // beyond the ±3.1 rad limits
+  EXPECT_THAT([&] { DlsIk bad(chain, params); },
+              ThrowsMessage<InputError>(HasSubstr("no room on one side")));
 }
 
 }  // namespace

@@ -49,6 +49,38 @@ inline SerialChain PlanarChain(const std::vector<double>& lengths_m) {
   return SerialChain(joints, tip);
 }
 
+/// An anthropomorphic 7-DOF arm with the geometry of Clever's (models/robot/clever_robot.xml):
+/// axes z, y, z, y, z, y, z of P at q = 0 (arm straight up), shoulder (j2) 0.26 m above j1, elbow
+/// (j4, index 3) 0.38 m above it, wrist (j6) 0.34 m above that, tool 0.275 m beyond j6 with x
+/// the approach direction (link z) and y the link y. At 0 the elbow is straight: the arm's reach
+/// is singular there.
+inline SerialChain AnthropomorphicChain() {
+  const double offsets_m[7] = {0.0, 0.26, 0.18, 0.20, 0.10, 0.24, 0.06};
+  const double limits_rad[7] = {2.9, 2.0, 2.9, 2.4, 2.9, 2.0, 3.0};
+  std::vector<RevoluteJoint> joints;
+  for (int i = 0; i < 7; ++i) {
+    RevoluteJoint joint;
+    joint.X_parent_joint.p = Eigen::Vector3d(0.0, 0.0, offsets_m[i]);
+    joint.axis_J = i % 2 == 0 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
+    joint.q_min_rad = -limits_rad[i];
+    joint.q_max_rad = limits_rad[i];
+    joints.push_back(joint);
+  }
+  Transform tip;
+  tip.p = Eigen::Vector3d(0.0, 0.0, 0.275);
+  tip.R << 0, 0, -1,  //
+      0, 1, 0,        //
+      1, 0, 0;        // columns: x = link z, y = link y, z = x × y
+  return SerialChain(joints, tip);
+}
+
+/// Its home posture (models/README.md): tool 0.73 m ahead of j1, horizontal, elbow bent 1.65 rad.
+inline Eigen::VectorXd AnthropomorphicHome() {
+  Eigen::VectorXd q(7);
+  q << 0.0, 0.45, 0.0, 1.65, 0.0, -0.5292037, 0.0;
+  return q;
+}
+
 inline Eigen::VectorXd RandomConfiguration(const SerialChain& chain, Rng& rng,
                                            double fraction = 1.0) {
   Eigen::VectorXd q(chain.num_joints());

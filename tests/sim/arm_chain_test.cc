@@ -37,5 +37,23 @@ TEST(ArmChain, JointLimitsAreTheModelsRanges) {
   for (int i = 0; i < kArmDof; ++i) EXPECT_DOUBLE_EQ(clamped[i], sim.geometry().q_max_rad[i]);
 }
 
+TEST(ArmChain, TheElbowIsTheJointWhoseZeroStretchesTheArmStraight) {
+  // Shoulder (arm_j2) to wrist (arm_j6) is 0.38 + 0.34 = 0.72 m with the elbow at 0 and shorter
+  // with it bent either way: the straight arm, where the reach is singular.
+  CleverSim sim(kModel, 0.001);
+  const mjModel* m = sim.model();
+  const int shoulder = m->jnt_bodyid[mj_name2id(m, mjOBJ_JOINT, "arm_j2")];
+  const int wrist = m->jnt_bodyid[mj_name2id(m, mjOBJ_JOINT, "arm_j6")];
+  auto shoulder_to_wrist_m = [&](double q_elbow_rad) {
+    ArmVector q = sim.HomeArmQ();
+    q[kArmElbowJoint] = q_elbow_rad;
+    sim.Reset(Pose2{}, &q);
+    const Eigen::Vector3d a(sim.data()->xpos + 3 * shoulder), b(sim.data()->xpos + 3 * wrist);
+    return (b - a).norm();
+  };
+  EXPECT_NEAR(shoulder_to_wrist_m(0.0), 0.72, 1e-9);
+  for (double q : {-0.3, 0.3, 1.65}) EXPECT_LT(shoulder_to_wrist_m(q), 0.72 - 1e-3) << q;
+}
+
 }  // namespace
 }  // namespace clever::sim
