@@ -41,6 +41,13 @@ expect:
   - {metric: base_lateral_displacement_m, op: near, value: 0.8, tolerance: 0.1}
   - {metric: operator_done_time_s, op: gt, value: 0}
   - {metric: operator_max_force_N, op: lt, value: 60}
+  # The arm stays in the plane and in a good posture (issue 13's bounds): the tool within 2 cm of its height
+  # at the start of guidance (measured 0.26 mm, the servos' tracking: the IK keeps height and tilt before the
+  # planar axes), every joint more than 0.05 rad from its limit (0.14 rad, j6 at -1.86), and the elbow never through the
+  # straight arm (the IK keeps it bent on its side).
+  - {metric: tool_height_max_deviation_m, op: lt, value: 0.02}
+  - {metric: joint_limit_min_margin_rad, op: gt, value: 0.05}
+  - {metric: elbow_singularity_crossings, op: le, value: 0}
   # No phantom push (issue 20): with nobody touching, the user wrench is the F/T noise alone. Unfiltered
   # noise of 0.5 N and 0.02 N m per axis, read once per control tick, puts 1 N at only 2 sigma of the
   # force's norm (chi, 3 dof; 26 % of ticks exceed it): 5 sigma, 2.5 N, is the noise bound (1.5e-5 a
