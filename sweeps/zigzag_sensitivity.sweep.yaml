@@ -10,4 +10,5 @@ parameters:
   - {key: control.shunting.epsilon_N2m, values: [-25, -50, -100]}
   - {key: control.shunting.h_m, values: [0.0125, 0.025, 0.05]}
 metrics: [base_lateral_displacement_m, base_yaw_change_rad, tcp_path_length_m, lateral_per_tool_path,
-          operator_done_time_s, operator_max_force_N]
+          operator_done_time_s, operator_max_force_N, ik_clamped_ticks, tool_height_max_deviation_m,
+          joint_limit_min_margin_rad, elbow_singularity_crossings]
