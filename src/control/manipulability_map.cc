@@ -162,7 +162,7 @@ class GridSolver {
  private:
   // Up to ik_calls_per_cell IK calls from `q`, each from the last one's solution, until the IK
   // converges, reports the target out of reach, or stalls.
-  DlsIk::Result Solve(const Transform& target, Eigen::VectorXd q) const {
+  [[nodiscard]] DlsIk::Result Solve(const Transform& target, Eigen::VectorXd q) const {
     DlsIk::Result result;
     double previous_error = std::numeric_limits<double>::infinity();
     for (int c = 0; c < params_.ik_calls_per_cell; ++c) {
@@ -192,7 +192,7 @@ class GridSolver {
   }
 
   // Copies, not references: TryStart may replace a neighbour's q while it is in use.
-  std::vector<Eigen::VectorXd> NeighbourSolutions(int ix, int iy) const {
+  [[nodiscard]] std::vector<Eigen::VectorXd> NeighbourSolutions(int ix, int iy) const {
     std::vector<Eigen::VectorXd> starts;
     for (const auto& o : kNeighbours) {
       const int jx = ix + o[0], jy = iy + o[1];

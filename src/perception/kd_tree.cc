@@ -13,8 +13,8 @@ namespace {
 // nanoflann's dataset interface over packed xyz floats.
 struct PackedPoints {
   std::vector<float> xyz;
-  std::size_t kdtree_get_point_count() const { return xyz.size() / 3; }
-  float kdtree_get_pt(std::uint32_t i, std::size_t d) const { return xyz[3 * i + d]; }
+  [[nodiscard]] std::size_t kdtree_get_point_count() const { return xyz.size() / 3; }
+  [[nodiscard]] float kdtree_get_pt(std::uint32_t i, std::size_t d) const { return xyz[3 * i + d]; }
   template <class Box>
   bool kdtree_get_bbox(Box& /*bb*/) const {
     return false;
@@ -28,8 +28,8 @@ using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<fl
 class NearestWithinSet {
  public:
   explicit NearestWithinSet(float bound) : worst_(bound) {}
-  std::size_t size() const { return found_ ? 1 : 0; }
-  bool full() const { return true; }
+  [[nodiscard]] std::size_t size() const { return found_ ? 1 : 0; }
+  [[nodiscard]] bool full() const { return true; }
   bool addPoint(float dist, std::uint32_t index) {
     if (dist < worst_) {
       worst_ = dist;
@@ -38,9 +38,9 @@ class NearestWithinSet {
     }
     return true;
   }
-  float worstDist() const { return worst_; }
-  bool found() const { return found_; }
-  std::uint32_t index() const { return index_; }
+  [[nodiscard]] float worstDist() const { return worst_; }
+  [[nodiscard]] bool found() const { return found_; }
+  [[nodiscard]] std::uint32_t index() const { return index_; }
 
  private:
   float worst_;

@@ -87,7 +87,7 @@ class BodyReader {
     return v;
   }
 
-  std::size_t remaining() const { return bytes_.size() - pos_; }
+  [[nodiscard]] std::size_t remaining() const { return bytes_.size() - pos_; }
 
   void ExpectEnd() {
     if (ascii_) {

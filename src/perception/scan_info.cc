@@ -38,24 +38,24 @@ class Reader {
     }
   }
 
-  double Number(const json& j, const std::string& key) const {
+  [[nodiscard]] double Number(const json& j, const std::string& key) const {
     if (!j.is_number()) Fail(key, "expected a number, got " + j.dump());
     const double v = j.get<double>();
     if (!std::isfinite(v)) Fail(key, "not finite");
     return v;
   }
 
-  std::string String(const json& j, const std::string& key) const {
+  [[nodiscard]] std::string String(const json& j, const std::string& key) const {
     if (!j.is_string()) Fail(key, "expected a string, got " + j.dump());
     return j.get<std::string>();
   }
 
-  std::uint64_t Unsigned(const json& j, const std::string& key) const {
+  [[nodiscard]] std::uint64_t Unsigned(const json& j, const std::string& key) const {
     if (!j.is_number_unsigned()) Fail(key, "expected a non-negative integer, got " + j.dump());
     return j.get<std::uint64_t>();
   }
 
-  Eigen::VectorXd Numbers(const json& j, const std::string& key, int n) const {
+  [[nodiscard]] Eigen::VectorXd Numbers(const json& j, const std::string& key, int n) const {
     if (!j.is_array() || static_cast<int>(j.size()) != n) {
       Fail(key, "expected an array of " + std::to_string(n) + " numbers, got " + j.dump());
     }
@@ -64,7 +64,7 @@ class Reader {
     return v;
   }
 
-  Transform ToTransform(const json& j, const std::string& key) const {
+  [[nodiscard]] Transform ToTransform(const json& j, const std::string& key) const {
     ExpectKeys(j, key, {"p_m", "quat_wxyz"});
     const Eigen::VectorXd p = Numbers(j["p_m"], key + ".p_m", 3);
     const Eigen::VectorXd q = Numbers(j["quat_wxyz"], key + ".quat_wxyz", 4);

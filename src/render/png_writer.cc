@@ -32,7 +32,7 @@ class Crc32 {
     static constexpr std::array<std::uint32_t, 256> kTable = MakeCrcTable();
     for (std::size_t i = 0; i < n; ++i) crc_ = kTable[(crc_ ^ p[i]) & 0xFFu] ^ (crc_ >> 8);
   }
-  std::uint32_t Value() const { return crc_ ^ 0xFFFFFFFFu; }
+  [[nodiscard]] std::uint32_t Value() const { return crc_ ^ 0xFFFFFFFFu; }
 
  private:
   std::uint32_t crc_ = 0xFFFFFFFFu;
@@ -47,7 +47,7 @@ class Adler32 {
       b_ = (b_ + a_) % 65521u;
     }
   }
-  std::uint32_t Value() const { return (b_ << 16) | a_; }
+  [[nodiscard]] std::uint32_t Value() const { return (b_ << 16) | a_; }
 
  private:
   std::uint32_t a_ = 1, b_ = 0;

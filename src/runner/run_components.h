@@ -27,7 +27,7 @@ struct RunClock {
   std::int64_t total_ticks = 0;
   std::int64_t log_ticks = 250;   ///< trajectory rows
   std::int64_t state_ticks = 33;  ///< state file records
-  double t_s(std::int64_t tick) const { return static_cast<double>(tick) * dt_s; }
+  [[nodiscard]] double t_s(std::int64_t tick) const { return static_cast<double>(tick) * dt_s; }
   static RunClock FromScenario(const scenario::Scenario& s);
 };
 
@@ -45,7 +45,9 @@ class RunComponents final : public SkillHost {
 
   // SkillHost: the payload model goes to the controllers and, as load data, to the arm servos.
   void SetPayloadModel(const calibration::PayloadParams& payload) override;
-  const calibration::PayloadParams& payload_model() const override { return controller->payload(); }
+  [[nodiscard]] const calibration::PayloadParams& payload_model() const override {
+    return controller->payload();
+  }
 
   const scenario::Scenario& s;
   const RunClock clock;

@@ -44,7 +44,7 @@ class Fnv1a {
   void Add(const T& v) {
     Add(&v, 1);
   }
-  std::uint64_t Value() const { return h_; }
+  [[nodiscard]] std::uint64_t Value() const { return h_; }
 
  private:
   std::uint64_t h_ = 0xcbf29ce484222325ull;

@@ -92,17 +92,19 @@ class Progress {
   }
 
  private:
-  double Elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
-  double PerSecond() const {
+  [[nodiscard]] double Elapsed() const {
+    return std::chrono::duration<double>(Clock::now() - start_).count();
+  }
+  [[nodiscard]] double PerSecond() const {
     const double e = Elapsed();
     return e > 0 ? (done_ - skipped_) / e : 0.0;
   }
-  std::string Rate() const {
+  [[nodiscard]] std::string Rate() const {
     char buf[32];
     std::snprintf(buf, sizeof(buf), "%.2f/s", PerSecond());
     return buf;
   }
-  std::string Eta() const {
+  [[nodiscard]] std::string Eta() const {
     const double r = PerSecond();
     if (done_ == total_) return "0:00";
     return r > 0 ? FormatDuration((total_ - done_) / r) : "?";
@@ -141,8 +143,8 @@ class Children {
   Children(const SweepPlan& plan, const sigset_t& old_mask, Progress& progress, LocalResult& result)
       : plan_(plan), old_mask_(old_mask), progress_(progress), result_(result) {}
 
-  int num_running() const { return static_cast<int>(running_.size()); }
-  int interrupts() const { return interrupts_; }
+  [[nodiscard]] int num_running() const { return static_cast<int>(running_.size()); }
+  [[nodiscard]] int interrupts() const { return interrupts_; }
 
   /// Starts `v` as a child process; false if it cannot fork.
   bool Launch(const Variant& v) {

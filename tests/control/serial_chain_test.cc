@@ -111,7 +111,10 @@ TEST(SerialChain, ConstructionRejectsBadJointsNamingThem) {
 TEST(SerialChain, AWrongSizedConfigurationIsRejected) {
   const SerialChain chain = PlanarChain({0.5, 0.4});
   EXPECT_THAT(
-      [&] { chain.ForwardKinematics(Eigen::Vector3d::Zero()); },
+      [&] {
+        // Only the throw counts: no pose comes out of a wrong-sized q.
+        static_cast<void>(chain.ForwardKinematics(Eigen::Vector3d::Zero()));
+      },
       ThrowsMessage<std::invalid_argument>(HasSubstr("q has 3 entries, the chain has 2 joints")));
 }
 

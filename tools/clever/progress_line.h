@@ -18,7 +18,7 @@ class ProgressLine {
   void Update(double t_s, double duration_s);
   /// Clears the line (before anything else is printed).
   void Clear();
-  bool shown() const { return shown_; }
+  [[nodiscard]] bool shown() const { return shown_; }
 
  private:
   bool enabled_ = false;

@@ -17,7 +17,7 @@ struct SweepOptions {
   std::string dir;
   std::string plot_metric, plot_x, plot_y, plot_out;
 
-  bool selected() const { return sweep != nullptr && sweep->parsed(); }
+  [[nodiscard]] bool selected() const { return sweep != nullptr && sweep->parsed(); }
 };
 
 /// Adds the `sweep` subcommand, with its `collect` subcommand, to `app`.

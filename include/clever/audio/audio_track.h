@@ -29,12 +29,12 @@ class AudioTrack {
   [[nodiscard]] AddStatus Add(const ToneEvent& event);
   /// The samples of [0, duration_s): round(duration_s sample_rate) of them. Throws InputError for a
   /// duration that is not finite or outside (0, 86400] s.
-  std::vector<float> Render(double duration_s) const;
+  [[nodiscard]] std::vector<float> Render(double duration_s) const;
   /// Render() written by WriteWavMono16 (temporary name, renamed when complete).
   void WriteWav(const std::string& path, double duration_s) const;
 
-  const std::vector<ToneEvent>& events() const { return events_; }
-  int sample_rate_hz() const { return params_.sample_rate_hz; }
+  [[nodiscard]] const std::vector<ToneEvent>& events() const { return events_; }
+  [[nodiscard]] int sample_rate_hz() const { return params_.sample_rate_hz; }
 
  private:
   ToneSynth::Params params_;

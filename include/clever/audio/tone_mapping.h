@@ -41,12 +41,15 @@ class ToneMapping {
   /// Throws InputError on bad params.
   explicit ToneMapping(const Params& params);
 
-  double PitchHz(double supported_fraction) const;
+  [[nodiscard]] double PitchHz(double supported_fraction) const;
   /// The events of a period beginning at t_s: one for silence or pitch, five for the pulses (off,
   /// on, off, on, off). Pulses fit in a period when PulsePatternDuration_s() <= the period.
-  std::vector<ToneEvent> Events(double t_s, ToneKind kind, double supported_fraction) const;
-  double PulsePatternDuration_s() const { return 2.0 * (params_.pulse_s + params_.gap_s); }
-  const Params& params() const { return params_; }
+  [[nodiscard]] std::vector<ToneEvent> Events(double t_s, ToneKind kind,
+                                              double supported_fraction) const;
+  [[nodiscard]] double PulsePatternDuration_s() const {
+    return 2.0 * (params_.pulse_s + params_.gap_s);
+  }
+  [[nodiscard]] const Params& params() const { return params_; }
 
  private:
   Params params_;

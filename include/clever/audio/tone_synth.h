@@ -31,9 +31,9 @@ class ToneSynth {
   /// Appends `n` samples to `out`.
   void Render(std::size_t n, std::vector<float>& out);
 
-  double frequency_hz() const { return frequency_hz_; }
-  double amplitude() const { return amplitude_; }
-  const Params& params() const { return params_; }
+  [[nodiscard]] double frequency_hz() const { return frequency_hz_; }
+  [[nodiscard]] double amplitude() const { return amplitude_; }
+  [[nodiscard]] const Params& params() const { return params_; }
 
  private:
   Params params_;

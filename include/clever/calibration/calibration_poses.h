@@ -25,7 +25,7 @@ constexpr double kDefaultMaxTilt_rad = kPi / 2.0;
 struct PoseSetCondition {
   double force = 0.0;
   double torque = 0.0;
-  double Worst() const { return force > torque ? force : torque; }
+  [[nodiscard]] double Worst() const { return force > torque ? force : torque; }
 };
 
 PoseSetCondition ConditionOfPoseSet(const std::vector<Eigen::Matrix3d>& R_WS_set);

@@ -98,9 +98,9 @@ class OnlinePayloadEstimator {
   /// New start guess and the initial covariance.
   void Reset(const PayloadParams& start);
 
-  PayloadParams Estimate() const;
-  const State& state() const { return state_; }
-  const Params& params() const { return params_; }
+  [[nodiscard]] PayloadParams Estimate() const;
+  [[nodiscard]] const State& state() const { return state_; }
+  [[nodiscard]] const Params& params() const { return params_; }
 
  private:
   Params params_;

@@ -65,8 +65,8 @@ class Admittance {
   [[nodiscard]] Result Step(const TcpPose& current, const Wrench& user_P, double scale = 1.0);
 
   void Reset() { state_ = State{}; }
-  const State& state() const { return state_; }
-  const Params& params() const { return params_; }
+  [[nodiscard]] const State& state() const { return state_; }
+  [[nodiscard]] const Params& params() const { return params_; }
 
  private:
   struct AxisMap {  // (e, v)_{k+1} = Ad (e, v)_k + Bd F_k

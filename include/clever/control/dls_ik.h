@@ -76,8 +76,8 @@ class DlsIk {
   /// Solves toward `X_base_target` (tip pose in the chain's base frame) from `q_start`.
   [[nodiscard]] Result Solve(const Transform& X_base_target, const Eigen::VectorXd& q_start) const;
 
-  const SerialChain& chain() const { return chain_; }
-  const Params& params() const { return params_; }
+  [[nodiscard]] const SerialChain& chain() const { return chain_; }
+  [[nodiscard]] const Params& params() const { return params_; }
 
  private:
   SerialChain chain_;

@@ -51,7 +51,7 @@ class ForceGuidance {
   /// (PlatformCompensation::Apply).
   [[nodiscard]] Result Step(const TcpPose& current, const Wrench& user_P, double scale = 1.0) const;
 
-  const Params& params() const { return params_; }
+  [[nodiscard]] const Params& params() const { return params_; }
 
  private:
   Params params_;

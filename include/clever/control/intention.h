@@ -22,9 +22,9 @@ class Intention {
   /// (force and moment of opposite sign, Figure 5b: turn the platform about the grasp), → 0 for
   /// F_y M_z ≫ ε, exactly 1/2 at F_y M_z = ε. `F_y_N`, `M_z_Nm` in P, moment about the TCP.
   /// A non-finite input returns 0 (classic guidance).
-  double Kappa(double F_y_N, double M_z_Nm) const;
+  [[nodiscard]] double Kappa(double F_y_N, double M_z_Nm) const;
 
-  const Params& params() const { return params_; }
+  [[nodiscard]] const Params& params() const { return params_; }
 
  private:
   Params params_;

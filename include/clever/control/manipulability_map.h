@@ -60,7 +60,9 @@ class ManipulabilityMap {
     int ny = 0;
     double step_m = 0.0;
     std::vector<Cell> cells;  ///< index ix + nx * iy; x_m = x_min + ix step, y_m = y_min + iy step.
-    const Cell& at(int ix, int iy) const { return cells[static_cast<std::size_t>(ix + nx * iy)]; }
+    [[nodiscard]] const Cell& at(int ix, int iy) const {
+      return cells[static_cast<std::size_t>(ix + nx * iy)];
+    }
   };
 
   /// Validates `params` against `chain` (throws InputError).
@@ -77,7 +79,7 @@ class ManipulabilityMap {
   /// solutions, including the neighbours solved after them.
   /// Cells beyond the chain's reach bound are not tried. Deterministic. Throws
   /// std::invalid_argument when q_home has the wrong size.
-  Map Compute(const Eigen::VectorXd& q_home) const;
+  [[nodiscard]] Map Compute(const Eigen::VectorXd& q_home) const;
 
   struct ProposalParams {
     /// Smallest x proposed. The platform controller's Φ has det Φ = r_pref_x: a sideways velocity
@@ -111,7 +113,7 @@ class ManipulabilityMap {
   static std::optional<Proposal> ProposePreferredPoint(const Map& map,
                                                        const ProposalParams& params);
 
-  const Params& params() const { return params_; }
+  [[nodiscard]] const Params& params() const { return params_; }
 
  private:
   SerialChain chain_;

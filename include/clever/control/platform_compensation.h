@@ -49,7 +49,7 @@ class PlatformCompensation {
   /// A_old`).
   static TcpPose Apply(const Result& offset, const TcpPose& target);
 
-  const Params& params() const { return params_; }
+  [[nodiscard]] const Params& params() const { return params_; }
 
  private:
   Params params_;

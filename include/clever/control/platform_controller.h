@@ -61,7 +61,7 @@ class PlatformController {
   /// Equation 12: `W r_pref` = `W p` + R(p_phi) `P r_pref` (x, y).
   static Eigen::Vector2d PreferredPointInWorld(const Pose2& p_W, const Eigen::Vector2d& r_pref_P);
 
-  const Params& params() const { return params_; }
+  [[nodiscard]] const Params& params() const { return params_; }
 
  private:
   Params params_;

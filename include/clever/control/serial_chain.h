@@ -31,34 +31,37 @@ class SerialChain {
   explicit SerialChain(std::vector<RevoluteJoint> joints,
                        const Transform& X_last_tip = Transform{});
 
-  int num_joints() const { return static_cast<int>(joints_.size()); }
-  const std::vector<RevoluteJoint>& joints() const { return joints_; }
-  const Transform& X_last_tip() const { return X_last_tip_; }
+  [[nodiscard]] int num_joints() const { return static_cast<int>(joints_.size()); }
+  [[nodiscard]] const std::vector<RevoluteJoint>& joints() const { return joints_; }
+  [[nodiscard]] const Transform& X_last_tip() const { return X_last_tip_; }
 
   /// X_base_tip(q). Throws std::invalid_argument when q.size() != num_joints().
-  Transform ForwardKinematics(const Eigen::VectorXd& q) const;
+  [[nodiscard]] Transform ForwardKinematics(const Eigen::VectorXd& q) const;
 
   /// Geometric Jacobian of the tip in the base frame: rows 0-2 linear velocity of the tip point,
   /// rows 3-5 angular velocity; column i = (z_i × (p_tip - o_i), z_i). Throws on a size mismatch.
-  Jacobian6 Jacobian(const Eigen::VectorXd& q) const;
+  [[nodiscard]] Jacobian6 Jacobian(const Eigen::VectorXd& q) const;
 
   /// Yoshikawa's measure sqrt(det(J Jᵀ)), computed as the product of the singular values of J
   /// (0 when J has fewer columns than rows).
-  double Manipulability(const Eigen::VectorXd& q) const;
+  [[nodiscard]] double Manipulability(const Eigen::VectorXd& q) const;
 
   /// The same measure for the task rows selected (e.g. {x, y, ω_z} for a planar task).
-  double Manipulability(const Eigen::VectorXd& q, const std::array<bool, 6>& task_rows) const;
+  [[nodiscard]] double Manipulability(const Eigen::VectorXd& q,
+                                      const std::array<bool, 6>& task_rows) const;
 
   /// Each q_i clamped into [q_min_i, q_max_i].
-  Eigen::VectorXd ClampToLimits(const Eigen::VectorXd& q) const;
+  [[nodiscard]] Eigen::VectorXd ClampToLimits(const Eigen::VectorXd& q) const;
   /// True when every q_i lies in [q_min_i, q_max_i].
-  bool WithinLimits(const Eigen::VectorXd& q) const;
+  [[nodiscard]] bool WithinLimits(const Eigen::VectorXd& q) const;
 
   /// An upper bound on the distance from the origin of joint 0 to the tip: the sum of the link
   /// lengths.
-  double ReachBound_m() const { return reach_bound_m_; }
+  [[nodiscard]] double ReachBound_m() const { return reach_bound_m_; }
   /// The origin of joint 0 in the base frame (fixed: no joint moves it).
-  const Eigen::Vector3d& FirstJointOrigin() const { return joints_.front().X_parent_joint.p; }
+  [[nodiscard]] const Eigen::Vector3d& FirstJointOrigin() const {
+    return joints_.front().X_parent_joint.p;
+  }
 
  private:
   void CheckSize(const Eigen::VectorXd& q) const;

@@ -40,8 +40,8 @@ class VirtualPreferredPoint {
   [[nodiscard]] Result Step(double kappa, double F_y_N);
 
   void Reset() { state_ = State{}; }
-  const State& state() const { return state_; }
-  const Params& params() const { return params_; }
+  [[nodiscard]] const State& state() const { return state_; }
+  [[nodiscard]] const Params& params() const { return params_; }
 
  private:
   Params params_;

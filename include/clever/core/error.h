@@ -13,9 +13,9 @@ class InputError : public std::runtime_error {
   InputError(const std::string& file, int line, const std::string& key, const std::string& message);
   explicit InputError(const std::string& message) : std::runtime_error(message) {}
 
-  const std::string& file() const { return file_; }
-  int line() const { return line_; }  ///< 1-based; 0 when unknown.
-  const std::string& key() const { return key_; }
+  [[nodiscard]] const std::string& file() const { return file_; }
+  [[nodiscard]] int line() const { return line_; }  ///< 1-based; 0 when unknown.
+  [[nodiscard]] const std::string& key() const { return key_; }
 
  private:
   std::string file_;

@@ -28,7 +28,7 @@ struct Transform {
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   Eigen::Vector3d operator*(const Eigen::Vector3d& v) const { return R * v + p; }
   Transform operator*(const Transform& o) const { return {R * o.R, R * o.p + p}; }
-  Transform inverse() const { return {R.transpose(), -(R.transpose() * p)}; }
+  [[nodiscard]] Transform inverse() const { return {R.transpose(), -(R.transpose() * p)}; }
 };
 
 constexpr double kPi = 3.14159265358979323846;

@@ -20,18 +20,18 @@ class LeadHand {
   /// next one at once); at the last one sets done() (latched) and keeps holding it.
   Wrench Step(const Observation& seen);
 
-  bool done() const { return done_; }
+  [[nodiscard]] bool done() const { return done_; }
   /// Index of the waypoint the hand pulls toward.
-  std::size_t waypoint_index() const { return index_; }
+  [[nodiscard]] std::size_t waypoint_index() const { return index_; }
   /// Whether the last Step() clamped the force or the moment.
-  bool force_limited() const { return force_limited_; }
-  bool torque_limited() const { return torque_limited_; }
+  [[nodiscard]] bool force_limited() const { return force_limited_; }
+  [[nodiscard]] bool torque_limited() const { return torque_limited_; }
 
   /// Heading of the TCP x axis in the W x-y plane: atan2(R(1,0), R(0,0)).
   static double TcpYaw(const Transform& X_W_tcp);
 
  private:
-  bool Reached(const LeadWaypoint& w, const Observation& seen) const;
+  [[nodiscard]] bool Reached(const LeadWaypoint& w, const Observation& seen) const;
 
   LeadShape shape_;
   std::size_t index_ = 0;

@@ -19,13 +19,13 @@ class ObservationDelayLine {
   /// The observation of tick (newest - delay_ticks); before that much history exists, the first one
   /// pushed (the hand assumes the world was as it first saw it). Requires a Push() and
   /// 0 <= delay_ticks <= max_delay_ticks.
-  const Observation& Delayed(std::int64_t delay_ticks) const;
+  [[nodiscard]] const Observation& Delayed(std::int64_t delay_ticks) const;
 
-  bool empty() const { return count_ == 0; }
-  std::int64_t newest_tick() const { return newest_tick_; }
+  [[nodiscard]] bool empty() const { return count_ == 0; }
+  [[nodiscard]] std::int64_t newest_tick() const { return newest_tick_; }
 
  private:
-  std::size_t Slot(std::int64_t tick) const;
+  [[nodiscard]] std::size_t Slot(std::int64_t tick) const;
 
   std::vector<Observation> slots_;
   std::int64_t newest_tick_ = 0;

@@ -63,7 +63,7 @@ struct ZigzagShape {
   int repetitions = 1;             ///< >= 1.
   void Validate(const std::string& key) const;
   /// Length of the whole pattern in seconds (before rounding to ticks).
-  double PatternDuration_s() const;
+  [[nodiscard]] double PatternDuration_s() const;
 };
 
 /// A target pose of the TCP for the lead shape: position in W and yaw (heading of the TCP x axis in

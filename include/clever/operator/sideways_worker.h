@@ -19,21 +19,21 @@ class SidewaysWorker {
   /// observation).
   Wrench Step(const Observation& seen);
 
-  bool done() const { return phase_ == Phase::kDone; }
+  [[nodiscard]] bool done() const { return phase_ == Phase::kDone; }
   /// The phase, for logs: "turn_out", "stroke", "turn_back", "diagonal", "back", "done".
-  const char* phase_name() const;
+  [[nodiscard]] const char* phase_name() const;
   /// Lateral displacement of the platform so far, in the start frame (left +), as the worker sees
   /// it.
-  double lateral_m() const { return lateral_m_; }
-  int cycles() const { return cycles_; }
+  [[nodiscard]] double lateral_m() const { return lateral_m_; }
+  [[nodiscard]] int cycles() const { return cycles_; }
 
  private:
   enum class Phase { kStart, kTurnOut, kStroke, kTurnBack, kDiagonal, kBack, kDone };
   void Enter(Phase p, const Observation& seen);
-  Wrench Pull(const Observation& seen) const;
-  Wrench Symbol(const Observation& seen, double sigma) const;
-  bool Reached(const Observation& seen) const;
-  bool GoalMet(double heading_error_rad) const;
+  [[nodiscard]] Wrench Pull(const Observation& seen) const;
+  [[nodiscard]] Wrench Symbol(const Observation& seen, double sigma) const;
+  [[nodiscard]] bool Reached(const Observation& seen) const;
+  [[nodiscard]] bool GoalMet(double heading_error_rad) const;
 
   SidewaysShape shape_;
   double dt_s_;

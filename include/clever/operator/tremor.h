@@ -26,7 +26,7 @@ class Tremor {
   /// The tremor wrench of the next tick. Draws six normals per call, whatever the std.
   Wrench Step();
 
-  const Params& params() const { return params_; }
+  [[nodiscard]] const Params& params() const { return params_; }
 
  private:
   Params params_;

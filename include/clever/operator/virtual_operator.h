@@ -45,28 +45,32 @@ class VirtualOperator {
   Wrench Step(std::int64_t tick, const Observation& obs);
 
   /// The last returned wrench (W, about the TCP); zero before the first Step().
-  const Wrench& last_wrench_W() const { return last_W_; }
+  [[nodiscard]] const Wrench& last_wrench_W() const { return last_W_; }
   /// The same wrench expressed in the platform frame P (rotated by the platform yaw), still about
   /// the TCP: the op_* log columns.
-  const Wrench& last_wrench_P() const { return last_P_; }
+  [[nodiscard]] const Wrench& last_wrench_P() const { return last_P_; }
 
   /// Indices into timeline.segments of the segments active in the last Step(), ascending.
-  const std::vector<std::size_t>& active_segments() const { return active_; }
-  bool active() const { return !active_.empty(); }
+  [[nodiscard]] const std::vector<std::size_t>& active_segments() const { return active_; }
+  [[nodiscard]] bool active() const { return !active_.empty(); }
 
   /// Whether every lead segment of the timeline has reached its final target (false if there is
   /// none).
-  bool lead_done() const;
+  [[nodiscard]] bool lead_done() const;
   /// Whether lead segment `segment` has reached its final target (false for other shapes).
-  bool lead_done(std::size_t segment) const;
+  [[nodiscard]] bool lead_done(std::size_t segment) const;
 
   /// The tick range of segment `segment`: [start_tick, end_tick).
-  std::int64_t start_tick(std::size_t segment) const { return compiled_.at(segment).start_tick; }
-  std::int64_t end_tick(std::size_t segment) const { return compiled_.at(segment).end_tick; }
+  [[nodiscard]] std::int64_t start_tick(std::size_t segment) const {
+    return compiled_.at(segment).start_tick;
+  }
+  [[nodiscard]] std::int64_t end_tick(std::size_t segment) const {
+    return compiled_.at(segment).end_tick;
+  }
   /// The first tick after every segment has ended (0 for an empty timeline).
-  std::int64_t end_tick() const;
+  [[nodiscard]] std::int64_t end_tick() const;
 
-  const Params& params() const { return params_; }
+  [[nodiscard]] const Params& params() const { return params_; }
 
  private:
   struct Compiled {

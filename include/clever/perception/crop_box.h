@@ -20,7 +20,7 @@ struct CropBox {
   /// clever::InputError unless min < max on every axis and all finite.
   void Validate() const;
   /// Inside or on the boundary; `p_F` in the cloud's frame.
-  bool Contains(const Eigen::Vector3d& p_F) const;
+  [[nodiscard]] bool Contains(const Eigen::Vector3d& p_F) const;
   /// "xmin,ymin,zmin,xmax,ymax,zmax" (metres, the cloud's frame); clever::InputError naming
   /// `what` (e.g. "--crop") and the expected form.
   static CropBox Parse(const std::string& text, const std::string& what);

@@ -87,7 +87,7 @@ struct IcpResult {
   int correspondences = 0;       ///< kept matches
   int iterations = 0;            ///< correspondence searches made
   /// Converged or ran out of iterations: the transform and MSE are meaningful.
-  bool usable() const {
+  [[nodiscard]] bool usable() const {
     return status == IcpStatus::kConverged || status == IcpStatus::kMaxIterations;
   }
 };
@@ -97,7 +97,7 @@ class Icp {
   /// Validates `params` (clever::InputError).
   explicit Icp(const IcpParams& params);
 
-  const IcpParams& params() const { return params_; }
+  [[nodiscard]] const IcpParams& params() const { return params_; }
 
   /// Aligns `model` (frame M) to `scene` from the initial guess X_SM_init.
   [[nodiscard]] IcpResult Align(const KdTree& scene, const PointCloud& model,

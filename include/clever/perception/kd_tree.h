@@ -54,12 +54,12 @@ class KdTree {
   /// clever::InputError on a size mismatch.
   void SetNormals(const std::vector<Eigen::Vector3d>& normals);
 
-  std::size_t size() const;
-  const std::string& frame() const;
-  bool has_normals() const;
-  Eigen::Map<const Eigen::Vector3f> point(std::uint32_t i) const;
+  [[nodiscard]] std::size_t size() const;
+  [[nodiscard]] const std::string& frame() const;
+  [[nodiscard]] bool has_normals() const;
+  [[nodiscard]] Eigen::Map<const Eigen::Vector3f> point(std::uint32_t i) const;
   /// Only when has_normals().
-  Eigen::Map<const Eigen::Vector3f> normal(std::uint32_t i) const;
+  [[nodiscard]] Eigen::Map<const Eigen::Vector3f> normal(std::uint32_t i) const;
 
  private:
   struct Impl;

@@ -15,7 +15,7 @@ namespace clever::perception {
 struct Plane {
   Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
   double d = 0.0;
-  double SignedDistance(const Eigen::Vector3d& p) const { return n.dot(p) - d; }
+  [[nodiscard]] double SignedDistance(const Eigen::Vector3d& p) const { return n.dot(p) - d; }
 };
 
 struct PlaneSegmentationParams {

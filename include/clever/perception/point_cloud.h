@@ -20,12 +20,12 @@ class PointCloud {
   PointCloud(std::string frame, std::vector<Eigen::Vector3d> points,
              std::vector<Eigen::Vector3d> normals);
 
-  const std::string& frame() const { return frame_; }
-  const std::vector<Eigen::Vector3d>& points() const { return points_; }
-  const std::vector<Eigen::Vector3d>& normals() const { return normals_; }
-  std::size_t size() const { return points_.size(); }
-  bool empty() const { return points_.empty(); }
-  bool has_normals() const { return !normals_.empty(); }
+  [[nodiscard]] const std::string& frame() const { return frame_; }
+  [[nodiscard]] const std::vector<Eigen::Vector3d>& points() const { return points_; }
+  [[nodiscard]] const std::vector<Eigen::Vector3d>& normals() const { return normals_; }
+  [[nodiscard]] std::size_t size() const { return points_.size(); }
+  [[nodiscard]] bool empty() const { return points_.empty(); }
+  [[nodiscard]] bool has_normals() const { return !normals_.empty(); }
 
   /// Replaces the normals (one per point, unit length); clever::InputError otherwise.
   void SetNormals(std::vector<Eigen::Vector3d> normals);
@@ -34,9 +34,9 @@ class PointCloud {
   void Append(const PointCloud& other);
 
   /// The cloud expressed in frame A: `X_AF` maps this cloud's frame F to A; normals are rotated.
-  PointCloud Transformed(const Transform& X_AF, const std::string& frame_A) const;
+  [[nodiscard]] PointCloud Transformed(const Transform& X_AF, const std::string& frame_A) const;
   /// The points with the given indices, in order (indices checked).
-  PointCloud Select(const std::vector<std::size_t>& indices) const;
+  [[nodiscard]] PointCloud Select(const std::vector<std::size_t>& indices) const;
 
  private:
   std::string frame_ = "W";

@@ -32,7 +32,7 @@ const char* ToString(RecognitionStatus status);
 struct Recognition {
   RecognitionStatus status = RecognitionStatus::kAlignmentFailed;
   IcpResult icp;
-  bool recognised() const { return status == RecognitionStatus::kRecognised; }
+  [[nodiscard]] bool recognised() const { return status == RecognitionStatus::kRecognised; }
 };
 
 [[nodiscard]] Recognition Recognise(const IcpResult& icp, const RecognitionParams& params);

@@ -27,8 +27,8 @@ class FloorTrail {
 
   void Append(const Eigen::Vector3d& p_W);
   /// The kept points, the last one the latest appended.
-  const std::vector<Eigen::Vector3d>& points_W() const { return points_W_; }
-  const Params& params() const { return params_; }
+  [[nodiscard]] const std::vector<Eigen::Vector3d>& points_W() const { return points_W_; }
+  [[nodiscard]] const Params& params() const { return params_; }
 
  private:
   Params params_;

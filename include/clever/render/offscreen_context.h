@@ -22,8 +22,8 @@ class OffscreenContext {
   /// Makes this context current on the calling thread (needed when several contexts exist).
   void MakeCurrent();
 
-  int width() const { return width_; }
-  int height() const { return height_; }
+  [[nodiscard]] int width() const { return width_; }
+  [[nodiscard]] int height() const { return height_; }
 
   static constexpr int kMaxSize = 8192;
 

@@ -23,7 +23,7 @@ class PngWriter {
   static void WriteFile(const std::string& path, int width, int height,
                         const std::vector<std::uint8_t>& rgb_top_down);
 
-  int frames_written() const { return count_; }
+  [[nodiscard]] int frames_written() const { return count_; }
 
  private:
   std::string directory_;

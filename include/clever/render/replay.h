@@ -27,14 +27,14 @@ class RecordedRun {
   /// Throws clever::InputError naming the file when something is missing or does not fit.
   explicit RecordedRun(const std::string& run_dir, const std::string& model_path = "");
 
-  const scenario::Scenario& scenario() const { return scenario_; }
-  const std::string& model_path() const { return scenario_.model_path; }
-  const mjModel* model() const { return sim_->model(); }
-  const mjData* data() const { return sim_->data(); }
-  long frame_count() const { return states_->frame_count(); }
+  [[nodiscard]] const scenario::Scenario& scenario() const { return scenario_; }
+  [[nodiscard]] const std::string& model_path() const { return scenario_.model_path; }
+  [[nodiscard]] const mjModel* model() const { return sim_->model(); }
+  [[nodiscard]] const mjData* data() const { return sim_->data(); }
+  [[nodiscard]] long frame_count() const { return states_->frame_count(); }
   /// Ticks between recorded states: round(1 / (logging.state_rate_hz * timestep_s)), as the runner.
-  std::int64_t state_period_ticks() const { return state_period_ticks_; }
-  bool has_trajectory() const { return !trajectory_.rows.empty(); }
+  [[nodiscard]] std::int64_t state_period_ticks() const { return state_period_ticks_; }
+  [[nodiscard]] bool has_trajectory() const { return !trajectory_.rows.empty(); }
 
   /// Loads recorded state `index` into data() and runs mj_forward; returns its tick.
   std::int64_t Load(long index);
@@ -43,10 +43,10 @@ class RecordedRun {
   /// row at or after the state's time. That row holds the controller output in effect at that
   /// time whenever the log period divides the control period (the default: one row per control
   /// tick), because the output only changes right after a control tick's row is logged.
-  FrameQuantities Quantities() const;
+  [[nodiscard]] FrameQuantities Quantities() const;
 
  private:
-  double Column(std::size_t row, int column) const;
+  [[nodiscard]] double Column(std::size_t row, int column) const;
 
   scenario::Scenario scenario_;
   std::unique_ptr<sim::CleverSim> sim_;

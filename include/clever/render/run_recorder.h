@@ -25,7 +25,7 @@ struct FrameTiming {
   std::int64_t period_ticks = 1;
   int rate_num = 1;
   int rate_den = 1;
-  double effective_fps() const { return static_cast<double>(rate_num) / rate_den; }
+  [[nodiscard]] double effective_fps() const { return static_cast<double>(rate_num) / rate_den; }
 };
 
 /// One frame every round(1 / (fps * timestep_s)) ticks, at least 1: the nearest whole number of
@@ -133,12 +133,12 @@ class RunRecorder {
   RunRecorder(const RunRecorder&) = delete;
   RunRecorder& operator=(const RunRecorder&) = delete;
 
-  const FrameTiming& video_timing() const { return video_timing_; }
-  const FrameTiming& still_timing() const { return still_timing_; }
-  bool has_video() const { return encoder_ != nullptr; }
-  bool has_stills() const { return stills_ != nullptr; }
+  [[nodiscard]] const FrameTiming& video_timing() const { return video_timing_; }
+  [[nodiscard]] const FrameTiming& still_timing() const { return still_timing_; }
+  [[nodiscard]] bool has_video() const { return encoder_ != nullptr; }
+  [[nodiscard]] bool has_stills() const { return stills_ != nullptr; }
   /// Period for runner::RunOptions::frame_period_ticks: the gcd of the video and still periods.
-  std::int64_t callback_period_ticks() const;
+  [[nodiscard]] std::int64_t callback_period_ticks() const;
 
   /// Live use (runner::RunOptions::on_frame): renders when a video frame or a still is due at
   /// f.tick.
@@ -151,14 +151,16 @@ class RunRecorder {
   /// kept in error(). Further calls do nothing.
   void Finish(bool complete);
 
-  const std::string& error() const { return error_; }
-  int video_frames() const { return encoder_ ? encoder_->frames_written() : video_frames_; }
-  int stills_written() const { return stills_ ? stills_->frames_written() : 0; }
+  [[nodiscard]] const std::string& error() const { return error_; }
+  [[nodiscard]] int video_frames() const {
+    return encoder_ ? encoder_->frames_written() : video_frames_;
+  }
+  [[nodiscard]] int stills_written() const { return stills_ ? stills_->frames_written() : 0; }
   /// Where the video is after Finish(): the requested path, or the partial one ("" without video).
-  const std::string& video_written_path() const { return video_written_; }
-  const std::string& partial_video_path() const { return partial_video_path_; }
-  double render_seconds() const { return render_s_; }
-  int dropped_overlay_geoms() const { return dropped_geoms_; }
+  [[nodiscard]] const std::string& video_written_path() const { return video_written_; }
+  [[nodiscard]] const std::string& partial_video_path() const { return partial_video_path_; }
+  [[nodiscard]] double render_seconds() const { return render_s_; }
+  [[nodiscard]] int dropped_overlay_geoms() const { return dropped_geoms_; }
 
  private:
   RecorderOptions options_;

@@ -70,16 +70,16 @@ class SceneRenderer {
   /// else (rows stay bottom-up).
   void RenderLastSceneOnly(std::vector<std::uint8_t>* rgb_bottom_up);
 
-  int width() const { return settings_.width; }
-  int height() const { return settings_.height; }
+  [[nodiscard]] int width() const { return settings_.width; }
+  [[nodiscard]] int height() const { return settings_.height; }
   /// Size of the off-screen buffer actually made (at least width() x height()).
-  int buffer_width() const { return context_.offWidth; }
-  int buffer_height() const { return context_.offHeight; }
+  [[nodiscard]] int buffer_width() const { return context_.offWidth; }
+  [[nodiscard]] int buffer_height() const { return context_.offHeight; }
   /// Overlay geoms left out of the last frame because the scene was full.
-  int dropped_overlay_geoms() const { return dropped_geoms_; }
+  [[nodiscard]] int dropped_overlay_geoms() const { return dropped_geoms_; }
   /// Image pixels per metre on the floor for the top camera (its view is nearly orthographic);
   /// 0 for the other cameras.
-  double top_pixels_per_m() const;
+  [[nodiscard]] double top_pixels_per_m() const;
 
  private:
   void UpdateCamera(const mjData* data);

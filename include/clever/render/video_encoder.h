@@ -53,9 +53,9 @@ class VideoEncoder {
   /// ffmpeg fails. Further calls do nothing.
   void Finish();
 
-  int frames_written() const { return frames_; }
-  const std::string& path() const { return path_; }
-  const std::string& partial_path() const { return partial_path_; }
+  [[nodiscard]] int frames_written() const { return frames_; }
+  [[nodiscard]] const std::string& path() const { return path_; }
+  [[nodiscard]] const std::string& partial_path() const { return partial_path_; }
 
  private:
   /// Closes the pipe, waits for ffmpeg and returns its wait status.

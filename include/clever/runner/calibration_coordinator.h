@@ -26,13 +26,15 @@ class CalibrationCoordinator final : public Skill {
   CalibrationCoordinator(const scenario::Scenario& s, const sim::CleverSim& sim,
                          const sim::ArmVector& q_init);
 
-  const char* name() const override { return "calibration"; }
+  [[nodiscard]] const char* name() const override { return "calibration"; }
   void OnEvent(std::int64_t tick, const scenario::Event& event) override;
   SkillStatus BeginPeriod(const ControlInput& in, SkillHost& host, PeriodClaim& claim) override;
   SkillStatus EndPeriod(const ControlInput& in, bool has_arm, SkillHost& host,
                         ControlOutput& out) override;
   /// While the skill has a job (samples to average) or the on-line estimator exists.
-  bool WantsPhysicsTicks() const override { return SkillActive() || online_.has_value(); }
+  [[nodiscard]] bool WantsPhysicsTicks() const override {
+    return SkillActive() || online_.has_value();
+  }
   void OnPhysicsTick(const PhysicsSample& sample) override;
   void AddMetrics(std::map<std::string, double>& metrics) override;
 
@@ -44,9 +46,9 @@ class CalibrationCoordinator final : public Skill {
     sim::DistalMassTruth truth;
     bool payload_carried = false;
   };
-  bool SkillActive() const { return skill_ && skill_->active(); }
+  [[nodiscard]] bool SkillActive() const { return skill_ && skill_->active(); }
   void CopyDoneTick(const skills::CalibrationReport& rep);
-  Eigen::Vector3d PayloadInSensorFrame() const;
+  [[nodiscard]] Eigen::Vector3d PayloadInSensorFrame() const;
   void AddRecordMetrics(const std::string& prefix, const Record& r,
                         std::map<std::string, double>& m) const;
 

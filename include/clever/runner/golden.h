@@ -19,7 +19,7 @@ CsvTable ReadCsv(const std::string& path);
 struct Tolerances {
   double default_abs = 1e-6;
   std::map<std::string, double> per_column;
-  double For(const std::string& column) const;
+  [[nodiscard]] double For(const std::string& column) const;
 };
 
 struct ColumnChange {

@@ -25,7 +25,7 @@ class MetricsAccumulator {
                           const ControlOutput& out);
   std::map<std::string, double> Finish(const sim::CleverSim& sim, const Pose2& odometry_W,
                                        const MobileManipulator& controller);
-  const std::vector<std::string>& warnings() const { return warnings_; }
+  [[nodiscard]] const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   Pose2 base_start_W_;

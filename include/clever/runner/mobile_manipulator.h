@@ -28,7 +28,7 @@ class MobileManipulator {
   /// `sim` provides the arm's forward kinematics (as joint encoders would); it is not stepped here.
   MobileManipulator(const scenario::Scenario& s, const sim::CleverSim& sim,
                     const sim::ArmVector& q_home);
-  ControlOutput Initial() const;
+  [[nodiscard]] ControlOutput Initial() const;
   ControlOutput Step(const ControlInput& in);
   /// A control tick while a skill has the arm: only the user wrench is estimated; the
   /// controllers' state (tool goal, IK) stays as it was and the platform command is zero. The skill
@@ -36,14 +36,14 @@ class MobileManipulator {
   ControlOutput EstimateOnly(const ControlInput& in);
   /// The payload model the user wrench is compensated with (calibration.source: the MJCF's for
   /// ideal, zero for none and for skill until the calibration succeeds).
-  const calibration::PayloadParams& payload() const { return payload_; }
+  [[nodiscard]] const calibration::PayloadParams& payload() const { return payload_; }
   void SetPayload(const calibration::PayloadParams& payload) { payload_ = payload; }
   /// After a skill let go of the arm at `q_rad`: guidance and shunting continue from
   /// the tool where it is now (hold keeps its own posture).
   void ResumeAt(const ControlInput& in, const sim::ArmVector& q_rad);
 
  private:
-  Wrench EstimateUserWrench_P(const ControlInput& in) const;
+  [[nodiscard]] Wrench EstimateUserWrench_P(const ControlInput& in) const;
   void StepHold(const ControlInput& in, ControlOutput& out) const;
   void StepGuidance(const ControlInput& in, ControlOutput& out);
 

@@ -31,7 +31,7 @@ class SkillHost {
   virtual ~SkillHost() = default;
   /// The payload model the controllers compensate the user wrench with, and the servos' load data.
   virtual void SetPayloadModel(const calibration::PayloadParams& payload) = 0;
-  virtual const calibration::PayloadParams& payload_model() const = 0;
+  [[nodiscard]] virtual const calibration::PayloadParams& payload_model() const = 0;
 };
 
 /// A skill's answer at the start of a control period.
@@ -52,7 +52,7 @@ struct PhysicsSample {
 /// A status of the real-time path: empty `failure` is success; a failure ends the run with it.
 struct [[nodiscard]] SkillStatus {
   std::string failure;
-  bool ok() const { return failure.empty(); }
+  [[nodiscard]] bool ok() const { return failure.empty(); }
   static SkillStatus Ok() { return {}; }
   static SkillStatus Fail(std::string why) { return {std::move(why)}; }
 };
@@ -60,7 +60,7 @@ struct [[nodiscard]] SkillStatus {
 class Skill {
  public:
   virtual ~Skill() = default;
-  virtual const char* name() const = 0;
+  [[nodiscard]] virtual const char* name() const = 0;
   /// A scenario event due at `tick` (before that tick's control step).
   virtual void OnEvent(std::int64_t /*tick*/, const scenario::Event& /*event*/) {}
   [[nodiscard]] virtual SkillStatus BeginPeriod(const ControlInput& in, SkillHost& host,
@@ -70,7 +70,7 @@ class Skill {
                                               ControlOutput& out) = 0;
   /// Whether the skill needs OnPhysicsTick() now (the sample costs kinematics every physics tick,
   /// so it is made only when some skill wants it).
-  virtual bool WantsPhysicsTicks() const { return false; }
+  [[nodiscard]] virtual bool WantsPhysicsTicks() const { return false; }
   virtual void OnPhysicsTick(const PhysicsSample& /*sample*/) {}
   /// When the run ends (complete or not): the skill's metrics.
   virtual void AddMetrics(std::map<std::string, double>& /*metrics*/) {}

@@ -22,15 +22,19 @@ class SkillScheduler {
   [[nodiscard]] SkillStatus BeginPeriod(const ControlInput& in, SkillHost& host);
   /// After the controllers: the skill with the arm writes its goal and mode into `out`.
   [[nodiscard]] SkillStatus EndPeriod(const ControlInput& in, SkillHost& host, ControlOutput& out);
-  bool WantsPhysicsTicks() const;                   ///< some skill wants OnPhysicsTick() now
+  [[nodiscard]] bool WantsPhysicsTicks() const;     ///< some skill wants OnPhysicsTick() now
   void OnPhysicsTick(const PhysicsSample& sample);  ///< to the skills that want it
   void AddMetrics(std::map<std::string, double>& metrics);
 
-  bool has_arm() const { return arm_owner_ >= 0; }  ///< a skill has the arm this period
+  [[nodiscard]] bool has_arm() const {
+    return arm_owner_ >= 0;
+  }  ///< a skill has the arm this period
   /// The name of the skill that has the arm, or "" when the controllers have it.
-  std::string arm_owner() const;
-  bool released_arm() const { return released_; }  ///< a skill let go since the last period
-  std::size_t size() const { return skills_.size(); }
+  [[nodiscard]] std::string arm_owner() const;
+  [[nodiscard]] bool released_arm() const {
+    return released_;
+  }  ///< a skill let go since the last period
+  [[nodiscard]] std::size_t size() const { return skills_.size(); }
 
  private:
   std::vector<std::unique_ptr<Skill>> skills_;

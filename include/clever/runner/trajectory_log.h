@@ -17,8 +17,8 @@ class TrajectoryRow {
  public:
   TrajectoryRow();
   void Set(int column, double value) { values_[static_cast<std::size_t>(column)] = value; }
-  double Get(int column) const { return values_[static_cast<std::size_t>(column)]; }
-  const std::vector<double>& values() const { return values_; }
+  [[nodiscard]] double Get(int column) const { return values_[static_cast<std::size_t>(column)]; }
+  [[nodiscard]] const std::vector<double>& values() const { return values_; }
   void Clear();
 
  private:

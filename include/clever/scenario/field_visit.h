@@ -25,10 +25,10 @@ struct Bounds {
   bool min_open = false;  ///< min itself is excluded
   bool max_open = false;
 
-  bool Contains(double x) const {
+  [[nodiscard]] bool Contains(double x) const {
     return (min_open ? x > min : x >= min) && (max_open ? x < max : x <= max);
   }
-  std::string Describe() const;  ///< e.g. "in (0, 1000]"; empty when unbounded
+  [[nodiscard]] std::string Describe() const;  ///< e.g. "in (0, 1000]"; empty when unbounded
 };
 
 inline Bounds Range(double lo, double hi) { return {lo, hi, false, false}; }

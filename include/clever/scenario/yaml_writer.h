@@ -24,7 +24,7 @@ class YamlWriter {
     out_ << YAML::Key << key << YAML::Value;
     Write(value);
   }
-  bool documenting() const { return false; }
+  [[nodiscard]] bool documenting() const { return false; }
   void Renamed(const char*, const char*) const {}
 
   template <class S>
@@ -99,7 +99,7 @@ class DocCollector {
     Describe(path, value, unit, doc, bounds);
   }
   /// Variant structs (e.g. operator segment shapes) list all their fields when documenting.
-  bool documenting() const { return true; }
+  [[nodiscard]] bool documenting() const { return true; }
   void Renamed(const char*, const char*) const {}
 
  private:

@@ -25,7 +25,7 @@ class ButterworthLowPass {
   /// Forgets the history; the next sample primes the state again.
   void Reset() { primed_ = false; }
 
-  const Params& params() const { return params_; }
+  [[nodiscard]] const Params& params() const { return params_; }
 
  private:
   Params params_;

@@ -48,12 +48,12 @@ class FtSensorModel {
   Wrench Measure(const Wrench& ideal_S);
 
   /// Whether any axis of the last sample was clipped at its range (before the filter).
-  bool saturated() const { return saturated_; }
+  [[nodiscard]] bool saturated() const { return saturated_; }
 
   /// Forgets the filter history (the next sample primes it). The noise stream goes on.
   void Reset();
 
-  const Params& params() const { return params_; }
+  [[nodiscard]] const Params& params() const { return params_; }
 
  private:
   Params params_;

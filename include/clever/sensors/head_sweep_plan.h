@@ -47,19 +47,19 @@ class HeadSweepPlan {
 
   /// The joint goal to command before the step of tick i: start_rad while settling, then a ramp
   /// at rate_radps(), then end_rad. Any i >= 0 is valid.
-  double GoalAtTick_rad(int tick) const;
+  [[nodiscard]] double GoalAtTick_rad(int tick) const;
   /// Index of the line to take after the step of tick i, or -1.
-  int LineAtTick(int tick) const;
+  [[nodiscard]] int LineAtTick(int tick) const;
   /// Ticks the sweep lasts: the last line is taken at tick duration_ticks() - 1.
-  int duration_ticks() const { return lines_.empty() ? 0 : lines_.back().tick + 1; }
-  const std::vector<Line>& lines() const { return lines_; }
+  [[nodiscard]] int duration_ticks() const { return lines_.empty() ? 0 : lines_.back().tick + 1; }
+  [[nodiscard]] const std::vector<Line>& lines() const { return lines_; }
   /// Signed joint rate of the ramp (negative when end_rad < start_rad).
-  double rate_radps() const { return rate_radps_; }
-  const Params& params() const { return params_; }
-  double dt_s() const { return dt_s_; }
+  [[nodiscard]] double rate_radps() const { return rate_radps_; }
+  [[nodiscard]] const Params& params() const { return params_; }
+  [[nodiscard]] double dt_s() const { return dt_s_; }
 
  private:
-  double GoalAt_rad(double t_s) const;
+  [[nodiscard]] double GoalAt_rad(double t_s) const;
 
   Params params_;
   double dt_s_ = 0.0;

@@ -60,12 +60,12 @@ class LaserRangeModel {
     ScanPlane plane = ScanPlane::kXY;
 
     /// Number of beams of one line: field / resolution + 1 (361 at 180 deg / 0.5 deg).
-    int RayCount() const;
+    [[nodiscard]] int RayCount() const;
     /// Angle of beam i from L's +x: -field/2 + i * resolution.
-    double RayAngle_rad(int i) const;
+    [[nodiscard]] double RayAngle_rad(int i) const;
     /// Time the device takes for one complete line: (1 deg / resolution) mirror revolutions,
     /// rounded up to whole revolutions (13.3 ms at 1 deg, 26.7 ms at 0.5 deg, 53.3 ms at 0.25 deg).
-    double LinePeriod_s() const;
+    [[nodiscard]] double LinePeriod_s() const;
     /// Throws clever::InputError naming the field, its value and the bound.
     void Validate() const;
   };
@@ -78,7 +78,7 @@ class LaserRangeModel {
   /// beam does not depend on the scene seen by the others.
   RangeReading Measure(double true_range_m);
 
-  const Params& params() const { return params_; }
+  [[nodiscard]] const Params& params() const { return params_; }
 
  private:
   Params params_;

@@ -13,7 +13,7 @@ struct VelocityLimitStatus {
   bool v_rot = false;  ///< |v_rot| clamped to v_rot_max_radps.
   bool a_lin = false;  ///< Change of v_lin clamped to a_lin_max_mps2 * tick_period_s.
   bool a_rot = false;  ///< Change of v_rot clamped to a_rot_max_radps2 * tick_period_s.
-  bool any() const { return v_lin || v_rot || a_lin || a_rot; }
+  [[nodiscard]] bool any() const { return v_lin || v_rot || a_lin || a_rot; }
 };
 
 class PlatformVelocityLimiter {
@@ -35,14 +35,14 @@ class PlatformVelocityLimiter {
   PlatformVelocity Limit(const PlatformVelocity& desired_P);
 
   /// What the last Limit() clamped.
-  const VelocityLimitStatus& status() const { return status_; }
+  [[nodiscard]] const VelocityLimitStatus& status() const { return status_; }
   /// The last output (the platform is assumed to follow it).
-  const PlatformVelocity& last() const { return last_P_; }
+  [[nodiscard]] const PlatformVelocity& last() const { return last_P_; }
 
   /// Restarts from a known velocity (e.g. the measured one).
   void Reset(const PlatformVelocity& current_P = PlatformVelocity{});
 
-  const Params& params() const { return params_; }
+  [[nodiscard]] const Params& params() const { return params_; }
 
  private:
   Params params_;

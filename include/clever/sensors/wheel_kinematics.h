@@ -33,11 +33,11 @@ class WheelKinematics {
   explicit WheelKinematics(const Params& params);
 
   /// Inverse kinematics: wheel rates that realise the platform velocity.
-  WheelRates ToWheelRates(const PlatformVelocity& v_P) const;
+  [[nodiscard]] WheelRates ToWheelRates(const PlatformVelocity& v_P) const;
   /// Forward kinematics: platform velocity from the wheel rates.
-  PlatformVelocity ToPlatformVelocity(const WheelRates& rates) const;
+  [[nodiscard]] PlatformVelocity ToPlatformVelocity(const WheelRates& rates) const;
 
-  const Params& params() const { return params_; }
+  [[nodiscard]] const Params& params() const { return params_; }
 
  private:
   Params params_;

@@ -44,17 +44,17 @@ class WheelOdometry {
   void Reset(const Pose2& pose_W);
 
   /// The estimated pose `W p`.
-  const Pose2& pose() const { return pose_W_; }
+  [[nodiscard]] const Pose2& pose() const { return pose_W_; }
   /// Forward speed of the platform reference point over the last update interval, m/s (0 before two
   /// updates).
-  double v_lin_mps() const { return v_lin_mps_; }
+  [[nodiscard]] double v_lin_mps() const { return v_lin_mps_; }
   /// Yaw rate over the last update interval, rad/s, counter-clockwise positive.
-  double v_rot_radps() const { return v_rot_radps_; }
+  [[nodiscard]] double v_rot_radps() const { return v_rot_radps_; }
 
-  const Params& params() const { return params_; }
+  [[nodiscard]] const Params& params() const { return params_; }
 
  private:
-  double Quantize(double q_rad) const;
+  [[nodiscard]] double Quantize(double q_rad) const;
 
   Params params_;
   Pose2 pose_W_;

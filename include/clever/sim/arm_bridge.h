@@ -37,15 +37,15 @@ class ArmBridge {
   [[nodiscard]] ArmCommandResult Command(const Vector7& q_goal, std::int64_t now_tick,
                                          std::int64_t interval_ticks);
   /// The servo setpoint for physics tick `tick` (holds the goal after the interval).
-  Vector7 Setpoint(std::int64_t tick) const;
+  [[nodiscard]] Vector7 Setpoint(std::int64_t tick) const;
   /// The setpoint's rate of change at physics tick `tick` (rad/s), for the servos' velocity
   /// feed-forward.
-  Vector7 SetpointVelocity(std::int64_t tick) const;
-  const Vector7& goal() const { return goal_; }
+  [[nodiscard]] Vector7 SetpointVelocity(std::int64_t tick) const;
+  [[nodiscard]] const Vector7& goal() const { return goal_; }
 
-  long position_clamps() const { return position_clamps_; }
-  long velocity_clamps() const { return velocity_clamps_; }
-  long refusals() const { return refusals_; }
+  [[nodiscard]] long position_clamps() const { return position_clamps_; }
+  [[nodiscard]] long velocity_clamps() const { return velocity_clamps_; }
+  [[nodiscard]] long refusals() const { return refusals_; }
 
  private:
   ArmBridgeParams params_;

@@ -46,11 +46,11 @@ class CleverSim {
   /// when > 0. Throws clever::InputError for a missing file, bad MJCF or a missing name.
   CleverSim(const std::string& model_path, double timestep_s);
 
-  const mjModel* model() const { return model_.get(); }
-  const mjData* data() const { return data_.get(); }
+  [[nodiscard]] const mjModel* model() const { return model_.get(); }
+  [[nodiscard]] const mjData* data() const { return data_.get(); }
   mjData* mutable_data() { return data_.get(); }
-  const std::string& model_path() const { return model_path_; }
-  const RobotGeometry& geometry() const { return geometry_; }
+  [[nodiscard]] const std::string& model_path() const { return model_path_; }
+  [[nodiscard]] const RobotGeometry& geometry() const { return geometry_; }
 
   /// Resets to the keyframe `home` if the model has one (else qpos0), then places the platform and
   /// arm, and computes the forward dynamics of that state with the servos holding it (their gravity
@@ -61,25 +61,25 @@ class CleverSim {
   /// A model's keyframe should be its rest state (tests/sim/start_at_rest_test.cc checks this).
   void Reset(const Pose2& base_pose_W, const ArmVector* arm_q_rad);
   /// Arm posture of the `home` keyframe (qpos0 of the arm joints when there is none).
-  ArmVector HomeArmQ() const;
+  [[nodiscard]] ArmVector HomeArmQ() const;
 
   // --- readings (valid after Reset() or Step()) ---
-  double time_s() const { return data_->time; }
-  std::array<double, 2> WheelEncoders_rad() const;  ///< left, right
+  [[nodiscard]] double time_s() const { return data_->time; }
+  [[nodiscard]] std::array<double, 2> WheelEncoders_rad() const;  ///< left, right
   /// MuJoCo's ideal F/T reading: wrench the arm exerts on the gripper subtree, in S, torque about
   /// S.
-  Wrench FtIdeal_S() const;
-  Transform X_WS() const;
-  Transform X_WTcp() const;
-  Transform X_WBase() const;  ///< ground truth platform pose (3D)
-  Pose2 BaseTruePose_W() const;
-  ArmVector ArmQ_rad() const;
-  ArmVector ArmQd_radps() const;
-  Eigen::Vector3d TcpLinearVelocity_W() const;
-  Eigen::Vector3d TcpAngularVelocity_W() const;
-  double GripperOpening_m() const;  ///< per finger
-  std::array<double, 2> FingerForces_N() const;
-  DistalMassTruth DistalMass(const std::string& payload_body = "") const;
+  [[nodiscard]] Wrench FtIdeal_S() const;
+  [[nodiscard]] Transform X_WS() const;
+  [[nodiscard]] Transform X_WTcp() const;
+  [[nodiscard]] Transform X_WBase() const;  ///< ground truth platform pose (3D)
+  [[nodiscard]] Pose2 BaseTruePose_W() const;
+  [[nodiscard]] ArmVector ArmQ_rad() const;
+  [[nodiscard]] ArmVector ArmQd_radps() const;
+  [[nodiscard]] Eigen::Vector3d TcpLinearVelocity_W() const;
+  [[nodiscard]] Eigen::Vector3d TcpAngularVelocity_W() const;
+  [[nodiscard]] double GripperOpening_m() const;  ///< per finger
+  [[nodiscard]] std::array<double, 2> FingerForces_N() const;
+  [[nodiscard]] DistalMassTruth DistalMass(const std::string& payload_body = "") const;
 
   // --- commands (held until changed) ---
   void SetArmGoal(const ArmVector& q_rad);
@@ -100,11 +100,11 @@ class CleverSim {
   /// an industrial arm does with the load data it is given (here: the payload model the user wrench
   /// is compensated with). A mass of 0 (the default) feeds nothing forward.
   void SetCarriedLoad(const DistalMassTruth& load_S);
-  const DistalMassTruth& carried_load() const { return carried_load_S_; }
+  [[nodiscard]] const DistalMassTruth& carried_load() const { return carried_load_S_; }
   /// A hand's wrench at the TCP: force in W, moment in W about the TCP.
   void SetTcpWrench_W(const Eigen::Vector3d& force_W_N, const Eigen::Vector3d& moment_W_Nm);
   /// An extra world-frame force on a named body at its centre of mass (events, disturbances).
-  int BodyId(const std::string& name) const;
+  [[nodiscard]] int BodyId(const std::string& name) const;
 
   /// One physics step: the wheel servo, gravity feed-forward of the arm servos, the operator
   /// wrench, then mj_step;
@@ -114,11 +114,11 @@ class CleverSim {
   /// tick (1 ms) old, as a sampled sensor's reading is.
   void Step();
 
-  int ArmQposAdr(int joint) const { return arm_qpos_adr_[joint]; }
-  int ArmDofAdr(int joint) const { return arm_dof_adr_[joint]; }
-  int tcp_site() const { return tcp_site_; }
-  int base_body() const { return base_body_; }
-  int gripper_body() const { return gripper_body_; }
+  [[nodiscard]] int ArmQposAdr(int joint) const { return arm_qpos_adr_[joint]; }
+  [[nodiscard]] int ArmDofAdr(int joint) const { return arm_dof_adr_[joint]; }
+  [[nodiscard]] int tcp_site() const { return tcp_site_; }
+  [[nodiscard]] int base_body() const { return base_body_; }
+  [[nodiscard]] int gripper_body() const { return gripper_body_; }
 
  private:
   std::string model_path_;

@@ -62,9 +62,9 @@ class LaserScanner {
   /// have grown). Does not throw.
   void Scan(const mjData* d, ScanLine* out);
 
-  const sensors::LaserRangeModel::Params& params() const { return model_.params(); }
-  int site_id() const { return site_; }
-  int RayCount() const { return static_cast<int>(beam_dir_L_.size()); }
+  [[nodiscard]] const sensors::LaserRangeModel::Params& params() const { return model_.params(); }
+  [[nodiscard]] int site_id() const { return site_; }
+  [[nodiscard]] int RayCount() const { return static_cast<int>(beam_dir_L_.size()); }
 
  private:
   const mjModel* m_;

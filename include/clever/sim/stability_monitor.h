@@ -25,7 +25,7 @@ class StabilityMonitor {
   StabilityMonitor(const mjModel* m, StabilityParams params);
   /// Call after every mj_step. Returns the first failure; once failed it stays failed.
   [[nodiscard]] const StabilityStatus& Check(const mjData* d);
-  const StabilityStatus& status() const { return status_; }
+  [[nodiscard]] const StabilityStatus& status() const { return status_; }
 
  private:
   void Fail(const mjData* d, std::string cause);

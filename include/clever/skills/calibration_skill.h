@@ -100,9 +100,9 @@ struct CalibrationSkillParams {
 
   /// Throws InputError naming the field and the bound.
   void Validate() const;
-  std::int64_t control_period_ticks() const;  ///< round(1 / (f_c_hz dt_s))
-  std::int64_t settle_ticks() const;          ///< round(settle_s / dt_s)
-  std::int64_t average_ticks() const;         ///< round(average_s / dt_s)
+  [[nodiscard]] std::int64_t control_period_ticks() const;  ///< round(1 / (f_c_hz dt_s))
+  [[nodiscard]] std::int64_t settle_ticks() const;          ///< round(settle_s / dt_s)
+  [[nodiscard]] std::int64_t average_ticks() const;         ///< round(average_s / dt_s)
 };
 
 enum class CalibrationPhase { kIdle, kMoving, kSettling, kAveraging, kReturning, kDone };
@@ -157,17 +157,17 @@ class CalibrationSkill {
   void Abort(std::int64_t tick, const std::string& why);
 
   /// Between Start and done (the arm is under the skill's command).
-  bool active() const {
+  [[nodiscard]] bool active() const {
     return phase_ != CalibrationPhase::kIdle && phase_ != CalibrationPhase::kDone;
   }
-  bool done() const { return phase_ == CalibrationPhase::kDone; }
-  CalibrationPhase phase() const { return phase_; }
-  int pose_index() const { return pose_; }  ///< current pose, 0-based
-  int pose_count() const { return static_cast<int>(poses_.size()); }
+  [[nodiscard]] bool done() const { return phase_ == CalibrationPhase::kDone; }
+  [[nodiscard]] CalibrationPhase phase() const { return phase_; }
+  [[nodiscard]] int pose_index() const { return pose_; }  ///< current pose, 0-based
+  [[nodiscard]] int pose_count() const { return static_cast<int>(poses_.size()); }
   /// The absolute poses of the current job (home + offsets).
-  const std::vector<ArmVector>& poses_rad() const { return poses_; }
-  const CalibrationReport& report() const { return report_; }
-  const CalibrationSkillParams& params() const { return params_; }
+  [[nodiscard]] const std::vector<ArmVector>& poses_rad() const { return poses_; }
+  [[nodiscard]] const CalibrationReport& report() const { return report_; }
+  [[nodiscard]] const CalibrationSkillParams& params() const { return params_; }
 
  private:
   StartResult Begin(std::int64_t tick, CalibrationMode mode, const ArmVector& q_now,

@@ -190,9 +190,9 @@ struct HandoverParams {
 
   /// Throws InputError naming the field, its value and the bound.
   void Validate() const;
-  std::int64_t control_period_ticks() const;  ///< round(1 / (f_c_hz dt_s))
+  [[nodiscard]] std::int64_t control_period_ticks() const;  ///< round(1 / (f_c_hz dt_s))
   /// ceil(confirmation_s f_c_hz) control periods, in ticks.
-  std::int64_t confirmation_ticks() const;
+  [[nodiscard]] std::int64_t confirmation_ticks() const;
 };
 
 /// Per physics tick (after the step): the sensor's orientation in W and the F/T reading in S.
@@ -261,10 +261,10 @@ class HandoverSkill {
   /// (or when idle or finished) it does nothing. Never throws.
   void Abort(std::int64_t tick, const std::string& why);
 
-  bool active() const;    ///< started and not finished
-  bool finished() const;  ///< done, timed out or aborted
-  const State& state() const { return state_; }
-  const HandoverParams& params() const { return params_; }
+  [[nodiscard]] bool active() const;    ///< started and not finished
+  [[nodiscard]] bool finished() const;  ///< done, timed out or aborted
+  [[nodiscard]] const State& state() const { return state_; }
+  [[nodiscard]] const HandoverParams& params() const { return params_; }
 
  private:
   void Enter(HandoverPhase phase, std::int64_t tick);

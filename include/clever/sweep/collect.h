@@ -27,7 +27,7 @@ struct SweepTable {
   std::vector<std::string> metrics;
   std::vector<CollectedRow> rows;
 
-  int CountIncomplete() const;
+  [[nodiscard]] int CountIncomplete() const;
 };
 
 /// Reads DIR/sweep.json and every variant's variant.json and summary.json. Metrics: the sweep's

@@ -19,9 +19,9 @@ struct SweepPlan {
   std::string base_path;  ///< absolute path of the base scenario
   std::vector<Variant> variants;
 
-  std::string VariantDir(const Variant& v) const;
+  [[nodiscard]] std::string VariantDir(const Variant& v) const;
   /// argv of the variant's run: exe run BASE --out DIR/variant_xxxx --quiet --set ... .
-  std::vector<std::string> Command(const Variant& v) const;
+  [[nodiscard]] std::vector<std::string> Command(const Variant& v) const;
 };
 
 /// Checks of a loaded scenario beyond the loader's (e.g. runner::CheckExpectationMetrics), run
