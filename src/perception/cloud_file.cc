@@ -10,7 +10,7 @@ namespace clever::perception {
 namespace {
 
 std::string Extension(const std::string& path) {
-  const std::string ext = std::filesystem::path(path).extension().string();
+  std::string ext = std::filesystem::path(path).extension().string();
   if (ext != ".ply" && ext != ".pcd") {
     throw InputError(path + ": extension '" + ext + "' (expected .ply or .pcd)");
   }

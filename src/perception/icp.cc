@@ -182,7 +182,7 @@ bool Icp::SolvePointToPoint(const KdTree& scene, const PointCloud& model, std::s
          (scene.point(matches_[k].scene).cast<double>() - c_S).transpose();
   }
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Eigen::Vector3d sigma = svd.singularValues();
+  const Eigen::Vector3d& sigma = svd.singularValues();
   // Rank 2 (a planar patch) still fixes the rotation; rank 1 (a line) does not.
   if (!(sigma(1) > 1e-9 * sigma(0))) return false;
   Eigen::Matrix3d D = Eigen::Matrix3d::Identity();

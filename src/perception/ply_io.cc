@@ -61,6 +61,10 @@ class Fail {
   [[noreturn]] void operator()(const std::string& what) const {
     throw InputError(path_ + ": PLY: " + what);
   }
+  /// A header line's fault: `where` names the line.
+  [[noreturn]] void operator()(const std::string& where, const std::string& what) const {
+    throw InputError(path_ + ": PLY: " + where + ": " + what);
+  }
 
  private:
   std::string path_;
@@ -214,39 +218,39 @@ PointCloud ReadPly(const std::string& path, const PlyReadOptions& options) {
       if (enc == "ascii") {
         ascii = true;
       } else if (enc != "binary_little_endian") {
-        fail(where + ": format '" + enc + "' (expected ascii or binary_little_endian)");
+        fail(where, "format '" + enc + "' (expected ascii or binary_little_endian)");
       }
-      if (version != "1.0") fail(where + ": version '" + version + "' (expected 1.0)");
+      if (version != "1.0") fail(where, "version '" + version + "' (expected 1.0)");
       have_format = true;
     } else if (word == "element") {
       Element e;
       long long count = -1;
       ls >> e.name >> count;
-      if (e.name.empty() || count < 0 || ls.fail()) fail(where + ": expected 'element NAME COUNT'");
+      if (e.name.empty() || count < 0 || ls.fail()) fail(where, "expected 'element NAME COUNT'");
       e.count = static_cast<std::size_t>(count);
       elements.push_back(e);
     } else if (word == "property") {
-      if (elements.empty()) fail(where + ": a property before any element");
+      if (elements.empty()) fail(where, "a property before any element");
       Property p;
       std::string t;
       ls >> t;
       if (t == "list") {
         ls >> p.list_count_type >> p.type >> p.name;
         if (ScalarSize(p.list_count_type) == 0 || ScalarSize(p.type) == 0 || p.name.empty()) {
-          fail(where + ": expected 'property list COUNT_TYPE ITEM_TYPE NAME'");
+          fail(where, "expected 'property list COUNT_TYPE ITEM_TYPE NAME'");
         }
       } else {
         p.type = t;
         ls >> p.name;
         if (ScalarSize(p.type) == 0 || p.name.empty()) {
-          fail(where +
-               ": expected 'property TYPE NAME' with TYPE one of char uchar short ushort "
+          fail(where,
+               "expected 'property TYPE NAME' with TYPE one of char uchar short ushort "
                "int uint float double (or int8 ... float64)");
         }
       }
       elements.back().props.push_back(p);
     } else {
-      fail(where + ": unknown header keyword '" + word + "'");
+      fail(where, "unknown header keyword '" + word + "'");
     }
   }
   if (!have_format) fail("no format line in the header");

@@ -26,15 +26,21 @@ class Reader {
     throw InputError(path_ + ": " + key + ": " + what);
   }
 
+  // Fail on key `k` of the object at `where` ("" for the top level).
+  [[noreturn]] void FailAt(const std::string& where, const std::string& k,
+                           const std::string& what) const {
+    Fail(where.empty() ? k : where + "." + k, what);
+  }
+
   // The object's keys must be exactly `keys`.
   void ExpectKeys(const json& j, const std::string& where,
                   const std::set<std::string>& keys) const {
     if (!j.is_object()) Fail(where, "expected an object");
     for (const auto& [k, v] : j.items()) {
-      if (keys.count(k) == 0) Fail(where.empty() ? k : where + "." + k, "unknown key");
+      if (keys.count(k) == 0) FailAt(where, k, "unknown key");
     }
     for (const std::string& k : keys) {
-      if (!j.contains(k)) Fail(where.empty() ? k : where + "." + k, "missing");
+      if (!j.contains(k)) FailAt(where, k, "missing");
     }
   }
 

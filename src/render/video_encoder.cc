@@ -86,6 +86,7 @@ VideoEncoder::VideoEncoder(std::string path, const VideoSettings& settings)
                                    "mp4",
                                    partial_path_};
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
 

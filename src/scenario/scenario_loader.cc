@@ -163,7 +163,7 @@ std::string ScenarioSchemaMarkdown() {
   std::string md =
       "| key | type | unit | default | bounds | meaning |\n|---|---|---|---|---|---|\n";
   for (const auto& r : ScenarioSchema()) {
-    auto esc = [](std::string x) {
+    auto esc = [](const std::string& x) {
       std::string o;
       for (char ch : x) o += ch == '|' ? std::string("\\|") : std::string(1, ch);
       return o;

@@ -101,9 +101,10 @@ void YamlReader::CheckNoUnknownKeys() const {
     const std::string hint = ClosestMatch(key, known_);
     std::string allowed;
     for (const auto& k : known_) allowed += (allowed.empty() ? "" : ", ") + k;
-    Fail(kv.first, path_.empty() ? key : path_ + "." + key,
-         "unknown key" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
-             "; known keys here: " + allowed);
+    std::string why = "unknown key";
+    if (!hint.empty()) why += " (did you mean '" + hint + "'?)";
+    why += "; known keys here: " + allowed;
+    Fail(kv.first, path_.empty() ? key : path_ + "." + key, why);
   }
 }
 

@@ -65,8 +65,7 @@ void LaserRangeModel::Params::Validate() const {
           "must be in [0, 1)", dropout_probability);
 }
 
-LaserRangeModel::LaserRangeModel(const Params& params, Rng rng)
-    : params_(params), rng_(std::move(rng)) {
+LaserRangeModel::LaserRangeModel(const Params& params, Rng rng) : params_(params), rng_(rng) {
   params_.Validate();
 }
 

@@ -150,6 +150,7 @@ class Children {
   bool Launch(const Variant& v) {
     const std::vector<std::string> args = plan_.Command(v);
     std::vector<char*> argv;
+    argv.reserve(args.size() + 1);
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
     const std::string dir = plan_.VariantDir(v);

@@ -21,6 +21,7 @@ std::string PlotRun(const std::string& run_dir) {
   const std::string tool = (DataRoot() / "tools" / "plot").string();
   std::vector<std::string> args = {tool, run_dir, "--format", "png,svg"};
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
