@@ -41,7 +41,6 @@ class SidewaysWorker {
   std::int64_t phase_ticks_ = 0;
   Pose2 p0_W_;
   double lateral_m_ = 0.0;
-  double sigma_ = 1.0;               ///< sign of the turning symbol in use
   double target_heading_rad_ = 0.0;  ///< shunting: heading the current turn goes to
   double stroke_sign_ = 1.0;         ///< classic: forward (+1) or back (-1) diagonal next
   Eigen::Vector3d target_W_ = Eigen::Vector3d::Zero();
