@@ -72,7 +72,7 @@ SweepPlan MakePlan(const std::string& sweep_file, const std::string& out_dir,
   if (!plan.out_dir.empty() && plan.out_dir.back() == '/') plan.out_dir.pop_back();
   plan.exe = exe;
 
-  std::int64_t base_seed = 1;
+  std::uint64_t base_seed = 1;  // Scenario::seed's type: an int64 would turn a large seed negative
   try {
     const scenario::Scenario base = scenario::LoadScenario(plan.base_path, plan.spec.set);
     if (check) check(base);

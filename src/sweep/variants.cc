@@ -158,7 +158,7 @@ std::vector<std::vector<std::string>> GeneratePoints(const SweepSpec& spec) {
   return points;
 }
 
-std::vector<Variant> GenerateVariants(const SweepSpec& spec, std::int64_t base_seed) {
+std::vector<Variant> GenerateVariants(const SweepSpec& spec, std::uint64_t base_seed) {
   const auto points = GeneratePoints(spec);
   const int count = static_cast<int>(points.size()) * spec.repeats;
   std::vector<Variant> out;
@@ -175,7 +175,9 @@ std::vector<Variant> GenerateVariants(const SweepSpec& spec, std::int64_t base_s
         v.parameters.emplace_back(spec.parameters[j].key, points[k][j]);
         v.sets.push_back(spec.parameters[j].key + "=" + points[k][j]);
       }
-      if (spec.repeats > 1) v.sets.push_back("seed=" + std::to_string(base_seed + r));
+      if (spec.repeats > 1) {
+        v.sets.push_back("seed=" + std::to_string(base_seed + static_cast<std::uint64_t>(r)));
+      }
       out.push_back(std::move(v));
     }
   }

@@ -26,7 +26,7 @@ struct Variant {
 
 /// The variants of `spec`, points in order (grid: last parameter varies fastest), each point's
 /// repeats consecutive. `base_seed` is the base scenario's seed (for repeats).
-std::vector<Variant> GenerateVariants(const SweepSpec& spec, std::int64_t base_seed);
+std::vector<Variant> GenerateVariants(const SweepSpec& spec, std::uint64_t base_seed);
 
 /// The parameter points only (values as text), before repeats: exposed for tests.
 std::vector<std::vector<std::string>> GeneratePoints(const SweepSpec& spec);
