@@ -133,12 +133,69 @@ void WritePcd(const std::string& path, const PointCloud& cloud, const PcdWriteOp
   detail::WriteFileAtomically(path, out);
 }
 
-PointCloud ReadPcd(const std::string& path, const PcdReadOptions& options) {
-  const Fail fail(path);
-  const std::string bytes = detail::ReadFileBounded(path, options.max_bytes);
+namespace {
+
+// What the header says about the points.
+struct Header {
+  std::string frame;
+  std::vector<Field> fields;
+  std::size_t point_bytes = 0;           // bytes of one binary point
+  int ix[6] = {-1, -1, -1, -1, -1, -1};  // fields of x, y, z, normal_x, normal_y, normal_z
+  int n_normals = 0;
+  std::size_t n = 0;  // points
+  bool ascii = false;
+  std::size_t body = 0;  // offset of the first point in the file
+};
+
+// The FIELDS, SIZE, TYPE and COUNT lines into header->fields, point_bytes, ix and n_normals.
+void ParseFields(const std::vector<std::string>& names, const std::vector<std::string>& sizes,
+                 const std::vector<std::string>& types, const std::vector<std::string>& counts,
+                 const Fail& fail, Header* header) {
+  if (sizes.size() != names.size() || types.size() != names.size() ||
+      counts.size() != names.size()) {
+    fail(std::to_string(names.size()) + " FIELDS but " + std::to_string(sizes.size()) + " SIZE, " +
+         std::to_string(types.size()) + " TYPE and " + std::to_string(counts.size()) +
+         " COUNT entries (expected one each)");
+  }
+  std::vector<Field>& fields = header->fields;
+  fields.resize(names.size());
+  std::size_t& point_bytes = header->point_bytes;
+  int* ix = header->ix;
+  const char* wanted[6] = {"x", "y", "z", "normal_x", "normal_y", "normal_z"};
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    Field& f = fields[k];
+    f.name = names[k];
+    f.size = static_cast<int>(ParseInt(sizes[k], fail, "SIZE of " + f.name));
+    f.type = types[k].size() == 1 ? types[k][0] : '?';
+    f.count = static_cast<int>(ParseInt(counts[k], fail, "COUNT of " + f.name));
+    if ((f.type != 'F' && f.type != 'I' && f.type != 'U') || !ValidSize(f.type, f.size)) {
+      fail("field " + f.name + ": TYPE " + types[k] + " SIZE " + sizes[k] +
+           " (expected F 4|8, I or U 1|2|4|8)");
+    }
+    if (f.count < 1 || f.count > 4096) {
+      fail("field " + f.name + ": COUNT " + counts[k] + " (expected 1 to 4096)");
+    }
+    f.offset = point_bytes;
+    point_bytes += static_cast<std::size_t>(f.size) * static_cast<std::size_t>(f.count);
+    for (int c = 0; c < 6; ++c) {
+      if (f.name != wanted[c]) continue;
+      if (f.count != 1) fail("field " + f.name + " has COUNT " + counts[k] + " (expected 1)");
+      if (ix[c] >= 0) fail("field " + f.name + " appears twice");
+      ix[c] = static_cast<int>(k);
+    }
+  }
+  if (ix[0] < 0 || ix[1] < 0 || ix[2] < 0) fail("FIELDS lacks x, y or z");
+  header->n_normals = (ix[3] >= 0) + (ix[4] >= 0) + (ix[5] >= 0);
+  if (header->n_normals != 0 && header->n_normals != 3)
+    fail("FIELDS has only some of normal_x, normal_y, normal_z");
+}
+
+Header ReadHeader(const std::string& bytes, const Fail& fail, const std::string& default_frame) {
+  Header header;
   std::size_t pos = 0;
   int line_no = 0;
-  std::string frame = options.default_frame;
+  std::string& frame = header.frame;
+  frame = default_frame;
   // The next header line that is not a comment or blank.
   auto next_line = [&](const char* expected) -> std::string {
     for (;;) {
@@ -188,42 +245,7 @@ PointCloud ReadPcd(const std::string& path, const PcdReadOptions& options) {
   bool have_count = false;
   std::vector<std::string> counts = expect_key("COUNT", &have_count);
   if (!have_count) counts.assign(names.size(), "1");
-  if (sizes.size() != names.size() || types.size() != names.size() ||
-      counts.size() != names.size()) {
-    fail(std::to_string(names.size()) + " FIELDS but " + std::to_string(sizes.size()) + " SIZE, " +
-         std::to_string(types.size()) + " TYPE and " + std::to_string(counts.size()) +
-         " COUNT entries (expected one each)");
-  }
-  std::vector<Field> fields(names.size());
-  std::size_t point_bytes = 0;
-  int ix[6] = {-1, -1, -1, -1, -1, -1};
-  const char* wanted[6] = {"x", "y", "z", "normal_x", "normal_y", "normal_z"};
-  for (std::size_t k = 0; k < names.size(); ++k) {
-    Field& f = fields[k];
-    f.name = names[k];
-    f.size = static_cast<int>(ParseInt(sizes[k], fail, "SIZE of " + f.name));
-    f.type = types[k].size() == 1 ? types[k][0] : '?';
-    f.count = static_cast<int>(ParseInt(counts[k], fail, "COUNT of " + f.name));
-    if ((f.type != 'F' && f.type != 'I' && f.type != 'U') || !ValidSize(f.type, f.size)) {
-      fail("field " + f.name + ": TYPE " + types[k] + " SIZE " + sizes[k] +
-           " (expected F 4|8, I or U 1|2|4|8)");
-    }
-    if (f.count < 1 || f.count > 4096) {
-      fail("field " + f.name + ": COUNT " + counts[k] + " (expected 1 to 4096)");
-    }
-    f.offset = point_bytes;
-    point_bytes += static_cast<std::size_t>(f.size) * static_cast<std::size_t>(f.count);
-    for (int c = 0; c < 6; ++c) {
-      if (f.name != wanted[c]) continue;
-      if (f.count != 1) fail("field " + f.name + " has COUNT " + counts[k] + " (expected 1)");
-      if (ix[c] >= 0) fail("field " + f.name + " appears twice");
-      ix[c] = static_cast<int>(k);
-    }
-  }
-  if (ix[0] < 0 || ix[1] < 0 || ix[2] < 0) fail("FIELDS lacks x, y or z");
-  const int n_normals = (ix[3] >= 0) + (ix[4] >= 0) + (ix[5] >= 0);
-  if (n_normals != 0 && n_normals != 3)
-    fail("FIELDS has only some of normal_x, normal_y, normal_z");
+  ParseFields(names, sizes, types, counts, fail, &header);
 
   const std::vector<std::string> width = expect_key("WIDTH", nullptr);
   const std::vector<std::string> height = expect_key("HEIGHT", nullptr);
@@ -247,11 +269,27 @@ PointCloud ReadPcd(const std::string& path, const PcdReadOptions& options) {
     fail("DATA " + (data.empty() ? std::string() : data[0]) +
          " (expected ascii or binary; binary_compressed is not supported)");
   }
-  const bool ascii = data[0] == "ascii";
-  const auto n = static_cast<std::size_t>(n_points);
-  if (n > bytes.size() - pos) {
+  header.ascii = data[0] == "ascii";
+  header.n = static_cast<std::size_t>(n_points);
+  if (header.n > bytes.size() - pos) {
     fail("POINTS " + points_word[0] + " is more than the file can hold");
   }
+  header.body = pos;
+  return header;
+}
+
+}  // namespace
+
+PointCloud ReadPcd(const std::string& path, const PcdReadOptions& options) {
+  const Fail fail(path);
+  const std::string bytes = detail::ReadFileBounded(path, options.max_bytes);
+  const Header header = ReadHeader(bytes, fail, options.default_frame);
+  const std::vector<Field>& fields = header.fields;
+  const int* ix = header.ix;
+  const int n_normals = header.n_normals;
+  const std::size_t n = header.n;
+  const std::size_t point_bytes = header.point_bytes;
+  std::size_t pos = header.body;
 
   std::vector<Eigen::Vector3d> points;
   std::vector<Eigen::Vector3d> normals;
@@ -270,7 +308,7 @@ PointCloud ReadPcd(const std::string& path, const PcdReadOptions& options) {
       normals.push_back(nv.normalized());  // float32 holds a unit vector to 1e-7
     }
   };
-  if (ascii) {
+  if (header.ascii) {
     for (std::size_t i = 0; i < n; ++i) {
       std::size_t eol = bytes.find('\n', pos);
       if (eol == std::string::npos) eol = bytes.size();
@@ -312,7 +350,7 @@ PointCloud ReadPcd(const std::string& path, const PcdReadOptions& options) {
       take(i);
     }
   }
-  return PointCloud(frame, std::move(points), std::move(normals));
+  return PointCloud(header.frame, std::move(points), std::move(normals));
 }
 
 }  // namespace clever::perception
