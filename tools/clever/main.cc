@@ -72,9 +72,171 @@ runner::Tolerances ParseTolerances(const std::vector<std::string>& specs) {
   return tol;
 }
 
-}  // namespace
+// clever run
+struct RunArgs {
+  std::string file, out;
+  std::vector<std::string> sets;
+  bool quiet = false;
+  bool no_expect = false;
+  int plot = 0;  // 0: as the scenario's output.plot says; 1: --plot; -1: --no-plot.
+  cli::VideoCliOptions video;
+};
 
-int main(int argc, char** argv) {
+CLI::App* AddRunCommand(CLI::App* app, RunArgs* a) {
+  auto* run = app->add_subcommand("run", "run a scenario headless and write its outputs");
+  run->add_option("FILE", a->file, "scenario YAML file")->required();
+  run->add_option("--out", a->out, "output directory (default runs/<scenario>/)");
+  run->add_option("--set", a->sets, "override a scenario key: key.path=value (repeatable)");
+  run->add_flag("--quiet", a->quiet, "print only failures");
+  run->add_flag("--no-expect", a->no_expect,
+                "evaluate none of the scenario's expectations (the summary lists them as skipped)");
+  auto* plot_on = run->add_flag_callback(
+      "--plot", [a] { a->plot = 1; },
+      "draw the run's plots (tools/plot) into the output directory, whatever the scenario's "
+      "output.plot says");
+  run->add_flag_callback(
+         "--no-plot", [a] { a->plot = -1; }, "no plots, whatever output.plot says")
+      ->excludes(plot_on);
+  cli::AddVideoOptions(run, &a->video, /*for_run=*/true);
+  return run;
+}
+
+int RunScenario(const RunArgs& a) {
+  scenario::Scenario s = scenario::LoadScenario(a.file, a.sets);
+  runner::CheckExpectationMetrics(s);
+  const cli::ExpectationPlan plan = cli::PlanExpectations(a.file, a.sets, a.no_expect, &s);
+  const std::string out = a.out.empty() ? DefaultOutDir(s) : a.out;
+  runner::RunOptions opt;
+  opt.skipped_expectations = plan.skipped;
+  opt.skipped_reason = plan.reason;
+  opt.out_dir = out;
+  opt.quiet = a.quiet;
+  const cli::RecordingPtr recording = cli::AttachRecording(a.video, s, &opt);
+  cli::ProgressLine progress(!a.quiet);
+  opt.on_progress = [&progress](double t_s, double duration_s) {
+    progress.Update(t_s, duration_s);
+  };
+  const runner::RunResult r = runner::Run(s, opt);
+  progress.Clear();
+  if (!a.quiet || !r.passed) cli::PrintRunResult(s, r, plan, out, std::cout);
+  int code = r.passed ? kExitOk : kExitFailed;
+  if (recording) code = cli::ReportRecording(*recording, r, a.quiet, code);
+  const bool plot = a.plot == 0 ? s.output.plot : a.plot > 0;
+  if (plot && fs::exists(fs::path(out) / "trajectory.csv")) {
+    try {
+      const std::string written = cli::PlotRun(out);
+      if (!a.quiet) std::cout << "  plots: " << written << " (and .svg)\n";
+    } catch (const std::exception& e) {
+      std::cerr << "error: plots: " << e.what() << "\n";
+      code = kExitFailed;
+    }
+  }
+  if (!a.quiet || code != kExitOk) cli::PrintVerdict(code, std::cout);
+  return code;
+}
+
+// clever validate
+struct ValidateArgs {
+  std::string file;
+  std::vector<std::string> sets;
+};
+
+CLI::App* AddValidateCommand(CLI::App* app, ValidateArgs* a) {
+  auto* validate =
+      app->add_subcommand("validate", "check a scenario file and its model without running it");
+  validate->add_option("FILE", a->file, "scenario YAML file")->required();
+  validate->add_option("--set", a->sets, "override a scenario key: key.path=value (repeatable)");
+  return validate;
+}
+
+int ValidateScenario(const ValidateArgs& a) {
+  const scenario::Scenario s = scenario::LoadScenario(a.file, a.sets);
+  runner::CheckExpectationMetrics(s);
+  // Loading the model resolves every name the runner needs.
+  runner::RunOptions opt;
+  opt.write_outputs = false;
+  scenario::Scenario probe = s;
+  probe.duration_s = s.timestep_s;  // one step: builds every component without running the scenario
+  probe.expect.clear();
+  runner::Run(probe, opt);
+  std::cout << a.file << ": ok (scenario " << s.name << ", model " << s.model_path << ")\n";
+  return kExitOk;
+}
+
+// clever check
+struct CheckArgs {
+  std::string file, golden, out;
+  std::vector<std::string> tols, sets;
+  bool update = false;
+};
+
+CLI::App* AddCheckCommand(CLI::App* app, CheckArgs* a) {
+  auto* check = app->add_subcommand(
+      "check", "rerun a scenario and compare its trajectory with a golden file");
+  check->add_option("FILE", a->file, "scenario YAML file")->required();
+  check->add_option("--golden", a->golden, "golden trajectory CSV")->required();
+  check->add_option(
+      "--tol", a->tols,
+      "absolute tolerance: NUMBER for all columns, or COLUMN=NUMBER (repeatable); default 1e-6");
+  check->add_option("--set", a->sets, "override a scenario key: key.path=value (repeatable)");
+  check->add_option("--out", a->out,
+                    "output directory of the rerun (default runs/<scenario>-check/)");
+  check->add_flag(
+      "--update", a->update,
+      "write the rerun's trajectory as the new golden file, after showing what changed");
+  return check;
+}
+
+// --update: shows what changed against the old golden file, then replaces it with `traj`.
+int UpdateGolden(const CheckArgs& a, const runner::GoldenComparison& c, const std::string& traj) {
+  std::cout << "changes against the old golden file (largest |diff| per column):\n";
+  if (c.changes.empty() && c.messages.empty())
+    std::cout << "  none: the trajectories are identical\n";
+  for (const auto& ch : c.changes) {
+    std::cout << "  " << ch.column << ": " << FormatNumber(ch.max_abs_diff) << " at t = " << ch.at_t
+              << " s\n";
+  }
+  fs::create_directories(
+      fs::path(a.golden).parent_path().empty() ? fs::path(".") : fs::path(a.golden).parent_path());
+  fs::copy_file(traj, a.golden, fs::copy_options::overwrite_existing);
+  std::cout << "golden file " << a.golden << " updated\n";
+  return kExitOk;
+}
+
+int CheckScenario(const CheckArgs& a) {
+  const runner::Tolerances tol = ParseTolerances(a.tols);
+  const runner::CsvTable golden =
+      a.update && !fs::exists(a.golden) ? runner::CsvTable{} : runner::ReadCsv(a.golden);
+  const scenario::Scenario s = scenario::LoadScenario(a.file, a.sets);
+  runner::CheckExpectationMetrics(s);
+  const std::string out = a.out.empty() ? DefaultOutDir(s) + "-check" : a.out;
+  runner::RunOptions opt;
+  opt.out_dir = out;
+  const runner::RunResult r = runner::Run(s, opt);
+  if (!r.complete) {
+    cli::PrintRunResult(s, r, {}, out, std::cout);
+    cli::PrintVerdict(kExitFailed, std::cout);
+    return kExitFailed;
+  }
+  const std::string traj = (fs::path(out) / "trajectory.csv").string();
+  const runner::CsvTable run_table = runner::ReadCsv(traj);
+  const runner::GoldenComparison c = runner::CompareTrajectories(golden, run_table, tol);
+  for (const auto& m : c.messages) std::cout << "  " << m << "\n";
+  if (a.update) return UpdateGolden(a, c, traj);
+  if (c.equal_within_tolerance) {
+    std::cout << s.name << ": trajectory matches " << a.golden << " (" << run_table.rows.size()
+              << " rows)\nPASSED\n";
+    return kExitOk;
+  }
+  std::cout << s.name << ": trajectory diverges from " << a.golden << "\n";
+  if (!c.first_divergence.empty())
+    std::cout << "  first divergence: " << c.first_divergence << "\n";
+  std::cout << "FAILED\n";
+  return kExitFailed;
+}
+
+// Parses the command line and runs the chosen command; main() turns what it throws into exit codes.
+int Main(int argc, char** argv) {
   CLI::App app{
       "clever: simulation testbed for tactile human-robot interaction with the mobile manipulator "
       "Clever"};
@@ -82,59 +244,18 @@ int main(int argc, char** argv) {
   bool show_version = false;
   app.add_flag("--version", show_version, "print the version and exit");
 
-  // run
-  auto* run = app.add_subcommand("run", "run a scenario headless and write its outputs");
-  std::string run_file, run_out;
-  std::vector<std::string> run_sets;
-  bool run_quiet = false;
-  run->add_option("FILE", run_file, "scenario YAML file")->required();
-  run->add_option("--out", run_out, "output directory (default runs/<scenario>/)");
-  run->add_option("--set", run_sets, "override a scenario key: key.path=value (repeatable)");
-  run->add_flag("--quiet", run_quiet, "print only failures");
-  bool run_no_expect = false;
-  run->add_flag("--no-expect", run_no_expect,
-                "evaluate none of the scenario's expectations (the summary lists them as skipped)");
-  // 0: as the scenario's output.plot says; 1: --plot; -1: --no-plot.
-  int run_plot = 0;
-  auto* plot_on = run->add_flag_callback(
-      "--plot", [&run_plot] { run_plot = 1; },
-      "draw the run's plots (tools/plot) into the output directory, whatever the scenario's "
-      "output.plot says");
-  run->add_flag_callback(
-         "--no-plot", [&run_plot] { run_plot = -1; }, "no plots, whatever output.plot says")
-      ->excludes(plot_on);
-  cli::VideoCliOptions run_video;
-  cli::AddVideoOptions(run, &run_video, /*for_run=*/true);
+  RunArgs run_args;
+  auto* run = AddRunCommand(&app, &run_args);
 
   // render
   cli::RenderCliOptions render_opts;
   auto* render_cmd = cli::AddRenderCommand(&app, &render_opts);
 
-  // validate
-  auto* validate =
-      app.add_subcommand("validate", "check a scenario file and its model without running it");
-  std::string val_file;
-  std::vector<std::string> val_sets;
-  validate->add_option("FILE", val_file, "scenario YAML file")->required();
-  validate->add_option("--set", val_sets, "override a scenario key: key.path=value (repeatable)");
+  ValidateArgs validate_args;
+  auto* validate = AddValidateCommand(&app, &validate_args);
 
-  // check
-  auto* check =
-      app.add_subcommand("check", "rerun a scenario and compare its trajectory with a golden file");
-  std::string chk_file, chk_golden, chk_out;
-  std::vector<std::string> chk_tols, chk_sets;
-  bool chk_update = false;
-  check->add_option("FILE", chk_file, "scenario YAML file")->required();
-  check->add_option("--golden", chk_golden, "golden trajectory CSV")->required();
-  check->add_option(
-      "--tol", chk_tols,
-      "absolute tolerance: NUMBER for all columns, or COLUMN=NUMBER (repeatable); default 1e-6");
-  check->add_option("--set", chk_sets, "override a scenario key: key.path=value (repeatable)");
-  check->add_option("--out", chk_out,
-                    "output directory of the rerun (default runs/<scenario>-check/)");
-  check->add_flag(
-      "--update", chk_update,
-      "write the rerun's trajectory as the new golden file, after showing what changed");
+  CheckArgs check_args;
+  auto* check = AddCheckCommand(&app, &check_args);
 
   // sweep, sweep collect (tools/clever/sweep_command.cc)
   const auto sweep_cmd = cli::AddSweepCommand(app);
@@ -174,119 +295,33 @@ int main(int argc, char** argv) {
     return kExitOk;
   }
 
-  try {
-    if (*run) {
-      scenario::Scenario s = scenario::LoadScenario(run_file, run_sets);
-      runner::CheckExpectationMetrics(s);
-      const cli::ExpectationPlan plan =
-          cli::PlanExpectations(run_file, run_sets, run_no_expect, &s);
-      const std::string out = run_out.empty() ? DefaultOutDir(s) : run_out;
-      runner::RunOptions opt;
-      opt.skipped_expectations = plan.skipped;
-      opt.skipped_reason = plan.reason;
-      opt.out_dir = out;
-      opt.quiet = run_quiet;
-      const cli::RecordingPtr recording = cli::AttachRecording(run_video, s, &opt);
-      cli::ProgressLine progress(!run_quiet);
-      opt.on_progress = [&progress](double t_s, double duration_s) {
-        progress.Update(t_s, duration_s);
-      };
-      const runner::RunResult r = runner::Run(s, opt);
-      progress.Clear();
-      if (!run_quiet || !r.passed) cli::PrintRunResult(s, r, plan, out, std::cout);
-      int code = r.passed ? kExitOk : kExitFailed;
-      if (recording) code = cli::ReportRecording(*recording, r, run_quiet, code);
-      const bool plot = run_plot == 0 ? s.output.plot : run_plot > 0;
-      if (plot && fs::exists(fs::path(out) / "trajectory.csv")) {
-        try {
-          const std::string written = cli::PlotRun(out);
-          if (!run_quiet) std::cout << "  plots: " << written << " (and .svg)\n";
-        } catch (const std::exception& e) {
-          std::cerr << "error: plots: " << e.what() << "\n";
-          code = kExitFailed;
-        }
-      }
-      if (!run_quiet || code != kExitOk) cli::PrintVerdict(code, std::cout);
-      return code;
-    }
-    if (*render_cmd) {
-      return cli::RunRenderCommand(render_opts);
-    }
-    if (*validate) {
-      const scenario::Scenario s = scenario::LoadScenario(val_file, val_sets);
-      runner::CheckExpectationMetrics(s);
-      // Loading the model resolves every name the runner needs.
-      runner::RunOptions opt;
-      opt.write_outputs = false;
-      scenario::Scenario probe = s;
-      probe.duration_s =
-          s.timestep_s;  // one step: builds every component without running the scenario
-      probe.expect.clear();
-      runner::Run(probe, opt);
-      std::cout << val_file << ": ok (scenario " << s.name << ", model " << s.model_path << ")\n";
-      return kExitOk;
-    }
-    if (*check) {
-      const runner::Tolerances tol = ParseTolerances(chk_tols);
-      const runner::CsvTable golden =
-          chk_update && !fs::exists(chk_golden) ? runner::CsvTable{} : runner::ReadCsv(chk_golden);
-      const scenario::Scenario s = scenario::LoadScenario(chk_file, chk_sets);
-      runner::CheckExpectationMetrics(s);
-      const std::string out = chk_out.empty() ? DefaultOutDir(s) + "-check" : chk_out;
-      runner::RunOptions opt;
-      opt.out_dir = out;
-      const runner::RunResult r = runner::Run(s, opt);
-      if (!r.complete) {
-        cli::PrintRunResult(s, r, {}, out, std::cout);
-        cli::PrintVerdict(kExitFailed, std::cout);
-        return kExitFailed;
-      }
-      const std::string traj = (fs::path(out) / "trajectory.csv").string();
-      const runner::CsvTable run_table = runner::ReadCsv(traj);
-      const runner::GoldenComparison c = runner::CompareTrajectories(golden, run_table, tol);
-      for (const auto& m : c.messages) std::cout << "  " << m << "\n";
-      if (chk_update) {
-        std::cout << "changes against the old golden file (largest |diff| per column):\n";
-        if (c.changes.empty() && c.messages.empty())
-          std::cout << "  none: the trajectories are identical\n";
-        for (const auto& ch : c.changes) {
-          std::cout << "  " << ch.column << ": " << FormatNumber(ch.max_abs_diff)
-                    << " at t = " << ch.at_t << " s\n";
-        }
-        fs::create_directories(fs::path(chk_golden).parent_path().empty()
-                                   ? fs::path(".")
-                                   : fs::path(chk_golden).parent_path());
-        fs::copy_file(traj, chk_golden, fs::copy_options::overwrite_existing);
-        std::cout << "golden file " << chk_golden << " updated\n";
-        return kExitOk;
-      }
-      if (c.equal_within_tolerance) {
-        std::cout << s.name << ": trajectory matches " << chk_golden << " ("
-                  << run_table.rows.size() << " rows)\nPASSED\n";
-        return kExitOk;
-      }
-      std::cout << s.name << ": trajectory diverges from " << chk_golden << "\n";
-      if (!c.first_divergence.empty())
-        std::cout << "  first divergence: " << c.first_divergence << "\n";
-      std::cout << "FAILED\n";
-      return kExitFailed;
-    }
-    if (sweep_cmd->selected()) return cli::RunSweepCommand(*sweep_cmd);
-    if (*kappa_cmd) return cli::RunKappaMap(kappa_opts);
-    if (*manip_cmd) return cli::RunManipulability(manip_opts);
-    for (const cli::Command& c : perception_cmds) {
-      if (c.app->parsed()) return c.run();
-    }
-    if (*schema) {
-      std::cout << scenario::ScenarioSchemaMarkdown();
-      return kExitOk;
-    }
-    if (*metrics_cmd) {
-      std::cout << runner::MetricsMarkdown();
-      return kExitOk;
-    }
-    std::cout << app.help();
+  if (*run) return RunScenario(run_args);
+  if (*render_cmd) return cli::RunRenderCommand(render_opts);
+  if (*validate) return ValidateScenario(validate_args);
+  if (*check) return CheckScenario(check_args);
+  if (sweep_cmd->selected()) return cli::RunSweepCommand(*sweep_cmd);
+  if (*kappa_cmd) return cli::RunKappaMap(kappa_opts);
+  if (*manip_cmd) return cli::RunManipulability(manip_opts);
+  for (const cli::Command& c : perception_cmds) {
+    if (c.app->parsed()) return c.run();
+  }
+  if (*schema) {
+    std::cout << scenario::ScenarioSchemaMarkdown();
     return kExitOk;
+  }
+  if (*metrics_cmd) {
+    std::cout << runner::MetricsMarkdown();
+    return kExitOk;
+  }
+  std::cout << app.help();
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Main(argc, argv);
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
