@@ -29,7 +29,7 @@ class MobileManipulator {
   /// `sim` provides the arm's forward kinematics (as joint encoders would); it is not stepped here.
   MobileManipulator(const scenario::Scenario& s, const sim::CleverSim& sim,
                     const sim::ArmVector& q_home);
-  ControlOutput Initial() const;
+  [[nodiscard]] ControlOutput Initial() const;
   ControlOutput Step(const ControlInput& in);
   /// A control tick while a skill has the arm: only the user wrench is estimated; the
   /// controllers' state (tool goal, IK) stays as it was and the platform command is zero. The skill
@@ -42,7 +42,7 @@ class MobileManipulator {
   void SampleFt(const Pose2& p_W, const Wrench& ft_S);
   /// The payload model the user wrench is compensated with (calibration.source: the MJCF's for
   /// ideal, zero for none and for skill until the calibration succeeds).
-  const calibration::PayloadParams& payload() const { return payload_; }
+  [[nodiscard]] const calibration::PayloadParams& payload() const { return payload_; }
   void SetPayload(const calibration::PayloadParams& payload) { payload_ = payload; }
   /// After a skill let go of the arm at `q_rad`: guidance and shunting continue from
   /// the tool where it is now (hold keeps its own posture).
@@ -56,8 +56,8 @@ class MobileManipulator {
     Eigen::Matrix3d R_PS;     ///< sensor orientation in P
     Eigen::Vector3d p_S_tcp;  ///< TCP in S
   };
-  FtSample MakeFtSample(const Pose2& p_W, const Wrench& ft_S) const;
-  Wrench EstimateUserWrench_P(const FtSample& sample) const;
+  [[nodiscard]] FtSample MakeFtSample(const Pose2& p_W, const Wrench& ft_S) const;
+  [[nodiscard]] Wrench EstimateUserWrench_P(const FtSample& sample) const;
   /// The user wrench of this control tick: the period mean of SampleFt's, or the reading's own.
   Wrench UserWrenchOfPeriod_P(const ControlInput& in);
   void StepHold(const ControlInput& in, ControlOutput& out) const;
