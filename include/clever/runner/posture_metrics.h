@@ -9,8 +9,8 @@ namespace clever::runner {
 class MaxDeviationFromFirst {
  public:
   void Add(double x);
-  bool started() const { return started_; }
-  double value() const { return max_abs_deviation_; }
+  [[nodiscard]] bool started() const { return started_; }
+  [[nodiscard]] double value() const { return max_abs_deviation_; }
 
  private:
   bool started_ = false;
@@ -24,7 +24,7 @@ class MaxDeviationFromFirst {
 class SignChangeCounter {
  public:
   void Add(double x);
-  long count() const { return count_; }
+  [[nodiscard]] long count() const { return count_; }
 
  private:
   int last_sign_ = 0;  // of the last non-zero sample; 0 before any
