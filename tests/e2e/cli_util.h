@@ -12,9 +12,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace clever::test {
 
@@ -73,6 +75,27 @@ class TempDirTest : public ::testing::Test {
  private:
   std::string prefix_;
 };
+
+/// The columns of a trajectory.csv (or any CSV of numbers with a header row) by name.
+inline std::map<std::string, std::vector<double>> ReadColumns(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  {
+    std::stringstream header(line);
+    std::string name;
+    while (std::getline(header, name, ',')) names.push_back(name);
+  }
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (std::size_t i = 0; i < names.size() && std::getline(row, cell, ','); ++i)
+      cols[names[i]].push_back(std::stod(cell));
+  }
+  return cols;
+}
 
 /// The directory `<tmp>/<prefix><pid>`, created; the caller removes it. For runs that several tests
 /// share (made in SetUpTestSuite, removed in TearDownTestSuite).

@@ -4,10 +4,8 @@
 // it anticipates the platform's motion, since it otherwise lags it by one period.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -16,6 +14,7 @@
 namespace {
 
 using ::clever::test::kSourceDir;
+using ::clever::test::ReadColumns;
 using ::clever::test::RunClever;
 
 class Compensation : public ::clever::test::TempDirTest {
@@ -31,28 +30,16 @@ class Compensation : public ::clever::test::TempDirTest {
                              " --set control.compensation=" +
                              mode);
     EXPECT_EQ(r.exit_code, 0) << r.output;
-    std::ifstream in(Out(mode + "/trajectory.csv"));
-    std::string line;
-    std::getline(in, line);
-    std::map<std::string, std::size_t> column;
-    {
-      std::stringstream header(line);
-      std::string name;
-      for (std::size_t i = 0; std::getline(header, name, ','); ++i) column[name] = i;
-    }
+    const auto c = ReadColumns(Out(mode + "/trajectory.csv"));
+    const std::vector<double>& t = c.at("t");
     double sum_m2 = 0.0;
-    int rows = 0;
-    while (std::getline(in, line)) {
-      std::vector<double> v;
-      std::stringstream row(line);
-      std::string cell;
-      while (std::getline(row, cell, ',')) v.push_back(std::stod(cell));
-      const double dx = v[column.at("tcp_x")] - v[column.at("tcp_goal_x")];
-      const double dy = v[column.at("tcp_y")] - v[column.at("tcp_goal_y")];
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const double dx = c.at("tcp_x")[i] - c.at("tcp_goal_x")[i];
+      const double dy = c.at("tcp_y")[i] - c.at("tcp_goal_y")[i];
       sum_m2 += dx * dx + dy * dy;
-      ++rows;
     }
-    EXPECT_GT(rows, 100);
+    EXPECT_GT(t.size(), 100u);
+    const int rows = static_cast<int>(t.size());
     return std::sqrt(sum_m2 / std::max(rows, 1));
   }
 };

@@ -18,6 +18,7 @@
 namespace {
 
 using ::clever::test::kSourceDir;
+using ::clever::test::ReadColumns;
 using ::clever::test::ReadFile;
 using ::clever::test::RunClever;
 
@@ -25,27 +26,6 @@ class StandingStill : public ::clever::test::TempDirTest {
  protected:
   StandingStill() : TempDirTest("clever_standing_still_") {}
 };
-
-// The columns of a trajectory.csv by name.
-std::map<std::string, std::vector<double>> ReadColumns(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  {
-    std::stringstream header(line);
-    std::string name;
-    while (std::getline(header, name, ',')) names.push_back(name);
-  }
-  std::map<std::string, std::vector<double>> cols;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::string cell;
-    for (std::size_t i = 0; i < names.size() && std::getline(row, cell, ','); ++i)
-      cols[names[i]].push_back(std::stod(cell));
-  }
-  return cols;
-}
 
 // Largest distance of the point (x, y, z) from where it is in the first row.
 double MaxDisplacement_m(const std::map<std::string, std::vector<double>>& c,
