@@ -24,14 +24,19 @@
 
   <include file="robot/clever_robot.xml"/>
 
-  <!-- home: platform at rest on the floor (base z = settled wheel/caster penetration), arm in the preferred
+  <!-- home: platform at rest on the floor (base z and pitch: the rest state `clever settle models/clever.xml`
+       prints; the sprung casters let it sink 0.16 mm and pitch 0.17 mrad), arm in the preferred
        posture (see models/README.md): TCP about 0.85 m ahead of P at 0.95 m height, gripper horizontal
        pointing along +x of P, elbow bent about 95 deg, wrist pitched -30 deg, gripper half open.
        qpos: base_free(x y z qw qx qy qz) wheel_l wheel_r j1..j7 finger_l finger_r pan tilt
        ctrl: wheel_l wheel_r a1..a7 gripper pan tilt -->
   <keyframe>
     <key name="home"
-         qpos="0 0 -0.00007 1 0 0 0  0 0  0 0.45 0 1.65 0 -0.5292037 0  0.025 0.025  0 0.38"
+         qpos="0 0 -0.0001588937 0.9999999964 0.0000000001 0.0000851406 0
+               0 0
+               0 0.45 0 1.65 0 -0.5292037 0
+               0.025 0.025
+               0 0.38"
          ctrl="0 0  0 0.45 0 1.65 0 -0.5292037 0  0.025  0 0.38"/>
   </keyframe>
 </mujoco>

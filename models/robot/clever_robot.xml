@@ -36,10 +36,12 @@
       <default class="clever_visual">
         <geom contype="0" conaffinity="0" mass="0"/>
       </default>
-      <!-- Free casters: frictionless. priority 1 makes this geom's condim/friction win over the floor's
-           (condim="1" alone lost to the floor's parameters, see MUJOCO_NOTES.md). -->
+      <!-- Free casters: frictionless. priority 1 makes this geom's condim/friction/solref win over the
+           floor's (condim="1" alone lost to the floor's parameters, see MUJOCO_NOTES.md). Sprung: their
+           contacts are softer (time constant 0.05 s against the default 0.02 s), as a caster on a spring
+           is, so the drive wheels carry most of the weight (models/README.md, "Support"). -->
       <default class="clever_caster">
-        <geom type="sphere" size="0.04" priority="1" condim="1" friction="0 0 0" mass="0.5"
+        <geom type="sphere" size="0.04" priority="1" condim="1" friction="0 0 0" solref="0.05 1" mass="0.5"
               material="clever_caster"/>
       </default>
       <default class="clever_wheel">

@@ -73,12 +73,17 @@
              active="false"/>
   </equality>
 
-  <!-- home: robot as in models/clever.xml, gripper half open around the workpiece, which rests on the stand.
+  <!-- home: robot as in models/clever.xml, gripper half open around the workpiece, which rests on the stand
+       (the rest state `clever settle models/scenes/grasp_workpiece.xml` prints).
        qpos: base_free(7) wheels(2) j1..j7 fingers(2) pan tilt, workpiece_free(7) -->
   <keyframe>
     <key name="home"
-         qpos="0 0 -0.00007 1 0 0 0  0 0  0 0.45 0 1.65 0 -0.5292037 0  0.025 0.025  0 0.38
-               0.859 0 0.93549 1 0 0 0"
+         qpos="0 0 -0.0001588937 0.9999999964 0.0000000001 0.0000851406 0
+               0 0
+               0 0.45 0 1.65 0 -0.5292037 0
+               0.025 0.025
+               0 0.38
+               0.8590654619 0.0000964445 0.9352850035 0.9999995274 -0.0008044121 0.0005459849 0.0000001086"
          ctrl="0 0  0 0.45 0 1.65 0 -0.5292037 0  0.025  0 0.38"/>
   </keyframe>
 </mujoco>

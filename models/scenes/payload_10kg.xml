@@ -19,10 +19,10 @@
   tests/sim/calibration_skill_sim_test.cc).
   The keyframe is the rest state of the robot held at its home (the gripper pointing down, see the keyframe)
   with the payload (servos with their gravity and load feed-forward, fingers at 0.04 m): the platform sunk
-  79 um and pitched 62 urad on its wheels and casters, the payload 13 um lower on its soft connects than the
-  anchors. Found by holding that state for 5 s from the unsettled one (CleverSim::Reset carrying the held
-  block to the posture) and copying qpos; started unsettled, the F/T sensor read 1.6 N and 0.61 N m off its
-  rest value and rang for 0.1 s. tests/sim/start_at_rest_test.cc checks that the reading at t = 0 is the
+  0.17 mm and pitched 0.35 mrad on its wheels and sprung casters, the payload on its soft connects a few um
+  off the anchors. Printed by `clever settle models/scenes/payload_10kg.xml --payload payload_10kg` (3 s
+  held from the keyframe, CleverSim::Reset carrying the held block to the posture); started unsettled, the
+  F/T sensor read 1.6 N and 0.61 N m off its rest value and rang for 0.1 s. tests/sim/start_at_rest_test.cc checks that the reading at t = 0 is the
   rest reading.
 -->
 <mujoco model="payload_10kg">
@@ -78,10 +78,12 @@
        qpos: base_free(7) wheels(2) j1..j7 fingers(2) pan tilt, payload_10kg_free(7) -->
   <keyframe>
     <key name="home"
-         qpos="0 0 -0.0000792358 0.9999999995 0.0000000858 0.0000309302 0  0 0
-               0.0000000001 0.5000000101 -0.0000000082 1.4000000252 -0.0000000430 1.2415927209 0.0000000000
-               0.04 0.04  0 0.38
-               0.6239690793 -0.0000001350 0.7334158261 -0.0002355061 -0.0000000133 0.9999999251 0.0003070933"
+         qpos="0 0 -0.0001660661 0.9999999847 0.0000001203 0.0001750853 -0.0000000001
+               0 0
+               0.0000000001 0.5000000101 -0.0000000082 1.4000000252 -0.000000043 1.241592721 0
+               0.04 0.04
+               0 0.38
+               0.6241804889 -0.0000001846 0.7331490733 -0.0003795686 0.0000000014 0.9999998808 0.0003070814"
          ctrl="0 0  0 0.5 0 1.4 0 1.2415926536 0  0.04  0 0.38"/>
   </keyframe>
 </mujoco>

@@ -14,7 +14,8 @@
   True mass and centre of gravity for tests: CleverSim::DistalMass("payload_1kg") (body_mass, body_ipos).
   qpos: robot (20, as models/clever.xml but fingers at 0.02 m on the payload's faces) + payload_1kg_free (7)
   = 27. The keyframe places the payload where the connects hold it at home (no start-up jump; checked by
-  tests/sim/calibration_skill_sim_test.cc).
+  tests/sim/calibration_skill_sim_test.cc): the rest state `clever settle models/scenes/payload_1kg.xml
+  --payload payload_1kg` prints.
 -->
 <mujoco model="payload_1kg">
   <option timestep="0.001"/>
@@ -66,8 +67,12 @@
        qpos: base_free(7) wheels(2) j1..j7 fingers(2) pan tilt, payload_1kg_free(7) -->
   <keyframe>
     <key name="home"
-         qpos="0 0 -0.00007 1 0 0 0  0 0  0 0.45 0 1.65 0 -0.5292037 0  0.02 0.02  0 0.38
-               0.8537781 0 0.9554522 0.7071068 0 0.7071068 0"
+         qpos="0 0 -0.0001596194 0.9999999952 -0.0000000146 0.0000983331 -0.0000000001
+               0 0
+               0 0.4500000006 -0.0000000004 1.6500000014 -0.0000000023 -0.5292036963 -0.0000000079
+               0.02 0.02
+               0 0.38
+               0.8539754717 -0.0000013547 0.955186828 0.7069027588 -0.000037908 0.7073107371 0.0000965888"
          ctrl="0 0  0 0.45 0 1.65 0 -0.5292037 0  0.02  0 0.38"/>
   </keyframe>
 </mujoco>

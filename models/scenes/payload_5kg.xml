@@ -14,7 +14,8 @@
   True mass and centre of gravity for tests: CleverSim::DistalMass("payload_5kg") (body_mass, body_ipos).
   qpos: robot (20, as models/clever.xml but fingers at 0.025 m on the payload's faces) + payload_5kg_free (7)
   = 27. The keyframe places the payload where the connects hold it at home (no start-up jump; checked by
-  tests/sim/calibration_skill_sim_test.cc).
+  tests/sim/calibration_skill_sim_test.cc): the rest state `clever settle models/scenes/payload_5kg.xml
+  --payload payload_5kg` prints.
 -->
 <mujoco model="payload_5kg">
   <option timestep="0.001"/>
@@ -66,8 +67,12 @@
        qpos: base_free(7) wheels(2) j1..j7 fingers(2) pan tilt, payload_5kg_free(7) -->
   <keyframe>
     <key name="home"
-         qpos="0 0 -0.00007 1 0 0 0  0 0  0 0.45 0 1.65 0 -0.5292037 0  0.025 0.025  0 0.38
-               0.8537781 0 0.9554522 0.7071068 0 0.7071068 0"
+         qpos="0 0 -0.0001622638 0.9999999887 -0.0000000366 0.000150116 -0.0000000004
+               0 0
+               0 0.4500000091 -0.0000000018 1.6500000228 -0.0000000097 -0.5292036392 -0.0000000336
+               0.025 0.025
+               0 0.38
+               0.8540784196 -0.00000202 0.9550924418 0.7068090951 -0.0000514252 0.7074043262 0.0001400922"
          ctrl="0 0  0 0.45 0 1.65 0 -0.5292037 0  0.025  0 0.38"/>
   </keyframe>
 </mujoco>

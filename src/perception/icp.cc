@@ -237,6 +237,19 @@ bool Icp::SolvePointToPlane(const KdTree& scene, const PointCloud& model, std::s
   return X_SM->R.allFinite() && X_SM->p.allFinite();
 }
 
+double Icp::SurfaceMse(const KdTree& scene, const PointCloud& model, const Transform& X_SM,
+                       std::size_t kept) const {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < kept; ++i) {
+    const Match& match = matches_[i];
+    const Eigen::Vector3d q_S = X_SM * model.points()[match.model];
+    const double r =
+        scene.normal(match.scene).cast<double>().dot(q_S - scene.point(match.scene).cast<double>());
+    sum += r * r;
+  }
+  return sum / static_cast<double>(kept);
+}
+
 IcpResult Icp::Align(const KdTree& scene, const PointCloud& model, const Transform& X_SM_init) {
   IcpResult result;
   result.X_SM = X_SM_init;
@@ -282,6 +295,7 @@ IcpResult Icp::Align(const KdTree& scene, const PointCloud& model, const Transfo
     for (std::size_t i = 0; i < kept; ++i) sum_d2 += matches_[i].dist2_m2;
     const double mse = sum_d2 / static_cast<double>(kept);
     result.mse_m2 = mse;
+    result.surface_mse_m2 = scene.has_normals() ? SurfaceMse(scene, model, X_SM, kept) : -1.0;
     if (k > params_.coarse_iterations) {
       const PoseError step = ComputePoseError(X_SM, X_SM_prev);
       const bool still = step.translation_m < params_.translation_tolerance_m &&

@@ -2,16 +2,20 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "clever/core/error.h"
 
 namespace clever::perception {
 
 void RecognitionParams::Validate() const {
-  if (!(std::isfinite(max_mse_m2) && max_mse_m2 > 0.0)) {
-    std::ostringstream msg;
-    msg << "recognition: max_mse_m2 = " << max_mse_m2 << " (expected > 0)";
-    throw InputError(msg.str());
+  for (const auto& [name, value] :
+       {std::pair{"max_mse_m2", max_mse_m2}, std::pair{"max_surface_mse_m2", max_surface_mse_m2}}) {
+    if (!(std::isfinite(value) && value > 0.0)) {
+      std::ostringstream msg;
+      msg << "recognition: " << name << " = " << value << " (expected > 0)";
+      throw InputError(msg.str());
+    }
   }
   if (!(min_inlier_fraction >= 0.0 && min_inlier_fraction <= 1.0)) {
     std::ostringstream msg;
@@ -26,6 +30,8 @@ const char* ToString(RecognitionStatus status) {
       return "recognised";
     case RecognitionStatus::kMseAboveThreshold:
       return "mse_above_threshold";
+    case RecognitionStatus::kSurfaceMseAboveThreshold:
+      return "surface_mse_above_threshold";
     case RecognitionStatus::kTooFewInliers:
       return "too_few_inliers";
     case RecognitionStatus::kAlignmentFailed:
@@ -43,6 +49,8 @@ Recognition Recognise(const IcpResult& icp, const RecognitionParams& params) {
     r.status = RecognitionStatus::kTooFewInliers;
   } else if (icp.mse_m2 > params.max_mse_m2) {
     r.status = RecognitionStatus::kMseAboveThreshold;
+  } else if (icp.surface_mse_m2 > params.max_surface_mse_m2) {  // -1 without scene normals
+    r.status = RecognitionStatus::kSurfaceMseAboveThreshold;
   } else {
     r.status = RecognitionStatus::kRecognised;
   }

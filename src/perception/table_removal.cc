@@ -7,7 +7,12 @@ namespace clever::perception {
 TableRemoval RemoveTablePlane(const PointCloud& cloud, const TableRemovalParams& params, Rng& rng) {
   TableRemoval out;
   out.foreground = cloud;
-  const PlaneSegmentation seg = SegmentPlane(cloud, params.plane, rng);
+  // Only level hypotheses (one point each, normal z): the plane of most points may be an
+  // object's face, or lean through the table and the foot of one.
+  PlaneSegmentationParams level_only = params.plane;
+  level_only.axis = Eigen::Vector3d::UnitZ();
+  level_only.max_axis_angle_rad = 0.0;
+  const PlaneSegmentation seg = SegmentPlane(cloud, level_only, rng);
   if (!seg.found) return out;
   const bool level = std::abs(seg.plane.n.z()) >= std::cos(params.max_tilt_rad);
   const bool big = static_cast<double>(seg.inliers.size()) >=

@@ -39,6 +39,8 @@ CleverSim::CleverSim(const std::string& model_path, double timestep_s)
   wheel_left_act_ = RequireId(m, mjOBJ_ACTUATOR, "wheel_left_vel", f);
   wheel_right_act_ = RequireId(m, mjOBJ_ACTUATOR, "wheel_right_vel", f);
   gripper_act_ = RequireId(m, mjOBJ_ACTUATOR, "gripper_act", f);
+  head_dof_adr_ = {m->jnt_dofadr[RequireId(m, mjOBJ_JOINT, "pan", f)],
+                   m->jnt_dofadr[RequireId(m, mjOBJ_JOINT, "tilt", f)]};
   const int finger_left = RequireId(m, mjOBJ_JOINT, "finger_left_joint", f);
   finger_left_jnt_ = finger_left;
   finger_left_qpos_adr_ = m->jnt_qposadr[finger_left];
@@ -626,6 +628,10 @@ void CleverSim::ApplyForces() {
     }
   }
   ClampArmTorques(feed_forward_Nm);
+  // The pan/tilt unit holds its cameras like the arm's modules: its servos feed forward the bias
+  // forces of their dofs (the tilt stage's weight about the tilt axis), so the head does not sag
+  // below its goal (0.12 N m on the tilt at home, tests/sim/head_hold_test.cc; not clamped).
+  for (const int dof : head_dof_adr_) d->qfrc_applied[dof] = d->qfrc_bias[dof];
   // xfrc_applied acts at the body's centre of mass: move the hand's moment from the TCP there.
   const Eigen::Vector3d p_tcp(d->site_xpos + 3 * tcp_site_);
   const Eigen::Vector3d p_com(d->xipos + 3 * gripper_body_);

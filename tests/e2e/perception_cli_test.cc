@@ -148,7 +148,7 @@ TEST_F(PerceptionCli, LocalisesTheCupInASecondScanWithinFiveMillimetresAndTwoDeg
 TEST_F(PerceptionCli, TheWorkpieceIsNotRecognisedAsTheCup) {
   ASSERT_EQ(model_.exit_code, 0) << model_.output;
   // The workpiece block (160 x 100 x 60 mm) at (1.95, -0.3, 0.78) on the table: measured MSE
-  // 3.1e-4 m^2, 15 times the threshold 2.1e-5.
+  // 2.89e-4 m^2, ten times the threshold 3e-5 (its surface MSE, 2.24e-5, 2.5 times its own).
   const auto r = RunClever(Localise("1.95,-0.3,0.75,0"));
   std::cout << r.output;
   EXPECT_EQ(r.exit_code, 1) << r.output;

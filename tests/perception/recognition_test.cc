@@ -44,6 +44,8 @@ TEST(RecognitionTest, TheThresholdAcceptsTheSameCupAndRejectsABoxAndABiggerCup) 
   std::printf("mse: same %.3g (inliers %.2f), bigger %.3g (%.2f), box %.3g (%.2f) m^2\n",
               r_same.mse_m2, r_same.inlier_fraction, r_big.mse_m2, r_big.inlier_fraction,
               r_box.mse_m2, r_box.inlier_fraction);
+  std::printf("surface mse: same %.3g, bigger %.3g, box %.3g m^2\n", r_same.surface_mse_m2,
+              r_big.surface_mse_m2, r_box.surface_mse_m2);
   EXPECT_TRUE(Recognise(r_same, params).recognised());
   EXPECT_FALSE(Recognise(r_big, params).recognised()) << ToString(Recognise(r_big, params).status);
   EXPECT_FALSE(Recognise(r_box, params).recognised()) << ToString(Recognise(r_box, params).status);
@@ -92,6 +94,30 @@ TEST(RecognitionTest, ParametersOutOfRangeAreRejected) {
   p.max_mse_m2 = -1.0;
   EXPECT_THAT([&] { p.Validate(); },
               ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("max_mse_m2 = -1")));
+  p = RecognitionParams{};
+  p.max_surface_mse_m2 = 0.0;
+  EXPECT_THAT([&] { p.Validate(); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("max_surface_mse_m2 = 0")));
+}
+
+TEST(RecognitionTest,
+     BothErrorsMustBeWithinTheirThresholdsAndOnlyThePointToPointOneWithoutNormals) {
+  const RecognitionParams params;
+  IcpResult fit;
+  fit.status = IcpStatus::kConverged;
+  fit.inlier_fraction = 0.9;
+  fit.mse_m2 = 1.5e-5;
+  fit.surface_mse_m2 = 4e-6;
+  EXPECT_TRUE(Recognise(fit, params).recognised());
+  IcpResult on_a_box = fit;  // lies on the faces, but its matches are far apart along them
+  on_a_box.mse_m2 = 1.8e-4;
+  EXPECT_EQ(Recognise(on_a_box, params).status, RecognitionStatus::kMseAboveThreshold);
+  IcpResult larger = fit;  // close samples, but off the surface
+  larger.surface_mse_m2 = 1.9e-5;
+  EXPECT_EQ(Recognise(larger, params).status, RecognitionStatus::kSurfaceMseAboveThreshold);
+  IcpResult without_normals = fit;
+  without_normals.surface_mse_m2 = -1.0;
+  EXPECT_TRUE(Recognise(without_normals, params).recognised());
 }
 
 }  // namespace

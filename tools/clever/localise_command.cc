@@ -47,7 +47,11 @@ Command AddLocaliseCommand(CLI::App* app) {
   cmd->add_option("--guess", o->guess, "initial pose of the model frame: x,y,z,yaw (m, deg)")
       ->required();
   cmd->add_option("--threshold", o->threshold_m2,
-                  "recognised when the MSE is at most this, m^2 (default 2.1e-5, for 5 mm noise)")
+                  "recognised when the point-to-point MSE of the kept matches is at most this, m^2 "
+                  "(default 3e-5, for 5 mm range noise)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--surface-threshold", o->surface_threshold_m2,
+                  "... and their surface (point-to-plane) MSE at most this, m^2 (default 9e-6)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--min-inliers", o->min_inliers, "minimum inlier fraction (default 0.5)")
       ->check(CLI::Range(0.0, 1.0));
@@ -70,6 +74,7 @@ int RunLocalise(const LocaliseOptions& o) {
   const Transform X_SO_guess = ParseGuess(o.guess);
   perception::RecognitionParams rp;
   if (o.threshold_m2 > 0.0) rp.max_mse_m2 = o.threshold_m2;
+  if (o.surface_threshold_m2 > 0.0) rp.max_surface_mse_m2 = o.surface_threshold_m2;
   if (o.min_inliers > 0.0) rp.min_inlier_fraction = o.min_inliers;
   rp.Validate();
   const perception::PointCloud model_O = perception::ReadCloudFile(o.model);
@@ -123,8 +128,9 @@ int RunLocalise(const LocaliseOptions& o) {
               ypr[2] / kDeg);
   const Eigen::Quaterniond q(r.X_SM.R);
   std::printf("quat_wxyz: %.9f %.9f %.9f %.9f\n", q.w(), q.x(), q.y(), q.z());
-  std::printf("mse: %.4g m^2 (threshold %.4g)\ninlier fraction: %.3f (minimum %.3f)\n", r.mse_m2,
-              rp.max_mse_m2, r.inlier_fraction, rp.min_inlier_fraction);
+  std::printf("mse: %.4g m^2 (threshold %.4g)\nsurface mse: %.4g m^2 (threshold %.4g)\n", r.mse_m2,
+              rp.max_mse_m2, r.surface_mse_m2, rp.max_surface_mse_m2);
+  std::printf("inlier fraction: %.3f (minimum %.3f)\n", r.inlier_fraction, rp.min_inlier_fraction);
   std::printf("recognised: %s (%s)\n", rec.recognised() ? "yes" : "no",
               perception::ToString(rec.status));
   return rec.recognised() ? 0 : 1;

@@ -17,10 +17,11 @@ struct LocaliseOptions {
   std::string model;
   std::string scan;
   std::string guess;
-  double threshold_m2 = 0.0;      // 0: perception::RecognitionParams' default
-  double min_inliers = 0.0;       // 0: the default
-  double roi_half_size_m = 0.25;  // of the cube around the guess
-  std::uint64_t seed = 1;         // of RANSAC
+  double threshold_m2 = 0.0;          // 0: perception::RecognitionParams' default
+  double surface_threshold_m2 = 0.0;  // 0: perception::RecognitionParams' default
+  double min_inliers = 0.0;           // 0: the default
+  double roi_half_size_m = 0.25;      // of the cube around the guess
+  std::uint64_t seed = 1;             // of RANSAC
   std::string metric = "point-to-plane";
   int max_iterations = 60;
   bool six_dof = false;  // default: upright (x, y, z, yaw), the object stands on the table

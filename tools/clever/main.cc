@@ -27,6 +27,7 @@
 #include "run_plots.h"
 #include "run_report.h"
 #include "scan_command.h"
+#include "settle_command.h"
 #include "sweep_command.h"
 
 namespace fs = std::filesystem;
@@ -268,9 +269,10 @@ int Main(int argc, char** argv) {
   cli::KappaMapOptions kappa_opts;
   auto* kappa_cmd = cli::AddKappaMapCommand(&app, &kappa_opts);
 
-  // scan, model-from-scan, localise (tools/clever/<name>_command.cc)
-  const cli::Command perception_cmds[] = {
-      cli::AddScanCommand(&app), cli::AddModelFromScanCommand(&app), cli::AddLocaliseCommand(&app)};
+  // scan, model-from-scan, localise, settle (tools/clever/<name>_command.cc)
+  const cli::Command own_option_cmds[] = {
+      cli::AddScanCommand(&app), cli::AddModelFromScanCommand(&app), cli::AddLocaliseCommand(&app),
+      cli::AddSettleCommand(&app)};
 
   // schema
   auto* schema = app.add_subcommand(
@@ -302,7 +304,7 @@ int Main(int argc, char** argv) {
   if (sweep_cmd->selected()) return cli::RunSweepCommand(*sweep_cmd);
   if (*kappa_cmd) return cli::RunKappaMap(kappa_opts);
   if (*manip_cmd) return cli::RunManipulability(manip_opts);
-  for (const cli::Command& c : perception_cmds) {
+  for (const cli::Command& c : own_option_cmds) {
     if (c.app->parsed()) return c.run();
   }
   if (*schema) {

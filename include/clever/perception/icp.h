@@ -82,7 +82,12 @@ struct IcpParams {
 struct IcpResult {
   IcpStatus status = IcpStatus::kInvalidInput;
   Transform X_SM;
-  double mse_m2 = 0.0;           ///< mean square distance of the kept matches at X_SM
+  double mse_m2 = 0.0;  ///< mean square distance of the kept matches at X_SM
+  /// Mean square distance of the kept matches at X_SM along the scene's normal at the match (the
+  /// point-to-plane residual), or -1 when the scene has no normals. Unlike mse_m2 it does not count
+  /// how far apart the two clouds' samples lie along the surface, which depends on where the scan
+  /// lines fall rather than on the shape.
+  double surface_mse_m2 = -1.0;
   double inlier_fraction = 0.0;  ///< kept matches / model points
   int correspondences = 0;       ///< kept matches
   int iterations = 0;            ///< correspondence searches made
@@ -118,6 +123,9 @@ class Icp {
   void LoadModel(const PointCloud& model);
   [[nodiscard]] bool SolvePointToPoint(const KdTree& scene, const PointCloud& model,
                                        std::size_t kept, Transform* X_SM) const;
+  // The mean square point-to-plane residual of the first `kept` matches at X_SM.
+  [[nodiscard]] double SurfaceMse(const KdTree& scene, const PointCloud& model,
+                                  const Transform& X_SM, std::size_t kept) const;
   [[nodiscard]] bool SolvePointToPlane(const KdTree& scene, const PointCloud& model,
                                        std::size_t kept, Transform* X_SM) const;
 

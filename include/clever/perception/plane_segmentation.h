@@ -24,6 +24,14 @@ struct PlaneSegmentationParams {
   int iterations = 200;
   /// n is turned to face this point (e.g. the scanner, so a table's normal points up).
   Eigen::Vector3d viewpoint = Eigen::Vector3d::Zero();
+  /// Only planes whose normal lies within max_axis_angle_rad of this axis (either sign) are
+  /// hypotheses; the default angle (pi / 2) admits every plane. At 0 the hypotheses are the planes
+  /// normal to the axis through one sampled point each (a level table: axis z): only their height
+  /// is searched, so a cup's wall facing the scanner, nearly planar over a few centimetres and
+  /// holding more points than the table around the cup, is never the plane found, and neither is
+  /// a plane through the table and the wall's foot. The refit may then tilt the plane.
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  double max_axis_angle_rad = 1.5707963267948966;
 
   /// clever::InputError naming the field and its bounds.
   void Validate() const;
@@ -36,8 +44,11 @@ struct PlaneSegmentation {
   std::vector<std::size_t> outliers;  ///< the rest, ascending
 };
 
-/// The plane with the most inliers among `params.iterations` random triples drawn from `rng`,
-/// then refitted (PCA) to its inliers, whose set is recomputed from the refit.
+/// The plane of least MSAC cost (each point's squared distance, capped at the threshold's square)
+/// among `params.iterations` random triples drawn from `rng`
+/// (those whose plane leans further from `axis` than allowed are not counted), then refitted twice
+/// (PCA) to the points within half the threshold; the inliers are those within the threshold of
+/// the refit.
 PlaneSegmentation SegmentPlane(const PointCloud& cloud, const PlaneSegmentationParams& params,
                                Rng& rng);
 

@@ -194,6 +194,7 @@ class CleverSim {
   int finger_left_jnt_ = -1, finger_left_qpos_adr_ = -1, finger_right_qpos_adr_ = -1;
   int finger_left_force_adr_ = -1, finger_right_force_adr_ = -1;
   std::array<int, kArmDof> arm_jnt_{}, arm_qpos_adr_{}, arm_dof_adr_{}, arm_act_{};
+  std::array<int, 2> head_dof_adr_{};  ///< pan, tilt
   int finger_left_geom_ = -1, finger_right_geom_ = -1;
   ArmVector arm_torque_limit_Nm_ = ArmVector::Zero();
   ArmVector arm_torque_Nm_ = ArmVector::Zero();
