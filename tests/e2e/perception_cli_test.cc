@@ -155,6 +155,24 @@ TEST_F(PerceptionCli, TheWorkpieceIsNotRecognisedAsTheCup) {
   EXPECT_NE(r.output.find("recognised: no"), std::string::npos);
 }
 
+TEST_F(PerceptionCli, AScanFromAnotherBasePoseRecordsThatPoseAndSeesTheTableFromThere) {
+  const fs::path out = dir_ / "side_scan";
+  const auto r = RunClever("scan " + Scene() + " --out " + out.string() +
+                           " --base 0.6,-1.6,58 --tilt-start-deg 12 --tilt-end-deg 30");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json info = ReadJson(out / "scan.json");
+  const auto& pose = info["platform_pose_W"];
+  EXPECT_NEAR(pose["x_m"].get<double>(), 0.6, 1e-6);
+  EXPECT_NEAR(pose["y_m"].get<double>(), -1.6, 1e-6);
+  EXPECT_NEAR(pose["phi_rad"].get<double>(), 58.0 * kDeg, 1e-6);
+  // From there the head looks at the table's cups (1.9 m away, 58 deg to the left of +x).
+  EXPECT_NE(r.output.find("cup_2: "), std::string::npos) << r.output;
+  const auto bad =
+      RunClever("scan " + Scene() + " --out " + (dir_ / "bad_base").string() + " --base 0.6,-1.6");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--base '0.6,-1.6' has 2 numbers"), std::string::npos) << bad.output;
+}
+
 TEST_F(PerceptionCli, BadInputExitsWithTwoNamingTheOptionOrFile) {
   const auto guess = RunClever(Localise("1.6,0,0.74"));
   EXPECT_EQ(guess.exit_code, 2);

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "clever/core/error.h"
+#include "clever/core/number_list.h"
 #include "clever/perception/pcd_io.h"
 #include "clever/perception/ply_io.h"
 #include "clever/perception/point_cloud.h"
@@ -71,6 +72,9 @@ Command AddScanCommand(CLI::App* app) {
                   "field of view, deg (default 180, or 100 below 0.5 deg resolution)");
   cmd->add_option("--tilt-start-deg", o->tilt_start_deg, "tilt of the first line, deg (+ down)");
   cmd->add_option("--tilt-end-deg", o->tilt_end_deg, "tilt of the last line, deg");
+  cmd->add_option("--base", o->base,
+                  "platform pose x,y,yaw in W (m, m, deg) to scan from (default: the scenario's "
+                  "initial pose, or the origin)");
   return {cmd, [cmd, o] { return RunScan(*o, cmd->count("--seed") > 0); }};
 }
 
@@ -87,6 +91,11 @@ int RunScan(const ScanOptions& o, bool seed_given) {
     if (!seed_given) seed = s.seed;
   } else if (!EndsWith(o.input, ".xml")) {
     throw InputError(o.input + ": expected a model (.xml) or a scenario (.yaml)");
+  }
+  if (!o.base.empty()) {
+    const std::vector<double> b =
+        ParseNumberList(o.base, 3, "--base", " (expected x,y,yaw: metres and degrees in W)");
+    base_W = {b[0], b[1], b[2] * kDeg};
   }
   sim::CleverSim sim(model_path, 0.0);
   if (arm_q.empty()) {

@@ -20,6 +20,7 @@ struct ScanOptions {
   double field_deg = 0.0;  // 0: 180, or 100 below 0.5 deg resolution (the LMS 200's modes)
   double tilt_start_deg = 0.20 * 180.0 / 3.14159265358979323846;
   double tilt_end_deg = 0.55 * 180.0 / 3.14159265358979323846;
+  std::string base;  // "x,y,yaw_deg"; empty: the scenario's initial pose or the origin
 };
 
 /// Adds the subcommand with options of its own.
