@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "clever/core/error.h"
-#include "file_bytes.h"
+#include "clever/core/file_io.h"
 
 namespace clever::perception {
 namespace {
@@ -130,7 +130,7 @@ void WritePcd(const std::string& path, const PointCloud& cloud, const PcdWriteOp
       }
     }
   }
-  detail::WriteFileAtomically(path, out);
+  WriteFileAtomically(path, out);
 }
 
 namespace {
@@ -282,7 +282,7 @@ Header ReadHeader(const std::string& bytes, const Fail& fail, const std::string&
 
 PointCloud ReadPcd(const std::string& path, const PcdReadOptions& options) {
   const Fail fail(path);
-  const std::string bytes = detail::ReadFileBounded(path, options.max_bytes);
+  const std::string bytes = ReadFileBounded(path, options.max_bytes);
   const Header header = ReadHeader(bytes, fail, options.default_frame);
   const std::vector<Field>& fields = header.fields;
   const int* ix = header.ix;

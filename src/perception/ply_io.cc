@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "clever/core/error.h"
-#include "file_bytes.h"
+#include "clever/core/file_io.h"
 
 namespace clever::perception {
 namespace {
@@ -177,12 +177,12 @@ void WritePly(const std::string& path, const PointCloud& cloud, const PlyWriteOp
       }
     }
   }
-  detail::WriteFileAtomically(path, out);
+  WriteFileAtomically(path, out);
 }
 
 PointCloud ReadPly(const std::string& path, const PlyReadOptions& options) {
   const Fail fail(path);
-  const std::string bytes = detail::ReadFileBounded(path, options.max_bytes);
+  const std::string bytes = ReadFileBounded(path, options.max_bytes);
   std::size_t pos = 0;
   int line_no = 0;
   auto next_line = [&]() -> std::string {

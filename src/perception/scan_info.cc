@@ -6,7 +6,7 @@
 #include <set>
 
 #include "clever/core/error.h"
-#include "file_bytes.h"
+#include "clever/core/file_io.h"
 
 namespace clever::perception {
 namespace {
@@ -115,11 +115,11 @@ void WriteScanInfo(const std::string& path, const ScanInfo& info) {
       {"scanner", scanner},
       {"X_W_objects", objects},
   };
-  detail::WriteFileAtomically(path, j.dump(2) + "\n");
+  WriteFileAtomically(path, j.dump(2) + "\n");
 }
 
 ScanInfo ReadScanInfo(const std::string& path) {
-  const std::string text = detail::ReadFileBounded(path, std::size_t{64} << 20);
+  const std::string text = ReadFileBounded(path, std::size_t{64} << 20);
   const Reader r(path);
   json j;
   try {

@@ -3,26 +3,69 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <system_error>
 
 #include "clever/core/error.h"
 
 namespace clever::runner {
 
+namespace {
+
+// A trajectory of hours at 1 kHz stays below this; anything larger is not one of ours.
+constexpr std::uintmax_t kMaxCsvBytes = std::uintmax_t{4} << 30;
+
+// Windows line ends: the '\r' before '\n' is not part of the last value.
+void DropCarriageReturn(std::string& line) {
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+}
+
+}  // namespace
+
 CsvTable ReadCsv(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) {
+    throw InputError(path, 0, "", "cannot open the CSV file (does it exist?)");
+  }
+  if (!std::filesystem::is_regular_file(status)) {
+    throw InputError(path, 0, "", "not a regular file (expected a CSV file)");
+  }
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec || size > kMaxCsvBytes) {
+    throw InputError(path, 0, "",
+                     "larger than " + std::to_string(kMaxCsvBytes >> 30) +
+                         " GiB (expected a CSV "
+                         "trajectory)");
+  }
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "", "cannot open the CSV file (does it exist?)");
   CsvTable t;
   std::string line;
   if (!std::getline(in, line)) throw InputError(path, 1, "", "empty file: expected a header line");
+  if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a UTF-8 byte-order mark
+  DropCarriageReturn(line);
   {
     std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) t.columns.push_back(c);
+    std::map<std::string, std::size_t> position;
+    for (std::string c; std::getline(ss, c, ',');) {
+      const auto [it, first] = position.emplace(c, t.columns.size() + 1);
+      if (!first) {
+        throw InputError(path, 1, c,
+                         "column given twice (columns " + std::to_string(it->second) + " and " +
+                             std::to_string(t.columns.size() + 1) + ")");
+      }
+      t.columns.push_back(c);
+    }
   }
   int lineno = 1;
   while (std::getline(in, line)) {
     ++lineno;
+    DropCarriageReturn(line);
     if (line.empty()) continue;
     std::vector<double> row;
     const char* p = line.data();
@@ -65,6 +108,14 @@ GoldenComparison CompareTrajectories(const CsvTable& golden, const CsvTable& run
       c.equal_within_tolerance = false;
     } else {
       pairs.emplace_back(i, static_cast<std::size_t>(it - run.columns.begin()));
+    }
+  }
+  // A golden file that lacks some of the run's columns checks only part of it: that is not a
+  // match (`--update` writes a complete one).
+  for (const std::string& column : run.columns) {
+    if (std::find(golden.columns.begin(), golden.columns.end(), column) == golden.columns.end()) {
+      c.messages.push_back("column " + column + " is in the run but not in the golden file");
+      c.equal_within_tolerance = false;
     }
   }
   const std::size_t t_col = 0;

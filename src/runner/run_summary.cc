@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "clever/core/file_io.h"
 #include "clever/runner/trajectory_log.h"
 #include "clever/scenario/scenario_fields.h"
 

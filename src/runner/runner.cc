@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 
+#include "clever/core/file_io.h"
 #include "clever/runner/expectations.h"
 #include "clever/runner/metric_registry.h"
 #include "clever/runner/metrics.h"

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "clever/core/error.h"
+#include "clever/core/file_io.h"
 #include "clever/runner/trajectory_log.h"
 #include "clever/scenario/field_visit.h"
 #include "clever/scenario/yaml_reader.h"

@@ -4,8 +4,10 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
+#include "clever/core/file_io.h"
 #include "clever/scenario/yaml_writer.h"
 
 namespace clever::scenario {
@@ -224,16 +226,73 @@ void YamlReader::Read(const YAML::Node& n, const std::string& p, std::vector<std
   for (std::size_t i = 0; i < n.size(); ++i) v.push_back(Scalar(n[i], p, "a string"));
 }
 
+namespace {
+
+// Nodes visited by CheckKeys at most: far above any real scenario (a few thousand), far below what
+// an alias bomb (a list of lists of aliases) expands to.
+constexpr std::size_t kMaxYamlNodes = 1000000;
+
+// Every map's keys are plain scalars, each given once. yaml-cpp keeps a repeated key's pairs and
+// answers a lookup with the first: a second `control:` map would be silently ignored.
+void CheckKeys(const YAML::Node& n, const std::string& path, const std::string& file,
+               std::size_t* visited) {
+  if (++*visited > kMaxYamlNodes) {
+    throw InputError(
+        file, n.Mark().line + 1, path,
+        "more than " + std::to_string(kMaxYamlNodes) + " values (aliases expanding without end?)");
+  }
+  const auto join = [&](const std::string& key) { return path.empty() ? key : path + "." + key; };
+  if (n.IsMap()) {
+    std::map<std::string, int> line_of;
+    for (const auto& kv : n) {
+      const YAML::Node& key = kv.first;
+      if (!key.IsScalar()) {
+        throw InputError(file, key.Mark().line + 1, path,
+                         "a key must be a plain name, not a list or a map");
+      }
+      const int line = key.Mark().line + 1;
+      const auto [it, first] = line_of.emplace(key.Scalar(), line);
+      if (!first) {
+        throw InputError(
+            file, line, join(key.Scalar()),
+            "given twice (first at line " + std::to_string(it->second) + "): give each key once");
+      }
+      CheckKeys(kv.second, join(key.Scalar()), file, visited);
+    }
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      CheckKeys(n[i], join(std::to_string(i)), file, visited);
+    }
+  }
+}
+
+}  // namespace
+
 YAML::Node LoadYamlFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "", "cannot open the file (does it exist?)");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
+  std::string text;
   try {
-    return YAML::Load(buffer.str());
+    text = ReadFileBounded(path, kMaxTextInputBytes);
+  } catch (const InputError& e) {
+    // ReadFileBounded's message starts with the path; keep the file:line form.
+    const std::string what = e.what();
+    throw InputError(path, 0, "",
+                     what.rfind(path + ": ", 0) == 0 ? what.substr(path.size() + 2) : what);
+  }
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(path, e.mark.line + 1, "", "malformed YAML: " + e.msg);
   }
+  if (documents.empty()) return YAML::Node();
+  if (documents.size() > 1) {
+    throw InputError(path, documents[1].Mark().line + 1, "",
+                     "a second YAML document ('---'): a file holds one (the second would be "
+                     "ignored)");
+  }
+  std::size_t visited = 0;
+  CheckKeys(documents[0], "", path, &visited);
+  return documents[0];
 }
 
 void ApplyOverride(YAML::Node& root, const std::string& assignment, SourceInfo& source) {

@@ -93,7 +93,61 @@ TEST_F(ScenarioFile, MissingFileIsReported) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("/nonexistent/dir/none.yaml"));
-    EXPECT_THAT(e.what(), HasSubstr("cannot open"));
+    EXPECT_THAT(e.what(), HasSubstr("no such file"));
+  }
+}
+
+// Issue 18, results that look valid but are not: a repeated key, a second document.
+TEST_F(ScenarioFile, AKeyGivenTwiceIsAnErrorNamingBothLines) {
+  const std::string msg =
+      ErrorOf("control: {mode: hold}\nduration_s: 2\ncontrol: {mode: guidance}\n");
+  EXPECT_THAT(msg, HasSubstr("s.yaml:4"));
+  EXPECT_THAT(msg, HasSubstr("control"));
+  EXPECT_THAT(msg, HasSubstr("given twice (first at line 2)"));
+  const std::string nested = ErrorOf(
+      "operator:\n  segments:\n    - {start_s: 1, force_N: [1, 0, 0], force_N: [2, 0, 0]}\n");
+  EXPECT_THAT(nested, HasSubstr("operator.segments.0.force_N"));
+  EXPECT_THAT(nested, HasSubstr("given twice"));
+}
+
+TEST_F(ScenarioFile, ASecondYamlDocumentIsAnErrorNotIgnored) {
+  const std::string msg = ErrorOf("duration_s: 2\n---\nduration_s: 3\n");
+  EXPECT_THAT(msg, HasSubstr("s.yaml:"));
+  EXPECT_THAT(msg, HasSubstr("a second YAML document"));
+}
+
+TEST_F(ScenarioFile, AKeyThatIsAListOrAMapIsAnError) {
+  const std::string msg = ErrorOf("? [duration_s, seed]\n: 2\n");
+  EXPECT_THAT(msg, HasSubstr("s.yaml:2"));
+  EXPECT_THAT(msg, HasSubstr("a key must be a plain name"));
+}
+
+TEST_F(ScenarioFile, AnAliasBombStopsWithAnErrorInsteadOfExpanding) {
+  // Seven levels of ten aliases each: 10^7 values once expanded.
+  std::string body = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int level = 1; level <= 7; ++level) {
+    const std::string prev = "*a" + std::to_string(level - 1);
+    body += "a" + std::to_string(level) + ": &a" + std::to_string(level) + " [";
+    for (int i = 0; i < 10; ++i) body += (i ? ", " : "") + prev;
+    body += "]\n";
+  }
+  const std::string msg = ErrorOf(body);
+  EXPECT_THAT(msg, HasSubstr("aliases expanding without end"));
+}
+
+// Issue 18, inputs of the wrong kind: only a regular file is a scenario.
+TEST_F(ScenarioFile, ADirectoryOrAnEndlessStreamIsNotAScenario) {
+  const std::string path = Write("");
+  const fs::path dir = fs::path(path).parent_path() / "x.yaml";
+  fs::create_directories(dir);
+  for (const std::string& p : {dir.string(), std::string("/dev/zero")}) {
+    try {
+      LoadScenario(p);
+      ADD_FAILURE() << p << " loaded";
+    } catch (const InputError& e) {
+      EXPECT_THAT(e.what(), HasSubstr(p));
+      EXPECT_THAT(e.what(), HasSubstr("not a regular file"));
+    }
   }
 }
 

@@ -8,6 +8,7 @@
 #include "clever/control/intention.h"
 #include "clever/core/data_root.h"
 #include "clever/core/error.h"
+#include "clever/core/file_io.h"
 #include "clever/runner/trajectory_log.h"
 
 namespace clever::cli {
@@ -49,7 +50,7 @@ int RunKappaMap(const KappaMapOptions& o) {
   const std::string csv_path = o.out + ".csv";
   const auto parent = std::filesystem::path(csv_path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
-  runner::WriteFileAtomically(csv_path, csv);
+  WriteFileAtomically(csv_path, csv);
   const std::string plot = (DataRoot() / "tools" / "plot-kappa").string();
   const std::string cmd = "'" + plot + "' '" + csv_path + "' --rho " +
                           std::to_string(o.rho_per_N2m) + " --epsilon " +

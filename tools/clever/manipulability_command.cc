@@ -8,6 +8,7 @@
 
 #include "clever/control/manipulability_map.h"
 #include "clever/core/data_root.h"
+#include "clever/core/file_io.h"
 #include "clever/core/number_format.h"
 #include "clever/runner/trajectory_log.h"
 #include "clever/sim/arm_chain.h"
@@ -84,7 +85,7 @@ int RunManipulability(const ManipulabilityOptions& o) {
   const std::string csv_path = o.out + ".csv";
   const auto parent = std::filesystem::path(csv_path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
-  runner::WriteFileAtomically(csv_path, csv);
+  WriteFileAtomically(csv_path, csv);
   std::cout << "manipulability map of " << model << " at tool height " << FormatQuantity(p.z_m, "m")
             << " (" << (o.planar ? "planar task" : "full task") << "): " << csv_path << "\n";
   std::cout << "reachable cells: " << reachable << " of " << map.cells.size() << "\n";

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "clever/core/file_io.h"
+
 namespace clever::runner {
 
 /// The columns, in file order (see scenarios/README.md for frames and units).
@@ -55,7 +57,7 @@ class TrajectoryWriter {
 /// Appends the shortest round-trip text of `x` to `out`.
 void AppendNumber(std::string& out, double x);
 
-/// Writes a whole file atomically: `path`.tmp then rename.
-void WriteFileAtomically(const std::string& path, const std::string& contents);
+/// Whole small files (summary, resolved scenario) are written by clever::WriteFileAtomically
+/// (core/file_io.h).
 
 }  // namespace clever::runner

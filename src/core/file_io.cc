@@ -1,4 +1,4 @@
-#include "file_bytes.h"
+#include "clever/core/file_io.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -7,7 +7,7 @@
 
 #include "clever/core/error.h"
 
-namespace clever::perception::detail {
+namespace clever {
 
 std::string ReadFileBounded(const std::string& path, std::size_t max_bytes) {
   std::error_code ec;
@@ -32,21 +32,21 @@ void WriteFileAtomically(const std::string& path, const std::string& bytes) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(tmp + ": cannot open for writing");
+    if (!out) throw RunError(tmp + ": cannot open for writing");
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out.flush();
     if (!out) {
       out.close();
       std::remove(tmp.c_str());
-      throw InputError(tmp + ": write failed");
+      throw RunError(tmp + ": write failed (disk full?)");
     }
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     std::remove(tmp.c_str());
-    throw InputError(path + ": cannot rename " + tmp + " onto it: " + ec.message());
+    throw RunError(path + ": cannot rename " + tmp + " onto it: " + ec.message());
   }
 }
 
-}  // namespace clever::perception::detail
+}  // namespace clever

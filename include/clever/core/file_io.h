@@ -1,0 +1,22 @@
+#pragma once
+/// Whole-file reads that are bounded and writes that are complete or absent: every input file the
+/// testbed reads (scenarios, sweeps, goldens, clouds, taught motions) is read through
+/// ReadFileBounded, every small output written through WriteFileAtomically.
+#include <cstddef>
+#include <string>
+
+namespace clever {
+
+/// The size limit of a text input (a scenario, a sweep, a taught motion): 16 MiB, far above any
+/// real one, far below what an endless stream (/dev/zero) would grow to.
+inline constexpr std::size_t kMaxTextInputBytes = std::size_t{16} << 20;
+
+/// The whole file; clever::InputError (naming the file) when it does not exist, is not a regular
+/// file (a directory, a device, a pipe), cannot be read or is larger than max_bytes.
+std::string ReadFileBounded(const std::string& path, std::size_t max_bytes);
+
+/// Writes `bytes` to `path + ".tmp"`, flushes, renames it onto `path`; clever::RunError on failure
+/// (the temporary file is removed, `path` left as it was).
+void WriteFileAtomically(const std::string& path, const std::string& bytes);
+
+}  // namespace clever
