@@ -12,7 +12,7 @@ clever_find_pkg(SNDFILE sndfile)
 clever_add_layer(audio       DEPS clever::core PkgConfig::SNDFILE)
 clever_add_layer(sim         DEPS clever::core clever::sensors clever::control mujoco::mujoco)
 clever_add_layer(scenario    DEPS clever::core clever::control clever::sensors clever::operator yaml-cpp)
-clever_add_layer(runner      DEPS clever::sim clever::control clever::calibration clever::skills clever::operator
+clever_add_layer(runner      DEPS clever::sim clever::control clever::calibration clever::skills clever::audio clever::operator
                                   clever::scenario nlohmann_json::nlohmann_json)
 clever_add_layer(sweep       DEPS clever::scenario nlohmann_json::nlohmann_json)
 if(CLEVER_WITH_RENDER)

@@ -275,6 +275,70 @@ const Entry kAfter[] = {
     {"object_dropped", "0/1",
      "1 when the object fell more than 5 cm after a release (ObjectMetrics::kDropFall_m)",
      P::kGrasp},
+    {"handover_started", "0/1", "1 when the hand-over skill started", P::kHandover},
+    {"handover_start_t_s", "s", "control tick at which the hand-over started (-1: never)",
+     P::kHandover},
+    {"handover_result", "1",
+     "the state machine's outcome: 0 none (still running), 1 released, 2 timed out, 3 aborted",
+     P::kHandover},
+    {"handover_cause", "1",
+     "why: 0 none, 1 full support confirmed, 2 hand-over pose not reached, 3 no worker, 4 support "
+     "not full, 5 worker walked away, 6 horizontal push, 7 moment push, 8 invalid object model, 9 "
+     "external abort (skills::HandoverCause)",
+     P::kHandover},
+    {"handover_outcome_t_s", "s", "when the outcome was decided (-1: not decided)", P::kHandover},
+    {"handover_released", "0/1", "1 when the state machine commanded the gripper open",
+     P::kHandover},
+    {"handover_release_t_s", "s", "control tick of the release command (-1: none)", P::kHandover},
+    {"handover_support_at_release", "1",
+     "the skill's estimated supported fraction in the period of the release (-1: none)",
+     P::kHandover},
+    {"handover_max_support", "1", "largest estimated supported fraction of a control period",
+     P::kHandover},
+    {"handover_final_mode", "1", "the hand-over's `mode` at the end (10-17; 0 idle)", P::kHandover},
+    {"handover_pulse_periods", "count",
+     "control periods in which the two pulses of full support were played", P::kHandover},
+    {"handover_object_mass_kg", "kg",
+     "the object's mass as the skill took it (payload model minus the gripper alone)",
+     P::kHandover},
+    {"handover_tone_events_refused", "count", "tone events the audio track refused (should be 0)",
+     P::kHandover},
+    {"handover_intended_support_at_release", "1",
+     "truth: the worker's intended lift (fraction of the weight) at the release command (-1: none)",
+     P::kHandover},
+    {"handover_lift_at_release", "1",
+     "truth: the hand's vertical force over the object's weight at the release (tremor included)",
+     P::kHandover},
+    {"handover_premature_release", "0/1",
+     "1 when the release came while the worker's intended lift was below 0.90 of the weight",
+     P::kHandover},
+    {"handover_release_delay_s", "s",
+     "release time minus the start of the sustained full support (intended lift in [0.95, 1.10]) "
+     "it fell in; -1: no release or none",
+     P::kHandover},
+    {"handover_full_unreleased_max_s", "s",
+     "longest run of sustained full support (intended lift in [0.95, 1.10]) before a release",
+     P::kHandover},
+    {"handover_hold_slip_m", "m",
+     "largest move of the object relative to the TCP while the gripper held it, from the start",
+     P::kHandover},
+    {"handover_fall_after_release_m", "m", "largest fall below the object's height at the release",
+     P::kHandover},
+    {"handover_dropped", "0/1",
+     "1 when the object fell more than `handover.drop_fall_m` after the release or slipped more "
+     "than `handover.slip_m` in the gripper",
+     P::kHandover},
+    {"handover_drop_t_s", "s", "when the drop was detected (-1: none)", P::kHandover},
+    {"handover_drop_cause", "1",
+     "0 none, 1 fell after the release, 2 slipped out of the worker's grip, 3 the worker let go, 4 "
+     "slipped in the gripper, 5 released with no hand on it (runner::DropCause)",
+     P::kHandover},
+    {"handover_drop_by_robot", "0/1",
+     "1 for a drop the robot caused: causes 1, 4, 5 or any drop after a premature release",
+     P::kHandover},
+    {"handover_worker_phase", "1",
+     "the worker's hand at the end: 0 away, 1 lifting, 2 carrying, 3 let go, 4 slipped; -1 no hand",
+     P::kHandover},
 };
 
 constexpr const char* kFamilyPrefixes[] = {"calibration_", "recalibration_"};
@@ -341,6 +405,8 @@ bool CanBePresent(MetricPresence p, const scenario::Scenario& s) {
           [](const auto& g) { return g.shape == scenario::OperatorShape::kSideways; });
     case P::kGrasp:
       return !s.grasp.object_body.empty();
+    case P::kHandover:
+      return s.handover.enabled;
   }
   return true;
 }
@@ -362,6 +428,8 @@ std::string PresenceRequirement(MetricPresence p) {
       return "a `sideways` operator segment";
     case P::kGrasp:
       return "`grasp.object_body`";
+    case P::kHandover:
+      return "`handover.enabled: true`";
   }
   return "";
 }

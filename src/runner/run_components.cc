@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "clever/core/error.h"
 #include "clever/core/rng.h"
 #include "clever/runner/calibration_coordinator.h"
 #include "clever/runner/operator_builder.h"
@@ -94,6 +95,24 @@ RunComponents::RunComponents(const scenario::Scenario& scen)
 
   std::vector<std::unique_ptr<Skill>> list;
   list.push_back(std::make_unique<CalibrationCoordinator>(s, sim, q_init));
+  if (s.handover.enabled) {
+    auto h = std::make_unique<HandoverCoordinator>(s, sim);
+    handover = h.get();
+    list.push_back(std::move(h));
+    if (s.handover.worker.enabled) {
+      op::ObjectHand::Params hp = s.handover.worker.hand;
+      hp.dt_s = dt;
+      hand_body = sim.BodyId(s.handover.object_body);
+      hp.object_mass_kg = sim.model()->body_mass[hand_body];
+      try {
+        hand = std::make_unique<op::ObjectHand>(hp, s.seed);
+      } catch (const InputError& e) {
+        throw InputError(s.source_file, 0, "handover.worker." + e.key(), e.what());
+      }
+    }
+    jaws_closed_m = sim.GripperOpening_m();
+    handover_watch = std::make_unique<HandoverWatch>(s.handover, sim, *handover, hand.get());
+  }
   skills = std::make_unique<SkillScheduler>(std::move(list));
   for (const auto& e : s.events) events.push_back({ToTicks(e.at_s, dt), e});
   if (!s.grasp.object_body.empty()) {

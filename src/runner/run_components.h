@@ -6,7 +6,10 @@
 #include <memory>
 #include <vector>
 
+#include "clever/operator/object_hand.h"
 #include "clever/operator/virtual_operator.h"
+#include "clever/runner/handover_coordinator.h"
+#include "clever/runner/handover_watch.h"
 #include "clever/runner/mobile_manipulator.h"
 #include "clever/runner/object_metrics.h"
 #include "clever/runner/skill_scheduler.h"
@@ -69,6 +72,13 @@ class RunComponents final : public SkillHost {
   std::unique_ptr<SkillScheduler> skills;
   std::vector<TickEvent> events;
   std::unique_ptr<ObjectMetrics> object;  ///< when the scenario names a `grasp.object_body`
+  /// `handover.enabled`: the skill (owned by `skills`), its truth watch and, with
+  /// `handover.worker.enabled`, the worker's hand on the object body `hand_body`.
+  HandoverCoordinator* handover = nullptr;
+  std::unique_ptr<HandoverWatch> handover_watch;
+  std::unique_ptr<op::ObjectHand> hand;
+  int hand_body = -1;
+  double jaws_closed_m = 0.0;  ///< the jaws' opening at the start (closed on the object)
 
  private:
   sim::DistalMassTruth arm_own_distal_;  ///< the arm's own bodies distal of the sensor

@@ -67,7 +67,7 @@ RunFiles OpenOutputs(const Scenario& s, const RunOptions& options, const sim::Cl
   // Outputs of an earlier run in the same directory must not pass for this run's.
   for (const char* name :
        {"trajectory.csv", "trajectory.partial.csv", "summary.json", "scenario.resolved.yaml",
-        "state.bin", "video.mp4", "plot_xy.png", "plot_xy.svg", "plot_wrench.png",
+        "state.bin", "audio.wav", "video.mp4", "plot_xy.png", "plot_xy.svg", "plot_wrench.png",
         "plot_wrench.svg", "plot_kappa.png", "plot_kappa.svg"}) {
     fs::remove(dir / name);
   }
@@ -113,6 +113,7 @@ ControlInput MakeControlInput(const RunComponents& c, std::int64_t tick, const L
   in.ft_S = st.ft_reading_S;
   in.q = c.sim.ArmQ_rad();
   in.q_goal_prev = c.arm_bridge->goal();
+  in.gripper_opening_m = c.sim.GripperOpening_m();
   return in;
 }
 
@@ -140,6 +141,7 @@ SkillStatus ControlTick(RunComponents& c, std::int64_t tick, LoopState& st,
   }
   status = c.skills->EndPeriod(in, c, st.control);
   if (!status.ok()) return status;
+  if (st.control.gripper_command_m >= 0.0) c.sim.SetGripperOpening(st.control.gripper_command_m);
   st.reports.Count(st.control);
   metrics.OnControlTick(c.sim, st.control);
   st.op_active_in_period = false;
@@ -166,6 +168,15 @@ void StepPhysics(RunComponents& c, std::int64_t tick, LoopState& st) {
     st.operator_done_tick = tick;
   }
   c.sim.SetTcpWrench_W(hand_W.force_N, hand_W.torque_Nm);
+  if (c.hand) {
+    // The worker's hand of the hand-over, on the object's body.
+    op::ObjectHand::Seen seen;
+    seen.X_W_com = c.sim.BodyComPose_W(c.hand_body);
+    c.sim.BodyComVelocity_W(c.hand_body, &seen.v_W_mps, &seen.w_W_radps);
+    seen.jaws_open = c.sim.GripperOpening_m() > c.jaws_closed_m + 0.002;
+    const Wrench w = c.hand->Step(tick, seen);
+    c.sim.SetBodyWrench_W(c.hand_body, w.force_N, w.torque_Nm);
+  }
   c.sim.SetArmGoal(c.arm_bridge->Setpoint(tick + 1));
   c.sim.SetArmGoalVelocity(c.arm_bridge->SetpointVelocity(tick));
   c.sim.Step();
@@ -181,6 +192,7 @@ void ReadSensors(RunComponents& c, std::int64_t tick, LoopState& st, MetricsAccu
   metrics.OnOperatorWrench(c.op->last_wrench_P());
   st.op_active_in_period |= c.op->active() || c.sim.DistalExternalContacts() > 0;
   if (c.object) c.object->OnStep(c.sim);
+  if (c.handover_watch) c.handover_watch->OnStep(c.sim, tick);
   if (!c.skills->WantsPhysicsTicks()) return;
   PhysicsSample sample;
   sample.tick = tick;
@@ -192,7 +204,7 @@ void ReadSensors(RunComponents& c, std::int64_t tick, LoopState& st, MetricsAccu
 }
 
 /// Trajectory row, state record and video frame of instant `tick`, each at its own rate.
-void Record(const RunComponents& c, std::int64_t tick, LoopState& st, RunFiles& files,
+void Record(RunComponents& c, std::int64_t tick, LoopState& st, RunFiles& files,
             const RunOptions& options) {
   if (files.trajectory && tick % c.clock.log_ticks == 0) {
     RowInputs r;
@@ -208,6 +220,7 @@ void Record(const RunComponents& c, std::int64_t tick, LoopState& st, RunFiles& 
     r.control = &st.control;
     r.gripper_width_m = 2.0 * c.sim.GripperOpening_m();
     r.op_phase = c.op->sideways_phase();
+    if (c.handover) r.tone_hz = c.handover->ToneHzAt(r.t_s);
     MakeTrajectoryRow(r, st.row);
     files.trajectory->Write(st.row);
   }
@@ -243,6 +256,7 @@ void AddRunMetrics(RunComponents& c, const LoopState& st, RunResult& result) {
   m["user_max_torque_no_contact_Nm"] = st.user_max_torque_no_contact_Nm;
   c.skills->AddMetrics(m);
   if (c.object) c.object->AddMetrics(c.sim, m);
+  if (c.handover_watch) c.handover_watch->AddMetrics(m);
   const LawReports& r = st.reports;
   m["law_input_rejected_periods"] = static_cast<double>(r.input_rejected);
   m["admittance_saturated_periods"] = static_cast<double>(r.admittance_saturated);
@@ -335,6 +349,11 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
   result.passed = result.complete;
   for (const auto& e : result.expectations) result.passed = result.passed && e.passed;
 
+  // The hand-over's sound beside the trajectory (temporary name, then renamed), before the
+  // recorder finishes: it muxes the file into the video.
+  if (options.write_outputs && c.handover)
+    c.handover->audio_track().WriteWav((fs::path(options.out_dir) / "audio.wav").string(),
+                                       std::max(result.sim_time_s, c.clock.dt_s));
   if (options.on_finish) options.on_finish(result.complete);
   if (options.write_outputs) {
     // A failed run's trajectory is kept under a name that cannot pass for a complete one.

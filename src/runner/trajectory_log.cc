@@ -70,7 +70,8 @@ const std::vector<std::string>& TrajectoryColumns() {
                                                    "gripper_width",
                                                    "tone_hz",
                                                    "op_phase",
-                                                   "mode"};
+                                                   "mode",
+                                                   "support"};
   return columns;
 }
 

@@ -18,7 +18,8 @@ void MakeTrajectoryRow(const RowInputs& in, TrajectoryRow& row) {
                    user_mx = Column("user_mx"), op_fx = Column("op_fx"), op_mx = Column("op_mx"),
                    v_lin = Column("v_lin"), v_rot = Column("v_rot"), kappa = Column("kappa"),
                    gripper_width = Column("gripper_width"), tone_hz = Column("tone_hz"),
-                   mode = Column("mode"), op_phase = Column("op_phase");
+                   mode = Column("mode"), op_phase = Column("op_phase"),
+                   support = Column("support");
   const ControlOutput& c = *in.control;
   row.Clear();
   row.Set(t, in.t_s);
@@ -57,6 +58,7 @@ void MakeTrajectoryRow(const RowInputs& in, TrajectoryRow& row) {
   row.Set(tone_hz, in.tone_hz);
   row.Set(mode, ModeColumnValue(c.mode));
   row.Set(op_phase, in.op_phase);
+  row.Set(support, c.support);
 }
 
 }  // namespace clever::runner

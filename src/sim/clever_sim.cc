@@ -361,6 +361,33 @@ Eigen::Vector3d CleverSim::BodyLinearVelocity_W(int body) const {
   return {v[3], v[4], v[5]};
 }
 
+Transform CleverSim::BodyComPose_W(int body) const {
+  Transform X;
+  X.p = Eigen::Vector3d(data_->xipos + 3 * body);
+  X.R = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(data_->ximat + 9 * body);
+  return X;
+}
+
+void CleverSim::BodyComVelocity_W(int body, Eigen::Vector3d* linear_W_mps,
+                                  Eigen::Vector3d* angular_W_radps) const {
+  mjtNum v[6];
+  mj_objectVelocity(model_.get(), data_.get(), mjOBJ_BODY, body, v, 0);
+  *angular_W_radps = Eigen::Vector3d(v[0], v[1], v[2]);
+  *linear_W_mps = Eigen::Vector3d(v[3], v[4], v[5]);
+}
+
+void CleverSim::SetBodyWrench_W(int body, const Eigen::Vector3d& force_W_N,
+                                const Eigen::Vector3d& moment_W_Nm) {
+  if (body <= 0 || body >= model_->nbody || body == gripper_body_)
+    throw InputError("SetBodyWrench_W: body " + std::to_string(body) +
+                     " is the world, the gripper or not in the model");
+  mjtNum* xf = data_->xfrc_applied + 6 * body;
+  for (int i = 0; i < 3; ++i) {
+    xf[i] = force_W_N[i];
+    xf[3 + i] = moment_W_Nm[i];
+  }
+}
+
 std::string CleverSim::HeldBodyName() const {
   const int b = HeldBody();
   const char* name = b >= 0 ? mj_id2name(model_.get(), mjOBJ_BODY, b) : nullptr;

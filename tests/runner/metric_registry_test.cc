@@ -230,6 +230,7 @@ std::vector<ProbeRun> ProbeRuns() {
         "expect=[]"}},
       {kSource + "/scenarios/zigzag_shunting.yaml", {"duration_s=4", "expect=[]"}},
       {kSource + "/scenarios/grasp_drop.yaml", {"duration_s=1", "expect=[]"}},
+      {kSource + "/scenarios/handover_fast_ramp.yaml", {"duration_s=4", "expect=[]"}},
   };
 }
 

@@ -17,6 +17,7 @@ struct ControlInput {
   Wrench ft_S;                                ///< the sensor model's reading
   ArmVector q = ArmVector::Zero();            ///< joint encoders
   ArmVector q_goal_prev = ArmVector::Zero();  ///< the arm bridge's current goal
+  double gripper_opening_m = 0.0;             ///< the jaws' encoder, per finger
 };
 
 struct ControlOutput {
@@ -29,7 +30,11 @@ struct ControlOutput {
   double kappa = 0.0;
   double pref_offset_y_m = 0.0;  ///< the virtual preferred point's sideways offset (equation 16)
   Mode mode = Mode::kHold;       ///< what drives the arm this period (a skill writes its own value)
-  bool ik_clamped = false;       ///< the TCP goal was out of reach and was clamped to the reachable
+  /// A skill's jaw command this period (per-finger opening, m); < 0: none.
+  double gripper_command_m = -1.0;
+  /// The hand-over's supported fraction of this period (the `support` column; 0 without one).
+  double support = 0.0;
+  bool ik_clamped = false;  ///< the TCP goal was out of reach and was clamped to the reachable
   bool ik_step_limited =
       false;  ///< the joint speed limit kept the arm from reaching the goal this period
   bool platform_singular = false;

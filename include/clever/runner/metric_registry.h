@@ -24,6 +24,7 @@ enum class MetricPresence {
   kOnline,         ///< `calibration.online: true`, once the estimator started
   kSideways,       ///< the scenario has a `sideways` operator segment
   kGrasp,          ///< the scenario names a `grasp.object_body`
+  kHandover,       ///< `handover.enabled: true`
 };
 
 struct MetricInfo {

@@ -12,6 +12,7 @@
 #include "clever/control/intention.h"
 #include "clever/control/platform_controller.h"
 #include "clever/control/virtual_preferred_point.h"
+#include "clever/operator/object_hand.h"
 #include "clever/operator/tremor.h"
 #include "clever/sensors/arm_bridge.h"
 #include "clever/sensors/ft_sensor_model.h"
@@ -86,6 +87,37 @@ struct ArmPoseStep {
 /// The object whose grasp the run reports (object_* metrics).
 struct GraspSettings {
   std::string object_body;  ///< MJCF body; empty: no grasp metrics
+};
+
+/// The worker's hand of a hand-over: its own Params (operator/object_hand.h), read at the level of
+/// `enabled`; the object's mass and the tick period are filled in by the runner.
+struct HandoverWorkerSettings {
+  bool enabled = false;  ///< false: nobody takes the object (or a scripted `operator` on the TCP)
+  op::ObjectHand::Params hand;
+};
+
+/// The safe hand-over (skills/handover.h) as a skill of the run.
+struct HandoverSettings {
+  bool enabled = false;
+  std::string object_body;  ///< the object in the gripper (the worker's hand acts on it)
+  double start_s = 1.0;     ///< the skill starts at the first control tick at or after this
+  /// The hand-over and retract poses: 7 joint offsets from the posture at the start each; empty:
+  /// that posture.
+  std::vector<double> pose_offset_rad;
+  std::vector<double> retract_offset_rad;
+  double joint_speed_radps = 0.2;     ///< of the skill's joint-space moves
+  double reach_tolerance_rad = 0.01;  ///< a pose counts as reached within this
+  double confirmation_s = 0.5;
+  double approach_timeout_s = 30.0;
+  double support_timeout_s = 60.0;
+  double walk_away_s = 2.0;
+  double max_horizontal_force_N = 30.0;
+  double max_moment_Nm = 6.0;
+  /// After the release: the object more than this below its height at the release (and below the
+  /// worker's hand) is a drop; while held, moving more than slip_m in the gripper is a slip.
+  double drop_fall_m = 0.03;
+  double slip_m = 0.01;
+  HandoverWorkerSettings worker;
 };
 
 /// kRecalibrate: a mass-only payload re-calibration (the paper's on-line recalibration after a
@@ -303,6 +335,7 @@ struct Scenario {
   std::vector<ArmPoseStep> arm_poses;
   std::vector<Event> events;
   GraspSettings grasp;
+  HandoverSettings handover;
   CalibrationSettings calibration;
   OperatorSettings operator_;
   LoggingSettings logging;

@@ -231,6 +231,97 @@ void VisitFields(V& v, GraspSettings& s) {
 }
 
 template <class V>
+void VisitFields(V& v, op::ObjectHand::Params& s) {
+  // dt_s and object_mass_kg are the runner's (timestep, the object body's MJCF mass).
+  v.Field("grip_at_s", s.grip_at_s, "s", "run time at which the hand grips the object",
+          NonNegative());
+  v.Field("reaction_delay_s", s.reaction_delay_s, "s",
+          "the worker's voluntary control sees the object this late", Range(0, 1));
+  v.Field("ramp_s", s.ramp_s, "s", "duration of the lift ramp (slow about 3, fast about 0.5)",
+          Range(0.01, 60));
+  v.Field("target_fraction", s.target_fraction, "",
+          "fraction of the object's weight lifted at the end of the ramp (too little < 0.95, too "
+          "far > 1.1)",
+          Range(0, 2));
+  v.Field("hesitate_at_s", s.hesitate_at_s, "s",
+          "after the grip: the worker lowers the lift to hesitate_fraction; < 0: never",
+          Range(-1, 600));
+  v.Field("hesitate_drop_s", s.hesitate_drop_s, "s", "how fast the lift drops when hesitating",
+          Range(0.01, 10));
+  v.Field("hesitate_s", s.hesitate_s, "s", "how long the lowered lift lasts before ramping back",
+          Range(0, 60));
+  v.Field("hesitate_fraction", s.hesitate_fraction, "", "the lowered lift", Range(0, 2));
+  v.Field("let_go_at_s", s.let_go_at_s, "s",
+          "after the grip: the hand lets go for good (walks away); < 0: never", Range(-1, 600));
+  v.Field("shake_amplitude_N", s.shake_amplitude_N, "N", "sideways (W y) shaking force",
+          Range(0, 200));
+  v.Field("shake_frequency_hz", s.shake_frequency_hz, "Hz", "shaking frequency", Range(0.01, 100));
+  v.Field("stiffness_N_per_m", s.stiffness_N_per_m, "N/m", "the hand's intrinsic stiffness",
+          Range(0, 5000));
+  v.Field("damping_Ns_per_m", s.damping_Ns_per_m, "N s/m", "the hand's intrinsic damping",
+          Range(0, 500));
+  v.Field("rot_stiffness_Nm_per_rad", s.rot_stiffness_Nm_per_rad, "N m/rad",
+          "the hand's rotational stiffness", Range(0, 500));
+  v.Field("rot_damping_Nms_per_rad", s.rot_damping_Nms_per_rad, "N m s/rad",
+          "the hand's rotational damping", Range(0, 50));
+  v.Field("correction_rate_per_s", s.correction_rate_per_s, "1/s",
+          "after the release: integral gain of the delayed height correction", Range(0, 20));
+  v.Field("grip_strength_N", s.grip_strength_N, "N",
+          "largest force the grip holds; after the release a larger demand for slip_s drops the "
+          "object",
+          Range(1, 2000));
+  v.Field("slip_s", s.slip_s, "s", "how long a demand above grip_strength_N lasts before a slip",
+          Range(0.001, 1));
+  v.Field("carry_W_m", s.carry_W_m, "m", "after the release the hand carries the object this far");
+  v.Field("carry_s", s.carry_s, "s", "over this long", Range(0.01, 60));
+  v.Field("tremor", s.tremor, "", "seeded hand tremor while the hand grips");
+}
+
+template <class V>
+void VisitFields(V& v, HandoverWorkerSettings& s) {
+  v.Field("enabled", s.enabled, "", "a virtual worker's hand takes the object");
+  VisitFields(v, s.hand);
+}
+
+template <class V>
+void VisitFields(V& v, HandoverSettings& s) {
+  v.Field("enabled", s.enabled, "", "run the hand-over skill (skills/handover.h)");
+  v.Field("object_body", s.object_body, "", "MJCF body of the object in the gripper");
+  v.Field("start_s", s.start_s, "s", "the skill starts at the first control tick at or after this",
+          NonNegative());
+  v.Field("pose_offset_rad", s.pose_offset_rad, "rad",
+          "hand-over pose: 7 joint offsets from the posture at the start; empty: that posture",
+          Range(-3, 3));
+  v.Field("retract_offset_rad", s.retract_offset_rad, "rad",
+          "retract pose: 7 joint offsets from the posture at the start; empty: that posture",
+          Range(-3, 3));
+  v.Field("joint_speed_radps", s.joint_speed_radps, "rad/s", "speed of the skill's arm moves",
+          Range(0.01, 1));
+  v.Field("reach_tolerance_rad", s.reach_tolerance_rad, "rad", "a pose counts as reached within",
+          Range(0.001, 0.1));
+  v.Field("confirmation_s", s.confirmation_s, "s", "full support held this long before the release",
+          Range(0.25, 3));
+  v.Field("approach_timeout_s", s.approach_timeout_s, "s", "no hand within this: timed out",
+          Range(1, 600));
+  v.Field("support_timeout_s", s.support_timeout_s, "s", "no release within this: timed out",
+          Range(1, 600));
+  v.Field("walk_away_s", s.walk_away_s, "s",
+          "support back to zero this long after it rose: aborted (walked away)", Range(0.25, 30));
+  v.Field("max_horizontal_force_N", s.max_horizontal_force_N, "N",
+          "a larger horizontal force (period mean) is a push: aborted", Range(1, 500));
+  v.Field("max_moment_Nm", s.max_moment_Nm, "N m",
+          "a larger moment about the object's centre (period mean) is a push: aborted",
+          Range(0.1, 100));
+  v.Field("drop_fall_m", s.drop_fall_m, "m",
+          "after the release, a fall below the release height (and the hand) of more than this is "
+          "a drop",
+          Range(0.005, 1));
+  v.Field("slip_m", s.slip_m, "m", "while held, a move in the gripper of more than this is a slip",
+          Range(0.001, 0.1));
+  v.Field("worker", s.worker, "", "the worker's hand on the object (operator/object_hand.h)");
+}
+
+template <class V>
 void VisitFields(V& v, Event& s) {
   v.Field("at_s", s.at_s, "s", "time of the event", NonNegative());
   v.Field("action", s.action, "", "what happens");
@@ -534,6 +625,7 @@ void VisitFields(V& v, Scenario& s) {
           "scripted arm postures (mode hold), blended smoothly one after the other and held");
   v.Field("events", s.events, "", "timed events");
   v.Field("grasp", s.grasp, "", "the grasped object the run reports on");
+  v.Field("handover", s.handover, "", "the safe hand-over with acoustic feedback (section 6)");
   v.Field("calibration", s.calibration, "", "payload calibration of the F/T sensor (section 3)");
   v.Field("operator", s.operator_, "", "the virtual operator's hand");
   v.Field("logging", s.logging, "", "outputs");

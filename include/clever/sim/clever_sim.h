@@ -101,6 +101,11 @@ class CleverSim {
   /// Ground truth of a body (id from BodyId()): its frame's origin in W and its velocity there.
   [[nodiscard]] Eigen::Vector3d BodyPosition_W(int body) const;
   [[nodiscard]] Eigen::Vector3d BodyLinearVelocity_W(int body) const;
+  /// Ground truth of a body's centre of mass: its inertial frame (position xipos, orientation
+  /// ximat) in W, and the linear and angular velocity of that frame in W.
+  [[nodiscard]] Transform BodyComPose_W(int body) const;
+  void BodyComVelocity_W(int body, Eigen::Vector3d* linear_W_mps,
+                         Eigen::Vector3d* angular_W_radps) const;
   [[nodiscard]] DistalMassTruth DistalMass(const std::string& payload_body = "") const;
 
   // --- arm joint torques (of the forces the last Step() or Reset() applied) ---
@@ -162,6 +167,10 @@ class CleverSim {
   void SetTcpWrench_W(const Eigen::Vector3d& force_W_N, const Eigen::Vector3d& moment_W_Nm);
   /// An extra world-frame force on a named body at its centre of mass (events, disturbances).
   [[nodiscard]] int BodyId(const std::string& name) const;
+  /// A wrench on `body` (not the gripper: SetTcpWrench_W is the gripper's) at its centre of mass:
+  /// force and moment in W (xfrc_applied). Held until changed; Reset() clears it.
+  void SetBodyWrench_W(int body, const Eigen::Vector3d& force_W_N,
+                       const Eigen::Vector3d& moment_W_Nm);
 
   /// One physics step on MuJoCo's split: the wheel servo, gravity and Coriolis feed-forward of the
   /// arm servos (bias forces of this instant; servo and feed-forward clamped to the rated torque),

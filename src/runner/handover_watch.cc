@@ -1,0 +1,109 @@
+#include "clever/runner/handover_watch.h"
+
+#include <algorithm>
+
+namespace clever::runner {
+
+const char* ToString(DropCause cause) {
+  switch (cause) {
+    case DropCause::kNone:
+      return "none";
+    case DropCause::kFellAfterRelease:
+      return "fell after the release";
+    case DropCause::kWorkerGripTooWeak:
+      return "slipped out of the worker's grip";
+    case DropCause::kWorkerLetGo:
+      return "the worker let go";
+    case DropCause::kSlippedInGripper:
+      return "slipped in the gripper";
+    case DropCause::kReleasedWithNoHand:
+      return "released with no hand on it";
+  }
+  return "?";
+}
+
+HandoverWatch::HandoverWatch(const scenario::HandoverSettings& hs, const sim::CleverSim& sim,
+                             const HandoverCoordinator& coordinator, const op::ObjectHand* hand)
+    : hs_(hs),
+      coordinator_(coordinator),
+      hand_(hand),
+      body_(sim.BodyId(hs.object_body)),
+      dt_s_(sim.model()->opt.timestep) {}
+
+void HandoverWatch::Drop(DropCause cause, std::int64_t tick) {
+  if (drop_cause_ != DropCause::kNone) return;
+  drop_cause_ = cause;
+  drop_tick_ = tick;
+}
+
+void HandoverWatch::OnStep(const sim::CleverSim& sim, std::int64_t tick) {
+  if (!coordinator_.started()) return;
+  const Eigen::Vector3d p_W = sim.BodyPosition_W(body_);
+  const Eigen::Vector3d p_T = sim.X_WTcp().inverse() * p_W;
+  if (!anchored_) {
+    anchored_ = true;
+    p_T_start_ = p_T;
+  }
+  const double intended = hand_ != nullptr ? hand_->intended_fraction() : 0.0;
+  const bool released = coordinator_.release_tick() >= 0;
+  if (!released) {
+    if (sim.HeldBody() == body_) {
+      hold_slip_max_m_ = std::max(hold_slip_max_m_, (p_T - p_T_start_).norm());
+      if (hold_slip_max_m_ > hs_.slip_m) Drop(DropCause::kSlippedInGripper, tick);
+    }
+    const bool full = hand_ != nullptr && hand_->phase() == op::HandPhase::kLifting &&
+                      intended >= kFullOnFraction && intended <= kFullMaxFraction;
+    if (full && full_since_tick_ < 0) full_since_tick_ = tick;
+    if (!full) full_since_tick_ = -1;
+    if (full_since_tick_ >= 0)
+      full_max_unreleased_s_ =
+          std::max(full_max_unreleased_s_, static_cast<double>(tick - full_since_tick_) * dt_s_);
+    return;
+  }
+  if (!release_seen_) {
+    release_seen_ = true;
+    intended_at_release_ = intended;
+    const double weight_N = coordinator_.object().mass_kg * kGravity_mps2;
+    lift_at_release_ = hand_ != nullptr && weight_N > 0 ? hand_->lift_force_N() / weight_N : 0.0;
+    if (full_since_tick_ >= 0)
+      release_delay_s_ =
+          static_cast<double>(coordinator_.release_tick() - full_since_tick_) * dt_s_;
+    z_release_m_ = p_W.z();
+  }
+  fall_after_release_m_ = std::max(fall_after_release_m_, z_release_m_ - p_W.z());
+  if (fall_after_release_m_ > hs_.drop_fall_m) {
+    DropCause cause = DropCause::kFellAfterRelease;
+    if (hand_ == nullptr || hand_->phase() == op::HandPhase::kAway) {
+      cause = DropCause::kReleasedWithNoHand;
+    } else if (hand_->phase() == op::HandPhase::kSlipped) {
+      cause = DropCause::kWorkerGripTooWeak;
+    } else if (hand_->phase() == op::HandPhase::kLetGo) {
+      cause = DropCause::kWorkerLetGo;
+    }
+    Drop(cause, tick);
+  }
+}
+
+void HandoverWatch::AddMetrics(std::map<std::string, double>& m) const {
+  const bool premature = release_seen_ && intended_at_release_ < kPrematureFraction;
+  m["handover_intended_support_at_release"] = intended_at_release_;
+  m["handover_lift_at_release"] = lift_at_release_;
+  m["handover_premature_release"] = premature ? 1.0 : 0.0;
+  m["handover_release_delay_s"] = release_delay_s_;
+  m["handover_full_unreleased_max_s"] = full_max_unreleased_s_;
+  m["handover_hold_slip_m"] = hold_slip_max_m_;
+  m["handover_fall_after_release_m"] = fall_after_release_m_;
+  m["handover_dropped"] = dropped() ? 1.0 : 0.0;
+  m["handover_drop_t_s"] = drop_tick_ >= 0 ? static_cast<double>(drop_tick_) * dt_s_ : -1.0;
+  m["handover_drop_cause"] = static_cast<double>(static_cast<int>(drop_cause_));
+  // The robot's share: a drop in its gripper, after a premature release, or of an object the
+  // worker's hand was still holding as it should.
+  const bool robot = drop_cause_ == DropCause::kSlippedInGripper || (dropped() && premature) ||
+                     drop_cause_ == DropCause::kFellAfterRelease ||
+                     drop_cause_ == DropCause::kReleasedWithNoHand;
+  m["handover_drop_by_robot"] = robot ? 1.0 : 0.0;
+  m["handover_worker_phase"] =
+      hand_ != nullptr ? static_cast<double>(static_cast<int>(hand_->phase())) : -1.0;
+}
+
+}  // namespace clever::runner
