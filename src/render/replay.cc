@@ -124,6 +124,7 @@ RecordedRun::RecordedRun(const std::string& run_dir, const std::string& model_pa
   col_user_fx_ = ColumnIndex(trajectory_, "user_fx");
   col_user_mz_ = ColumnIndex(trajectory_, "user_mz");
   col_op_phase_ = ColumnIndex(trajectory_, "op_phase");  // runs before the column: none
+  col_support_ = ColumnIndex(trajectory_, "support");    // the same
   col_pref_x_ = ColumnIndex(trajectory_, "pref_x");
   col_pref_y_ = ColumnIndex(trajectory_, "pref_y");
   if (col_t_ < 0) trajectory_.rows.clear();
@@ -172,6 +173,7 @@ FrameQuantities RecordedRun::Quantities() const {
     q.user_mz_Nm = Column(row, col_user_mz_);
     q.operator_phase =
         col_op_phase_ < 0 ? -1 : static_cast<int>(std::lround(Column(row, col_op_phase_)));
+    q.support = col_support_ < 0 ? 0.0 : Column(row, col_support_);
   }
   return q;
 }

@@ -11,6 +11,7 @@
 #include "clever/core/error.h"
 #include "clever/core/number_format.h"
 #include "clever/operator/sideways_worker.h"
+#include "clever/render/audio_mux.h"
 #include "clever/sim/clever_sim.h"
 
 namespace clever::render {
@@ -96,6 +97,22 @@ std::string ModeName(int mode) {
       return "shunting";
     case 3:
       return "calibration";
+    case 10:
+      return "hand-over: present";
+    case 11:
+      return "hand-over: wait";
+    case 12:
+      return "hand-over: confirm";
+    case 13:
+      return "hand-over: release";
+    case 14:
+      return "hand-over: retract";
+    case 15:
+      return "hand-over: done";
+    case 16:
+      return "hand-over: timed out";
+    case 17:
+      return "hand-over: aborted";
     default:
       return "mode " + std::to_string(mode);
   }
@@ -108,6 +125,7 @@ FrameQuantities QuantitiesFrom(const runner::FrameContext& f) {
     q.has_control = true;
     q.mode = static_cast<int>(f.control->mode);
     q.kappa = f.control->kappa;
+    q.support = f.control->support;
     q.v_lin_mps = f.control->v_lin_mps;
     q.v_rot_radps = f.control->v_rot_radps;
     q.user_force_P = f.control->user_P.force_N;
@@ -205,6 +223,8 @@ Overlay OverlayBuilder::Build(const mjData* d, const FrameQuantities& q) const {
     o.text_lines.push_back("t      " + FormatFixed(q.t_s, 2) + " s");
     if (q.has_control) {
       o.text_lines.push_back("mode   " + ModeName(q.mode));
+      if (q.mode >= 10 && q.mode <= 17)
+        o.text_lines.push_back("support " + FormatFixed(100.0 * q.support, 0) + " %");
       o.text_lines.push_back("kappa  " + FormatFixed(q.kappa, 2));
       o.text_lines.push_back("v_lin  " + FormatFixed(q.v_lin_mps, 3) + " m/s");
       o.text_lines.push_back("v_rot  " + FormatFixed(q.v_rot_radps, 3) + " rad/s");
@@ -332,6 +352,14 @@ void RunRecorder::Finish(bool complete) {
     }
     encoder_->Finish();  // now a complete file at partial_video_path_
     encoder_.reset();
+    if (!options_.audio_path.empty() && fs::exists(options_.audio_path)) {
+      // The sound of the run as the video's audio track: muxed into a second partial file, which
+      // then replaces the first.
+      const std::string with_audio = partial_video_path_ + ".audio.mp4";
+      MuxAudioTrack(partial_video_path_, options_.audio_path, with_audio);
+      fs::rename(with_audio, partial_video_path_);
+      audio_muxed_ = true;
+    }
     if (complete) {
       fs::rename(partial_video_path_, options_.video_path);
       video_written_ = options_.video_path;

@@ -122,7 +122,8 @@ void PrintOutputs(const render::RunRecorder& rec, const render::RecorderOptions&
     } else {
       out << "  video: " << o.video_path << ", " << rec.video_frames() << " frames "
           << o.render.width << "x" << o.render.height << " at "
-          << TimingText(rec.video_timing(), dt, o.fps) << "\n";
+          << TimingText(rec.video_timing(), dt, o.fps)
+          << (rec.audio_muxed() ? ", with the run's audio.wav as its audio track" : "") << "\n";
     }
   }
   if (!o.frames_dir.empty()) {
@@ -194,6 +195,8 @@ RecordingPtr AttachRecording(const VideoCliOptions& given, const scenario::Scena
   }
   render::RecorderOptions o = MakeRecorderOptions(s.render, cli);
   o.title = s.name;
+  if (s.handover.enabled)
+    o.audio_path = (std::filesystem::path(options->out_dir) / "audio.wav").string();
   if (o.render.camera.kind == render::CameraMode::Kind::kNamed) {
     const sim::CleverSim probe(s.model_path, s.timestep_s);  // the camera must exist before a run
     render::CheckCamera(probe.model(), o.render.camera);
@@ -272,6 +275,8 @@ int RunRenderCommand(const RenderCliOptions& o) {
   const scenario::Scenario& s = run.scenario();
   render::RecorderOptions ro = MakeRecorderOptions(s.render, o.video);
   ro.title = s.name;
+  // The run's sound (a hand-over's audio.wav), as in the video of the run itself.
+  ro.audio_path = (std::filesystem::path(o.run_dir) / "audio.wav").string();
   render::CheckCamera(run.model(), ro.render.camera);
   ro.video_period_ticks = render::ReplayVideoPeriodTicks(run, ro.fps);
   render::RunRecorder rec(ro, s.timestep_s);

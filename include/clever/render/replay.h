@@ -54,6 +54,7 @@ class RecordedRun {
   std::int64_t state_period_ticks_ = 1;
   runner::CsvTable trajectory_;
   int col_t_ = -1, col_mode_ = -1, col_kappa_ = -1, col_v_lin_ = -1, col_v_rot_ = -1;
+  int col_support_ = -1;
   int col_user_fx_ = -1, col_user_mz_ = -1, col_op_phase_ = -1, col_pref_x_ = -1, col_pref_y_ = -1;
   int gripper_body_ = -1;
   std::int64_t tick_ = 0;

@@ -46,7 +46,8 @@ Quality QualityFromName(const std::string& name);
 struct FrameQuantities {
   double t_s = 0.0;
   bool has_control = false;  ///< false: the controller values below are unknown
-  int mode = 0;              ///< 0 hold, 1 guidance, 2 shunting, 3 calibration
+  int mode = 0;              ///< 0 hold, 1 guidance, 2 shunting, 3 calibration, 10-17 hand-over
+  double support = 0.0;      ///< the hand-over's supported fraction (the `support` column)
   double kappa = 0.0;
   double v_lin_mps = 0.0;
   double v_rot_radps = 0.0;
@@ -61,7 +62,7 @@ struct FrameQuantities {
 /// The quantities of a live frame.
 FrameQuantities QuantitiesFrom(const runner::FrameContext& f);
 
-/// "hold", "guidance", "shunting", "calibration", or "mode N".
+/// "hold", "guidance", "shunting", "calibration", "hand-over: wait" (10-17), or "mode N".
 std::string ModeName(int mode);
 
 struct OverlaySwitches {
@@ -119,6 +120,9 @@ struct RecorderOptions {
   RenderSettings render;                ///< size, quality, camera
   OverlaySwitches overlays;
   std::string title;  ///< heads the text panel: the scenario's name
+  /// A WAV of the run (the hand-over's audio.wav), muxed as the video's audio track at Finish()
+  /// when the file exists then; "" for none.
+  std::string audio_path;
 };
 
 /// Owns the SceneRenderer (made at the first frame, from the model it is given) and the
@@ -160,6 +164,8 @@ class RunRecorder {
   [[nodiscard]] int stills_written() const { return stills_ ? stills_->frames_written() : 0; }
   /// Where the video is after Finish(): the requested path, or the partial one ("" without video).
   [[nodiscard]] const std::string& video_written_path() const { return video_written_; }
+  /// Whether Finish() muxed RecorderOptions::audio_path into the video.
+  [[nodiscard]] bool audio_muxed() const { return audio_muxed_; }
   [[nodiscard]] const std::string& partial_video_path() const { return partial_video_path_; }
   [[nodiscard]] double render_seconds() const { return render_s_; }
   [[nodiscard]] int dropped_overlay_geoms() const { return dropped_geoms_; }
@@ -178,6 +184,7 @@ class RunRecorder {
   std::vector<std::uint8_t> rgb_;
   double render_s_ = 0.0;
   int video_frames_ = 0;
+  bool audio_muxed_ = false;
   int dropped_geoms_ = 0;
   bool finished_ = false;
   std::string error_;
