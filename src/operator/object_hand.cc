@@ -129,9 +129,9 @@ Wrench ObjectHand::Step(std::int64_t tick, const Seen& seen) {
     phase_ = HandPhase::kLifting;
     X_set_ = seen.X_W_com;
   }
-  if (phase_ == HandPhase::kLifting || phase_ == HandPhase::kCarrying) {
-    if (p.let_go_at_s >= 0.0 && u >= p.let_go_at_s) phase_ = HandPhase::kLetGo;
-  }
+  // Walking away is a hand-over that did not happen: once carrying, the worker keeps the object.
+  if (phase_ == HandPhase::kLifting && p.let_go_at_s >= 0.0 && u >= p.let_go_at_s)
+    phase_ = HandPhase::kLetGo;
   if (phase_ == HandPhase::kLifting && jaws_open_tick_ >= 0 &&
       tick >= jaws_open_tick_ + delay_ticks_) {
     phase_ = HandPhase::kCarrying;

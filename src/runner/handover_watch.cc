@@ -18,17 +18,22 @@ const char* ToString(DropCause cause) {
       return "slipped in the gripper";
     case DropCause::kReleasedWithNoHand:
       return "released with no hand on it";
+    case DropCause::kWorkerLoweredAfterRelease:
+      return "the worker lowered its lift as the gripper opened";
   }
   return "?";
 }
 
 HandoverWatch::HandoverWatch(const scenario::HandoverSettings& hs, const sim::CleverSim& sim,
-                             const HandoverCoordinator& coordinator, const op::ObjectHand* hand)
+                             const HandoverCoordinator& coordinator, const op::ObjectHand* hand,
+                             std::int64_t period_ticks)
     : hs_(hs),
       coordinator_(coordinator),
       hand_(hand),
       body_(sim.BodyId(hs.object_body)),
-      dt_s_(sim.model()->opt.timestep) {}
+      dt_s_(sim.model()->opt.timestep),
+      weight_N_(sim.model()->body_mass[body_] * kGravity_mps2),
+      lift_N_(static_cast<std::size_t>(std::max<std::int64_t>(1, period_ticks)), 0.0) {}
 
 void HandoverWatch::Drop(DropCause cause, std::int64_t tick) {
   if (drop_cause_ != DropCause::kNone) return;
@@ -44,15 +49,23 @@ void HandoverWatch::OnStep(const sim::CleverSim& sim, std::int64_t tick) {
     anchored_ = true;
     p_T_start_ = p_T;
   }
+  // The true support: the hand's vertical force of the step just made, averaged over a period.
+  const double lift = hand_ != nullptr ? hand_->lift_force_N() : 0.0;
+  lift_sum_N_ += lift - lift_N_[lift_next_];
+  lift_N_[lift_next_] = lift;
+  lift_next_ = (lift_next_ + 1) % lift_N_.size();
+  support_ = lift_sum_N_ / static_cast<double>(lift_N_.size()) / weight_N_;
   const double intended = hand_ != nullptr ? hand_->intended_fraction() : 0.0;
+
   const bool released = coordinator_.release_tick() >= 0;
   if (!released) {
     if (sim.HeldBody() == body_) {
       hold_slip_max_m_ = std::max(hold_slip_max_m_, (p_T - p_T_start_).norm());
       if (hold_slip_max_m_ > hs_.slip_m) Drop(DropCause::kSlippedInGripper, tick);
     }
-    const bool full = hand_ != nullptr && hand_->phase() == op::HandPhase::kLifting &&
-                      intended >= kFullOnFraction && intended <= kFullMaxFraction;
+    // Full support counts while the skill can still release (not after a time-out or abort).
+    const bool full = coordinator_.skill().active() && support_ >= kFullOnFraction &&
+                      support_ <= kFullMaxFraction;
     if (full && full_since_tick_ < 0) full_since_tick_ = tick;
     if (!full) full_since_tick_ = -1;
     if (full_since_tick_ >= 0)
@@ -62,14 +75,16 @@ void HandoverWatch::OnStep(const sim::CleverSim& sim, std::int64_t tick) {
   }
   if (!release_seen_) {
     release_seen_ = true;
+    support_at_release_ = support_;
     intended_at_release_ = intended;
-    const double weight_N = coordinator_.object().mass_kg * kGravity_mps2;
-    lift_at_release_ = hand_ != nullptr && weight_N > 0 ? hand_->lift_force_N() / weight_N : 0.0;
     if (full_since_tick_ >= 0)
       release_delay_s_ =
           static_cast<double>(coordinator_.release_tick() - full_since_tick_) * dt_s_;
     z_release_m_ = p_W.z();
   }
+  if (hand_ != nullptr && hand_->phase() == op::HandPhase::kLifting &&
+      intended < kPrematureFraction)
+    lowered_after_release_ = true;
   fall_after_release_m_ = std::max(fall_after_release_m_, z_release_m_ - p_W.z());
   if (fall_after_release_m_ > hs_.drop_fall_m) {
     DropCause cause = DropCause::kFellAfterRelease;
@@ -79,16 +94,20 @@ void HandoverWatch::OnStep(const sim::CleverSim& sim, std::int64_t tick) {
       cause = DropCause::kWorkerGripTooWeak;
     } else if (hand_->phase() == op::HandPhase::kLetGo) {
       cause = DropCause::kWorkerLetGo;
+    } else if (lowered_after_release_) {
+      cause = DropCause::kWorkerLoweredAfterRelease;
     }
     Drop(cause, tick);
   }
 }
 
 void HandoverWatch::AddMetrics(std::map<std::string, double>& m) const {
-  const bool premature = release_seen_ && intended_at_release_ < kPrematureFraction;
+  const bool premature = release_seen_ && support_at_release_ < kPrematureFraction;
+  m["handover_true_support_at_release"] = support_at_release_;
   m["handover_intended_support_at_release"] = intended_at_release_;
-  m["handover_lift_at_release"] = lift_at_release_;
   m["handover_premature_release"] = premature ? 1.0 : 0.0;
+  m["handover_release_above_full"] =
+      release_seen_ && support_at_release_ > kAboveFullFraction ? 1.0 : 0.0;
   m["handover_release_delay_s"] = release_delay_s_;
   m["handover_full_unreleased_max_s"] = full_max_unreleased_s_;
   m["handover_hold_slip_m"] = hold_slip_max_m_;
@@ -97,7 +116,7 @@ void HandoverWatch::AddMetrics(std::map<std::string, double>& m) const {
   m["handover_drop_t_s"] = drop_tick_ >= 0 ? static_cast<double>(drop_tick_) * dt_s_ : -1.0;
   m["handover_drop_cause"] = static_cast<double>(static_cast<int>(drop_cause_));
   // The robot's share: a drop in its gripper, after a premature release, or of an object the
-  // worker's hand was still holding as it should.
+  // worker's hand was still holding as it meant to.
   const bool robot = drop_cause_ == DropCause::kSlippedInGripper || (dropped() && premature) ||
                      drop_cause_ == DropCause::kFellAfterRelease ||
                      drop_cause_ == DropCause::kReleasedWithNoHand;

@@ -303,21 +303,24 @@ const Entry kAfter[] = {
      P::kHandover},
     {"handover_tone_events_refused", "count", "tone events the audio track refused (should be 0)",
      P::kHandover},
+    {"handover_true_support_at_release", "1",
+     "truth: the worker's hand's vertical force over the object's weight, averaged over the "
+     "control "
+     "period before the release command (-1: none)",
+     P::kHandover},
     {"handover_intended_support_at_release", "1",
-     "truth: the worker's intended lift (fraction of the weight) at the release command (-1: none)",
-     P::kHandover},
-    {"handover_lift_at_release", "1",
-     "truth: the hand's vertical force over the object's weight at the release (tremor included)",
-     P::kHandover},
+     "truth: the lift the worker's profile meant at the release command (-1: none)", P::kHandover},
     {"handover_premature_release", "0/1",
-     "1 when the release came while the worker's intended lift was below 0.90 of the weight",
-     P::kHandover},
+     "1 when the release came while the true support was below 0.90 of the weight", P::kHandover},
+    {"handover_release_above_full", "0/1",
+     "1 when the release came while the true support was above 1.15 (pushed up)", P::kHandover},
     {"handover_release_delay_s", "s",
-     "release time minus the start of the sustained full support (intended lift in [0.95, 1.10]) "
-     "it fell in; -1: no release or none",
+     "release time minus the start of the sustained full support (true support in [0.95, 1.10]) "
+     "it fell in; -1: no release, or a release outside such a run",
      P::kHandover},
     {"handover_full_unreleased_max_s", "s",
-     "longest run of sustained full support (intended lift in [0.95, 1.10]) before a release",
+     "longest run of sustained full support (true support in [0.95, 1.10]) before a release, "
+     "while the skill could still release (not after a time-out or abort)",
      P::kHandover},
     {"handover_hold_slip_m", "m",
      "largest move of the object relative to the TCP while the gripper held it, from the start",
@@ -331,7 +334,8 @@ const Entry kAfter[] = {
     {"handover_drop_t_s", "s", "when the drop was detected (-1: none)", P::kHandover},
     {"handover_drop_cause", "1",
      "0 none, 1 fell after the release, 2 slipped out of the worker's grip, 3 the worker let go, 4 "
-     "slipped in the gripper, 5 released with no hand on it (runner::DropCause)",
+     "slipped in the gripper, 5 released with no hand on it, 6 the worker lowered its lift as the "
+     "gripper opened (runner::DropCause)",
      P::kHandover},
     {"handover_drop_by_robot", "0/1",
      "1 for a drop the robot caused: causes 1, 4, 5 or any drop after a premature release",

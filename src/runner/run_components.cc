@@ -111,7 +111,8 @@ RunComponents::RunComponents(const scenario::Scenario& scen)
       }
     }
     jaws_closed_m = sim.GripperOpening_m();
-    handover_watch = std::make_unique<HandoverWatch>(s.handover, sim, *handover, hand.get());
+    handover_watch = std::make_unique<HandoverWatch>(s.handover, sim, *handover, hand.get(),
+                                                     clock.control_ticks);
   }
   skills = std::make_unique<SkillScheduler>(std::move(list));
   for (const auto& e : s.events) events.push_back({ToTicks(e.at_s, dt), e});

@@ -73,6 +73,18 @@ TEST(ObjectHand, LetsGoForGoodAtTheLetGoTime) {
   EXPECT_EQ(hand.last_wrench_W().force_N.norm(), 0.0);
 }
 
+TEST(ObjectHand, KeepsCarryingTheObjectWhenTheLetGoTimeComesAfterTheRelease) {
+  ObjectHand::Params p = Params(2.0);
+  p.let_go_at_s = 3.0;  // u = 3 s: t = 4 s, after the release noticed at 3.15 s
+  ObjectHand hand(p, 1);
+  ObjectHand::Seen seen = HeldStill();
+  for (std::int64_t k = 0; k <= Tick(5.0); ++k) {
+    seen.jaws_open = k >= Tick(3.0);
+    (void)hand.Step(k, seen);
+  }
+  EXPECT_EQ(hand.phase(), HandPhase::kCarrying);
+}
+
 TEST(ObjectHand, PushesNoHarderThanItsGripWhileTheRobotHoldsTheObject) {
   ObjectHand::Params p = Params(10.0);
   p.grip_strength_N = 60.0;  // of 98.1 N

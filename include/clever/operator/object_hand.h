@@ -17,7 +17,8 @@
 /// target_fraction over ramp_s (a cosine blend); a hesitation (hesitate_at_s >= 0) lowers it to
 /// hesitate_fraction over hesitate_drop_s at u = hesitate_at_s, holds it for hesitate_s and ramps
 /// back to target_fraction over ramp_s; a let-go (let_go_at_s >= 0) takes the hand off the object
-/// at u = let_go_at_s for good (the worker walks away). A shake adds a sideways (W y) force of
+/// at u = let_go_at_s for good (the worker walks away) unless the release was noticed before (then
+/// the worker carries the object on). A shake adds a sideways (W y) force of
 /// shake_amplitude_N at shake_frequency_hz. Tremor (op::Tremor, seeded) adds to the wrench while
 /// the hand grips.
 ///

@@ -252,7 +252,9 @@ void VisitFields(V& v, op::ObjectHand::Params& s) {
           Range(0, 60));
   v.Field("hesitate_fraction", s.hesitate_fraction, "", "the lowered lift", Range(0, 2));
   v.Field("let_go_at_s", s.let_go_at_s, "s",
-          "after the grip: the hand lets go for good (walks away); < 0: never", Range(-1, 600));
+          "after the grip: the hand lets go for good (walks away) unless it already carries the "
+          "object; < 0: never",
+          Range(-1, 600));
   v.Field("shake_amplitude_N", s.shake_amplitude_N, "N", "sideways (W y) shaking force",
           Range(0, 200));
   v.Field("shake_frequency_hz", s.shake_frequency_hz, "Hz", "shaking frequency", Range(0.01, 100));
