@@ -37,6 +37,7 @@ void MuxAudioTrack(const std::string& video_path, const std::string& wav_path,
       "-i",   wav_path,       "-map",     "0:v:0",     "-map",  "1:a:0", "-c:v",  "copy",
       "-c:a", "aac",          "-b:a",     "128k",      "-f",    "mp4",   out_path};
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   const std::string log_path = out_path + ".ffmpeg.log";

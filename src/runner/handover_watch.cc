@@ -90,7 +90,9 @@ void HandoverWatch::OnStep(const sim::CleverSim& sim, std::int64_t tick) {
     DropCause cause = DropCause::kFellAfterRelease;
     if (hand_ == nullptr || hand_->phase() == op::HandPhase::kAway) {
       cause = DropCause::kReleasedWithNoHand;
-    } else if (hand_->phase() == op::HandPhase::kSlipped) {
+    } else if (hand_->phase() == op::HandPhase::kSlipped ||
+               hand_->params().grip_strength_N < weight_N_) {
+      // Slipped out, or sinking in a grip that cannot hold the weight (before it slips).
       cause = DropCause::kWorkerGripTooWeak;
     } else if (hand_->phase() == op::HandPhase::kLetGo) {
       cause = DropCause::kWorkerLetGo;

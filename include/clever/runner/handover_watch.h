@@ -31,8 +31,10 @@ namespace clever::runner {
 /// Why an object was dropped; the numbers are the `handover_drop_cause` metric.
 enum class DropCause {
   kNone = 0,
-  kFellAfterRelease = 1,    ///< released, the hand (if any) still gripping: it did not hold it
-  kWorkerGripTooWeak = 2,   ///< the object slipped out of the worker's hand after the release
+  kFellAfterRelease = 1,  ///< released, the hand (if any) still gripping: it did not hold it
+  /// the object slipped out of the worker's hand after the release, or sank in a grip weaker
+  /// than its weight
+  kWorkerGripTooWeak = 2,
   kWorkerLetGo = 3,         ///< the worker let go after the release
   kSlippedInGripper = 4,    ///< moved in the gripper while the robot held it
   kReleasedWithNoHand = 5,  ///< released with no worker's hand on it
