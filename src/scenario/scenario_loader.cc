@@ -113,6 +113,18 @@ void CheckScenario(const Scenario& s, const YAML::Node& root, const SourceInfo& 
                     FormatNumber(prev.start_s + prev.duration_s) + " s)");
     }
   }
+  if (s.handover.enabled) {
+    const auto& h = s.handover;
+    c.Require(!h.object_body.empty(), "handover.object_body",
+              "name the MJCF body of the object in the gripper");
+    c.Require(h.pose_offset_rad.empty() || h.pose_offset_rad.size() == 7,
+              "handover.pose_offset_rad",
+              "expected 7 joint offsets or none, got " + std::to_string(h.pose_offset_rad.size()));
+    c.Require(
+        h.retract_offset_rad.empty() || h.retract_offset_rad.size() == 7,
+        "handover.retract_offset_rad",
+        "expected 7 joint offsets or none, got " + std::to_string(h.retract_offset_rad.size()));
+  }
   for (std::size_t i = 0; i < s.expect.size(); ++i) {
     c.Require(!s.expect[i].metric.empty(), "expect." + std::to_string(i) + ".metric",
               "a metric name is required");

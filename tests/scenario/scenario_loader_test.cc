@@ -175,6 +175,42 @@ TEST_F(ScenarioFile, AnArmPoseNeedsSevenOffsetsAndNamesItsLineAndKey) {
   EXPECT_THAT(msg, HasSubstr("expected 7 joint offsets, got 2"));
 }
 
+TEST_F(ScenarioFile, TheHandoverSectionAndItsWorkersHandAreReadUnderHandover) {
+  const Scenario s = LoadScenario(
+      Write("handover:\n"
+            "  enabled: true\n"
+            "  object_body: payload_5kg\n"
+            "  confirmation_s: 0.75\n"
+            "  worker: {enabled: true, ramp_s: 0.4, target_fraction: 0.7, carry_W_m: [0, 0.2, 0],\n"
+            "           tremor: {force_std_N: 1.5}}\n"));
+  EXPECT_TRUE(s.handover.enabled);
+  EXPECT_EQ(s.handover.object_body, "payload_5kg");
+  EXPECT_DOUBLE_EQ(s.handover.confirmation_s, 0.75);
+  EXPECT_TRUE(s.handover.worker.enabled);
+  EXPECT_DOUBLE_EQ(s.handover.worker.hand.ramp_s, 0.4);
+  EXPECT_DOUBLE_EQ(s.handover.worker.hand.target_fraction, 0.7);
+  EXPECT_DOUBLE_EQ(s.handover.worker.hand.carry_W_m.y(), 0.2);
+  EXPECT_DOUBLE_EQ(s.handover.worker.hand.tremor.force_std_N, 1.5);
+}
+
+TEST_F(ScenarioFile, AHandoverPoseNeedsSevenOffsetsAndNamesItsLineAndKey) {
+  const std::string msg = ErrorOf(
+      "handover:\n"
+      "  enabled: true\n"
+      "  object_body: payload_5kg\n"
+      "  pose_offset_rad: [0, 0.1]\n");
+  EXPECT_THAT(msg, HasSubstr("s.yaml:5"));
+  EXPECT_THAT(msg, HasSubstr("handover.pose_offset_rad"));
+  EXPECT_THAT(msg, HasSubstr("expected 7 joint offsets or none, got 2"));
+}
+
+TEST_F(ScenarioFile, AnUnknownKeyOfTheWorkersHandSuggestsTheKnownOne) {
+  const std::string msg = ErrorOf("handover:\n  worker:\n    grip_strenght_N: 50\n");
+  EXPECT_THAT(msg, HasSubstr("s.yaml:4"));
+  EXPECT_THAT(msg, HasSubstr("handover.worker.grip_strenght_N"));
+  EXPECT_THAT(msg, HasSubstr("did you mean 'grip_strength_N'"));
+}
+
 TEST_F(ScenarioFile, AnArmPoseStartingBeforeThePreviousIsReachedIsAnError) {
   const std::string msg = ErrorOf(
       "arm_poses:\n"
