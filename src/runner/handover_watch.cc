@@ -103,8 +103,17 @@ void HandoverWatch::OnStep(const sim::CleverSim& sim, std::int64_t tick) {
   }
 }
 
+DropCause HandoverWatch::drop_cause() const {
+  // A fall first seen while the hand still gripped, which then slipped out of it, is the grip's:
+  // the object sank in a grip at its limit before the slip was declared.
+  if (drop_cause_ == DropCause::kFellAfterRelease && hand_ != nullptr && hand_->slip_tick() >= 0)
+    return DropCause::kWorkerGripTooWeak;
+  return drop_cause_;
+}
+
 void HandoverWatch::AddMetrics(std::map<std::string, double>& m) const {
   const bool premature = release_seen_ && support_at_release_ < kPrematureFraction;
+  const DropCause cause = drop_cause();
   m["handover_true_support_at_release"] = support_at_release_;
   m["handover_intended_support_at_release"] = intended_at_release_;
   m["handover_premature_release"] = premature ? 1.0 : 0.0;
@@ -116,12 +125,12 @@ void HandoverWatch::AddMetrics(std::map<std::string, double>& m) const {
   m["handover_fall_after_release_m"] = fall_after_release_m_;
   m["handover_dropped"] = dropped() ? 1.0 : 0.0;
   m["handover_drop_t_s"] = drop_tick_ >= 0 ? static_cast<double>(drop_tick_) * dt_s_ : -1.0;
-  m["handover_drop_cause"] = static_cast<double>(static_cast<int>(drop_cause_));
+  m["handover_drop_cause"] = static_cast<double>(static_cast<int>(cause));
   // The robot's share: a drop in its gripper, after a premature release, or of an object the
   // worker's hand was still holding as it meant to.
-  const bool robot = drop_cause_ == DropCause::kSlippedInGripper || (dropped() && premature) ||
-                     drop_cause_ == DropCause::kFellAfterRelease ||
-                     drop_cause_ == DropCause::kReleasedWithNoHand;
+  const bool robot = cause == DropCause::kSlippedInGripper || (dropped() && premature) ||
+                     cause == DropCause::kFellAfterRelease ||
+                     cause == DropCause::kReleasedWithNoHand;
   m["handover_drop_by_robot"] = robot ? 1.0 : 0.0;
   m["handover_worker_phase"] =
       hand_ != nullptr ? static_cast<double>(static_cast<int>(hand_->phase())) : -1.0;

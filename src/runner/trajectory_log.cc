@@ -69,9 +69,9 @@ const std::vector<std::string>& TrajectoryColumns() {
                                                    "kappa",
                                                    "gripper_width",
                                                    "tone_hz",
+                                                   "support",
                                                    "op_phase",
-                                                   "mode",
-                                                   "support"};
+                                                   "mode"};
   return columns;
 }
 

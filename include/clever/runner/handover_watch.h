@@ -61,7 +61,9 @@ class HandoverWatch {
   void AddMetrics(std::map<std::string, double>& metrics) const;
 
   [[nodiscard]] bool dropped() const { return drop_cause_ != DropCause::kNone; }
-  [[nodiscard]] DropCause drop_cause() const { return drop_cause_; }
+  /// The cause: as detected, except that a fall after the release first seen while the hand
+  /// still gripped counts as the worker's grip (2) when the hand later slipped.
+  [[nodiscard]] DropCause drop_cause() const;
 
  private:
   void Drop(DropCause cause, std::int64_t tick);
