@@ -69,6 +69,7 @@ const std::vector<std::string>& TrajectoryColumns() {
                                                    "kappa",
                                                    "gripper_width",
                                                    "tone_hz",
+                                                   "support",
                                                    "op_phase",
                                                    "mode"};
   return columns;
