@@ -4,8 +4,9 @@
   As payload_1kg.xml in everything else (read its comment): the robot (../robot/clever_robot.xml), the cylinder a
   free body held by three connects with non-collinear anchors, which are the gripper's switched hold
   (CleverSim::SetGripperOpening: active from the start, off when the gripper opens); contacts between the
-  cylinder and the gripper and fingers excluded. The keyframe is payload_1kg.xml's (fingers at 0.02 m on its
-  faces, the cylinder at the TCP at home).
+  cylinder and the gripper and fingers excluded. The keyframe is payload_1kg.xml's posture (fingers at 0.02 m on its
+  faces, the cylinder at the TCP at home), at rest: `clever settle models/scenes/handover_cylinder_0_5kg.xml
+  --payload handover_cylinder` prints it.
   qpos: robot (20) + handover_cylinder_free (7) = 27.
 -->
 <mujoco model="handover_cylinder">
@@ -57,8 +58,12 @@
        qpos: base_free(7) wheels(2) j1..j7 fingers(2) pan tilt, handover_cylinder_free(7) -->
   <keyframe>
     <key name="home"
-         qpos="0 0 -0.00007 1 0 0 0  0 0  0 0.45 0 1.65 0 -0.5292037 0  0.02 0.02  0 0.38
-               0.8537781 0 0.9554522 0.7071068 0 0.7071068 0"
+         qpos="0 0 -0.0001592602 0.9999999958 0.0000000001 0.0000917142 0
+               0 0
+               0 0.4500000004 -0.0000000001 1.6500000009 -0.0000000004 -0.5292036976 -0.0000000014
+               0.02 0.02
+               0 0.38
+               0.8539607 -0.0000015364 0.955198659 0.7069375291 -0.0000196031 0.7072759874 0.0000848131"
          ctrl="0 0  0 0.45 0 1.65 0 -0.5292037 0  0.02  0 0.38"/>
   </keyframe>
 </mujoco>

@@ -64,13 +64,14 @@ TEST_P(SettleCli, TheShippedKeyframeIsAlreadyAtRest) {
   EXPECT_LT(worst, 1e-6) << s.file;
 }
 
-INSTANTIATE_TEST_SUITE_P(ShippedScenes, SettleCli,
-                         ::testing::Values(Scene{"clever.xml", ""},
-                                           Scene{"scenes/factory_hall.xml", ""},
-                                           Scene{"scenes/grasp_workpiece.xml", ""},
-                                           Scene{"scenes/payload_1kg.xml", "payload_1kg"},
-                                           Scene{"scenes/payload_5kg.xml", "payload_5kg"},
-                                           Scene{"scenes/payload_10kg.xml", "payload_10kg"}));
+INSTANTIATE_TEST_SUITE_P(
+    ShippedScenes, SettleCli,
+    ::testing::Values(Scene{"clever.xml", ""}, Scene{"scenes/factory_hall.xml", ""},
+                      Scene{"scenes/grasp_workpiece.xml", ""},
+                      Scene{"scenes/payload_1kg.xml", "payload_1kg"},
+                      Scene{"scenes/payload_5kg.xml", "payload_5kg"},
+                      Scene{"scenes/payload_10kg.xml", "payload_10kg"},
+                      Scene{"scenes/handover_cylinder_0_5kg.xml", "handover_cylinder"}));
 
 TEST(SettleCliInput, AnUnknownPayloadBodyOrAMissingModelExitsTwo) {
   const auto body = RunClever("settle " + Model("clever.xml") + " --payload nothing");
