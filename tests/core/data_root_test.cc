@@ -2,6 +2,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -53,7 +54,8 @@ TEST(DataRoot, InTheBuildTreeIsBuildShareCleverLinkedToTheSourceTree) {
 }
 
 TEST(DataRoot, CleverDataDirOverridesTheExecutablesPrefix) {
-  const fs::path dir = fs::temp_directory_path() / "clever_data_root_test";
+  const fs::path dir =
+      fs::temp_directory_path() / ("clever_data_root_test_" + std::to_string(::getpid()));
   fs::create_directories(dir / "models");
   const DataDirEnv env(dir.string());
   EXPECT_EQ(DataRoot(), dir);

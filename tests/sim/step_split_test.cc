@@ -4,6 +4,7 @@
 // and a model with another integrator than Euler refused.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -116,7 +117,8 @@ TEST_F(StepSplitTest, TheForceTorqueReadingIsOneTickOldAndTheRestIsNot) {
 
 TEST_F(StepSplitTest, AModelWithAnotherIntegratorThanEulerIsRefusedWithTheReason) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "clever_step_split_test";
+  const fs::path dir =
+      fs::temp_directory_path() / ("clever_step_split_test_" + std::to_string(::getpid()));
   fs::create_directories(dir / "robot");
   fs::copy_file(ModelPath("robot/clever_robot.xml"), dir / "robot" / "clever_robot.xml",
                 fs::copy_options::overwrite_existing);

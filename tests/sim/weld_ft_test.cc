@@ -11,6 +11,7 @@
 // holds it.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -56,7 +57,10 @@ std::string Scene(const std::string& hold) {
 /// The sensor's torque about y after the block settled in its constraint (2 s).
 double SettledTorqueY_Nm(const std::string& hold) {
   namespace fs = std::filesystem;
-  const fs::path path = fs::temp_directory_path() / "clever_weld_ft_test.xml";
+  // One file per process and test: ctest runs the two tests (and other builds' copies) at once.
+  const fs::path path = fs::temp_directory_path() /
+                        ("clever_weld_ft_test_" + std::to_string(::getpid()) + "_" +
+                         ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".xml");
   std::ofstream(path) << Scene(hold);
   std::array<char, 1000> err{};
   std::unique_ptr<mjModel, ModelDeleter> m(
