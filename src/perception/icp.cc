@@ -295,7 +295,6 @@ IcpResult Icp::Align(const KdTree& scene, const PointCloud& model, const Transfo
     for (std::size_t i = 0; i < kept; ++i) sum_d2 += matches_[i].dist2_m2;
     const double mse = sum_d2 / static_cast<double>(kept);
     result.mse_m2 = mse;
-    result.surface_mse_m2 = scene.has_normals() ? SurfaceMse(scene, model, X_SM, kept) : -1.0;
     if (k > params_.coarse_iterations) {
       const PoseError step = ComputePoseError(X_SM, X_SM_prev);
       const bool still = step.translation_m < params_.translation_tolerance_m &&
@@ -304,10 +303,15 @@ IcpResult Icp::Align(const KdTree& scene, const PointCloud& model, const Transfo
                         params_.relative_mse_tolerance > 0.0;
       if (still || flat) {
         result.status = IcpStatus::kConverged;
+        result.surface_mse_m2 = scene.has_normals() ? SurfaceMse(scene, model, X_SM, kept) : -1.0;
         return result;
       }
     }
-    if (k + 1 == params_.max_iterations) break;
+    if (k + 1 == params_.max_iterations) {
+      // The matches are still those of X_SM: the surface MSE of the result, once.
+      result.surface_mse_m2 = scene.has_normals() ? SurfaceMse(scene, model, X_SM, kept) : -1.0;
+      break;
+    }
     X_SM_prev = X_SM;
     mse_prev = mse;
     const bool solved = params_.metric == IcpMetric::kPointToPoint
