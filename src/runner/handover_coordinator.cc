@@ -24,6 +24,7 @@ skills::HandoverParams SkillParams(const scenario::Scenario& s) {
   p.walk_away_s = h.walk_away_s;
   p.max_horizontal_force_N = h.max_horizontal_force_N;
   p.max_moment_Nm = h.max_moment_Nm;
+  p.max_support_rate_N_per_s = h.max_support_rate_N_per_s;
   try {
     p.Validate();
   } catch (const InputError& e) {
@@ -101,6 +102,12 @@ bool HandoverCoordinator::AtPose(const ControlInput& in, const ArmVector& target
 
 SkillStatus HandoverCoordinator::BeginPeriod(const ControlInput& in, SkillHost& host,
                                              PeriodClaim& claim) {
+  if (start_tick_ < 0 && in.tick >= start_at_tick_ && claim.arm_taken_by != nullptr) {
+    // Another skill (the payload calibration) has the arm: start once it has finished, with the
+    // payload model it leaves.
+    ++deferred_periods_;
+    return SkillStatus::Ok();
+  }
   if (start_tick_ < 0 && in.tick >= start_at_tick_) {
     if (skill_.Start(in.tick) != skills::HandoverStartStatus::kStarted)
       return SkillStatus::Fail("the hand-over could not start at t = " + std::to_string(in.t_s));
@@ -192,6 +199,7 @@ void HandoverCoordinator::AddMetrics(std::map<std::string, double>& m) {
   const skills::HandoverOutcome& o = skill_.state().outcome;
   m["handover_started"] = start_tick_ >= 0 ? 1.0 : 0.0;
   m["handover_start_t_s"] = start_tick_ >= 0 ? static_cast<double>(start_tick_) * dt_s_ : -1.0;
+  m["handover_start_deferred_s"] = static_cast<double>(deferred_periods_ * control_ticks_) * dt_s_;
   m["handover_result"] = static_cast<double>(static_cast<int>(o.result));
   m["handover_cause"] = static_cast<double>(static_cast<int>(o.cause));
   m["handover_outcome_t_s"] = o.tick >= 0 ? o.t_s : -1.0;
@@ -202,6 +210,7 @@ void HandoverCoordinator::AddMetrics(std::map<std::string, double>& m) {
   m["handover_max_support"] = max_support_;
   m["handover_final_mode"] = static_cast<double>(skills::ModeOf(skill_.state().phase));
   m["handover_pulse_periods"] = static_cast<double>(pulse_periods_);
+  m["handover_unsettled_periods"] = static_cast<double>(skill_.state().unsettled_periods);
   m["handover_object_mass_kg"] = object_.mass_kg;
   m["handover_tone_events_refused"] = static_cast<double>(tone_add_failures_);
 }

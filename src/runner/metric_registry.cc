@@ -278,13 +278,17 @@ const Entry kAfter[] = {
     {"handover_started", "0/1", "1 when the hand-over skill started", P::kHandover},
     {"handover_start_t_s", "s", "control tick at which the hand-over started (-1: never)",
      P::kHandover},
+    {"handover_start_deferred_s", "s",
+     "how long the start waited after handover.start_s because another skill (the payload "
+     "calibration) had the arm",
+     P::kHandover},
     {"handover_result", "1",
      "the state machine's outcome: 0 none (still running), 1 released, 2 timed out, 3 aborted",
      P::kHandover},
     {"handover_cause", "1",
      "why: 0 none, 1 full support confirmed, 2 hand-over pose not reached, 3 no worker, 4 support "
      "not full, 5 worker walked away, 6 horizontal push, 7 moment push, 8 invalid object model, 9 "
-     "external abort (skills::HandoverCause)",
+     "external abort, 10 support full but not settled (skills::HandoverCause)",
      P::kHandover},
     {"handover_outcome_t_s", "s", "when the outcome was decided (-1: not decided)", P::kHandover},
     {"handover_released", "0/1", "1 when the state machine commanded the gripper open",
@@ -296,6 +300,10 @@ const Entry kAfter[] = {
     {"handover_max_support", "1", "largest estimated supported fraction of a control period",
      P::kHandover},
     {"handover_final_mode", "1", "the hand-over's `mode` at the end (10-17; 0 idle)", P::kHandover},
+    {"handover_unsettled_periods", "count",
+     "control periods in which the confirmation was due but the hand's lift still changed faster "
+     "than handover.max_support_rate_N_per_s (the release waited)",
+     P::kHandover},
     {"handover_pulse_periods", "count",
      "control periods in which the two pulses of full support were played", P::kHandover},
     {"handover_object_mass_kg", "kg",

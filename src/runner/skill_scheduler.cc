@@ -16,6 +16,8 @@ SkillStatus SkillScheduler::BeginPeriod(const ControlInput& in, SkillHost& host)
   released_ = false;
   for (std::size_t i = 0; i < skills_.size(); ++i) {
     claims_[i] = PeriodClaim{};
+    if (arm_owner_ >= 0)
+      claims_[i].arm_taken_by = skills_[static_cast<std::size_t>(arm_owner_)]->name();
     SkillStatus status = skills_[i]->BeginPeriod(in, host, claims_[i]);
     if (!status.ok()) return status;
     released_ = released_ || claims_[i].released_arm;

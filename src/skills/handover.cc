@@ -122,6 +122,8 @@ const char* ToString(HandoverCause cause) {
       return "no worker";
     case HandoverCause::kSupportNotFull:
       return "support not full";
+    case HandoverCause::kSupportNotSettled:
+      return "support not settled";
     case HandoverCause::kWorkerWalkedAway:
       return "worker walked away";
     case HandoverCause::kHorizontalPush:
@@ -197,6 +199,7 @@ void HandoverParams::Validate() const {
   CheckIn(retract_timeout_s, 1.0, 600.0, "retract_timeout_s");
   CheckIn(max_horizontal_force_N, 1.0, 500.0, "max_horizontal_force_N");
   CheckIn(max_moment_Nm, 0.1, 100.0, "max_moment_Nm");
+  CheckIn(max_support_rate_N_per_s, 0.1, 1000.0, "max_support_rate_N_per_s");
 }
 
 std::int64_t HandoverParams::control_period_ticks() const {
@@ -351,17 +354,32 @@ HandoverOutput HandoverSkill::Step(const HandoverInput& in) {
       } else {
         state_.low_since_tick = -1;
       }
+      const double lift_N = out.estimate.F_hand_W_N.z();
+      state_.lift_rate_N_per_s =
+          std::isnan(state_.prev_lift_N) ? 0.0 : (lift_N - state_.prev_lift_N) * p.f_c_hz;
+      state_.prev_lift_N = lift_N;
+      const bool settled = std::abs(state_.lift_rate_N_per_s) <= p.max_support_rate_N_per_s;
       const std::int64_t since_presented = tick - state_.wait_tick;
       if (state_.phase == HandoverPhase::kConfirm) {
         if (!state_.full) {
           Enter(HandoverPhase::kWait, tick);  // support lost: keep holding, wait again
-        } else if (tick - state_.confirm_tick >= confirmation_ticks_) {
+        } else if (tick - state_.confirm_tick >= confirmation_ticks_ && settled) {
           Finish(HandoverPhase::kRelease, HandoverResult::kReleased,
                  HandoverCause::kFullSupportConfirmed, tick,
                  "full support (" + Num(s) + ") held for " +
-                     Num(static_cast<double>(tick - state_.confirm_tick) * p.dt_s) + " s");
+                     Num(static_cast<double>(tick - state_.confirm_tick) * p.dt_s) +
+                     " s, settled (" + Num(state_.lift_rate_N_per_s) + " N/s)");
+          break;
+        } else if (since_presented >= support_ticks_) {
+          // Full but never settled (a lift that keeps swinging within the band): kept.
+          Finish(HandoverPhase::kTimedOut, HandoverResult::kTimedOut,
+                 HandoverCause::kSupportNotSettled, tick,
+                 "support full but not settled within " + Num(p.support_timeout_s) +
+                     " s (last change " + Num(state_.lift_rate_N_per_s) + " N/s > " +
+                     Num(p.max_support_rate_N_per_s) + " N/s)");
           break;
         } else {
+          if (tick - state_.confirm_tick >= confirmation_ticks_) ++state_.unsettled_periods;
           out.tone = HandoverTone::kSilent;
           break;
         }

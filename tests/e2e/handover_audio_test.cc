@@ -3,6 +3,7 @@
 // waiting, the two pulses where the log first says confirm), the WAV as the audio track of the
 // run's video, and bit-identical outputs for the same scenario and seed. One run of
 // handover_slow_ramp.yaml, shortened to 7 s (released at 5.5 s), shared by the tests.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -165,6 +166,57 @@ TEST_F(HandoverAudio, TheVideoCarriesTheWavAsItsAudioTrack) {
                                          video + "'")
                                        .output);
   EXPECT_NEAR(audio_s, 7.0, 0.05);
+}
+
+// `clever render` of the recorded run muxes the run's audio.wav as well: decoded back (AAC, so
+// not bit for bit), the re-rendered video sounds the run's tone where the WAV does, the pulses
+// included.
+TEST_F(HandoverAudio, TheReRenderedRunSoundsAsTheRunItself) {
+  const fs::path video = Run("a") / "rerender.mp4";
+  const auto r = RunClever("render " + Run("a").string() + " --video " + video.string() +
+                           " --size 320x240 --quality draft --camera top");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, ::testing::HasSubstr("audio track"));
+  EXPECT_EQ(Shell("ffprobe -v error -select_streams a:0 -show_entries "
+                  "stream=codec_name,sample_rate,channels -of csv=p=0 '" +
+                  video.string() + "'")
+                .output,
+            "aac,48000,1\n");
+  const fs::path decoded = Run("a") / "rerender_audio.wav";
+  ASSERT_EQ(Shell("ffmpeg -v error -y -i '" + video.string() +
+                  "' -vn -acodec pcm_s16le -ar 48000 -ac 1 '" + decoded.string() + "'")
+                .exit_code,
+            0);
+  const Wav run = ReadWav(Run("a") / "audio.wav");
+  const Wav back = ReadWav(decoded);
+  ASSERT_EQ(back.sample_rate, 48000);
+  ASSERT_NEAR(static_cast<double>(back.samples.size()), static_cast<double>(run.samples.size()),
+              0.05 * 48000);
+  // Compared in 0.1 s windows over the run: loud where the WAV is loud, at the same pitch; silent
+  // where it is silent.
+  int loud = 0;
+  for (double t = 0.05; t + 0.1 < 6.9; t += 0.1) {
+    const double rms = Rms(run, t, t + 0.1);
+    if (rms > 0.3) {
+      ++loud;
+      EXPECT_GT(Rms(back, t, t + 0.1), 0.25) << "t = " << t;
+      EXPECT_NEAR(FrequencyHz(back, t, t + 0.1), FrequencyHz(run, t, t + 0.1),
+                  0.03 * FrequencyHz(run, t, t + 0.1))
+          << "t = " << t;
+    } else if (rms < 0.001 && Rms(run, t - 0.05, t + 0.15) < 0.001) {
+      EXPECT_LT(Rms(back, t, t + 0.1), 0.01) << "t = " << t;
+    }
+  }
+  EXPECT_GE(loud, 20);  // the tone while waiting, about 3 s
+  // The two pulses, where the log first says confirm (see TheTwoPulsesSound...).
+  const auto cols = ReadColumns((Run("a") / "trajectory.csv").string());
+  std::size_t row = 0;
+  while (row < cols.at("mode").size() && cols.at("mode")[row] != 12) ++row;
+  ASSERT_LT(row, cols.at("mode").size());
+  const double t0 = cols.at("t")[row] - 0.25;
+  EXPECT_GT(Rms(back, t0 + 0.06, t0 + 0.10), 0.25);
+  EXPECT_GT(Rms(back, t0 + 0.17, t0 + 0.21), 0.25);
+  EXPECT_LT(Rms(back, t0 + 0.12, t0 + 0.15), 0.05);
 }
 
 TEST_F(HandoverAudio, TheSameScenarioAndSeedGiveBitIdenticalTrajectoryAndWav) {

@@ -29,6 +29,7 @@ class FakeSkill final : public Skill {
   }
   SkillStatus BeginPeriod(const ControlInput& in, SkillHost& host, PeriodClaim& claim) override {
     log_->push_back(name_ + ".begin");
+    taken_by = claim.arm_taken_by != nullptr ? claim.arm_taken_by : "";
     claim.has_arm = in.tick >= from_ && in.tick < to_;
     claim.released_arm = had_ && !claim.has_arm;
     had_ = claim.has_arm;
@@ -51,6 +52,7 @@ class FakeSkill final : public Skill {
   void AddMetrics(std::map<std::string, double>& m) override { m[name_ + "_ran"] = 1.0; }
   std::int64_t fail_at_ = -1;
   std::int64_t last_tick = -1;
+  std::string taken_by;  ///< the claim's arm_taken_by at the last BeginPeriod
 
  private:
   std::string name_;
@@ -128,6 +130,17 @@ TEST(SkillScheduler, TwoSkillsClaimingTheArmFailTheRunNamingBoth) {
   const SkillStatus s = f.scheduler->BeginPeriod(At(250), f.host);
   ASSERT_FALSE(s.ok());
   EXPECT_THAT(s.failure, HasSubstr("a and b both claim the arm at t = 0.25 s"));
+}
+
+TEST(SkillScheduler, TellsALaterSkillWhichSkillAlreadyHasTheArmThisPeriod) {
+  Fixture f(0, 500, 1000, 1000);
+  ASSERT_TRUE(f.scheduler->BeginPeriod(At(250), f.host).ok());
+  EXPECT_EQ(f.a->taken_by, "");
+  EXPECT_EQ(f.b->taken_by, "a");  // b can wait for a instead of claiming the arm too
+  ControlOutput out;
+  ASSERT_TRUE(f.scheduler->EndPeriod(At(250), f.host, out).ok());
+  ASSERT_TRUE(f.scheduler->BeginPeriod(At(500), f.host).ok());
+  EXPECT_EQ(f.b->taken_by, "");
 }
 
 TEST(SkillScheduler, ASkillsFailureStopsThePeriodWithItsCause) {

@@ -401,6 +401,68 @@ TEST(HandoverTest, PushingTheObjectUpTooFarIsNotFullSupport) {
   EXPECT_LT(tr.release_tick, 9000);
 }
 
+TEST(HandoverTest, AWorkerStillRampingUpThroughTheBandIsNotReleased) {
+  // 10 kg, the lift rising by 0.2 of the weight per second (19.6 N/s) on to 130 %: it crosses the
+  // full band [0.95, 1.10] in 0.75 s, long enough for a confirmation, but the lift has not
+  // settled. Released there, the worker would push the block up until it reacts (the
+  // handover_10kg sweep's variant 104: up 6 cm, then 3.7 cm below the release height).
+  const auto ramp = Ramp(10.0, 2.0, 6.5, 1.3);
+  HandoverParams p;
+  p.support_timeout_s = 15.0;
+  World w(10.0, p);
+  w.hand = ramp;
+  const Trace tr = w.Run(20.0);
+  EXPECT_EQ(tr.release_tick, -1);
+  EXPECT_EQ(tr.pulses, 1);  // it did reach full support and said so
+  EXPECT_GE(w.skill.state().unsettled_periods, 1);
+  for (const auto& out : tr.outputs) EXPECT_EQ(out.gripper, HandoverGripperCommand::kHold);
+  // Timed out at 130 % (too much: the tone says lift less), not "not settled".
+  EXPECT_EQ(w.skill.state().outcome.cause, HandoverCause::kSupportNotFull);
+  // The same worker with the settling rule switched off (a rate no lift reaches) is released
+  // while still ramping: the rule is what holds the object.
+  HandoverParams loose;
+  loose.max_support_rate_N_per_s = 1000.0;
+  World w2(10.0, loose);
+  w2.hand = ramp;
+  const Trace tr2 = w2.Run(20.0);
+  ASSERT_GE(tr2.release_tick, 0);
+  EXPECT_LT(static_cast<double>(tr2.release_tick) * 1e-3, 2.0 + 6.5);  // before the ramp ends
+}
+
+TEST(HandoverTest, ARampThatSettlesAtFullSupportIsReleasedOnceSettled) {
+  // The same rate, up to 105 % and held from 7.25 s: released after the ramp has ended, with the
+  // settled lift in the outcome's message.
+  World w(10.0);
+  w.hand = Ramp(10.0, 2.0, 5.25, 1.05);
+  const Trace tr = w.Run(20.0);
+  ASSERT_GE(tr.release_tick, 0);
+  EXPECT_GT(tr.release_tick, 7250);
+  EXPECT_LT(tr.release_tick, 7250 + 1000);  // within 1 s of the settled support
+  EXPECT_THAT(w.skill.state().outcome.message, HasSubstr("settled"));
+}
+
+TEST(HandoverTest, AFullLiftThatNeverSettlesTimesOutAndKeepsTheObject) {
+  // 10 kg, the lift switching between 97 % and 108 % every control period: full support all the
+  // time (inside the band), changing by 10.8 N per period (43 N/s).
+  HandoverParams p;
+  p.support_timeout_s = 10.0;
+  World w(10.0, p);
+  w.hand = [](double t) {
+    if (t < 2.0) return Lift(0.0, 10.0);
+    const auto period = static_cast<long>(std::floor(t / 0.25));
+    return Lift(period % 2 == 0 ? 0.97 : 1.08, 10.0);
+  };
+  const Trace tr = w.Run(20.0);
+  EXPECT_EQ(tr.release_tick, -1);
+  EXPECT_EQ(tr.pulses, 1);
+  const HandoverOutcome& o = w.skill.state().outcome;
+  EXPECT_EQ(w.skill.state().phase, HandoverPhase::kTimedOut);
+  EXPECT_EQ(o.cause, HandoverCause::kSupportNotSettled);
+  EXPECT_NEAR(o.t_s, 11.0, 1e-9);  // presented at 1 s
+  EXPECT_THAT(o.message, HasSubstr("not settled within 10 s"));
+  EXPECT_STREQ(ToString(o.cause), "support not settled");
+}
+
 TEST(HandoverTest, TremorWithinTheBandNeitherEndsTheConfirmationNorRepeatsThePulses) {
   // The lightest object, the worker at 100 % with 2 N of 10 Hz tremor (40 % of its 4.9 N weight)
   // and 0.5 N at 3 Hz: the period means swing by +-5.2 % and +-3 % (closed form of a 0.25 s box
@@ -564,6 +626,8 @@ TEST(HandoverTest, BadParametersAreRejectedWithTheFieldAndTheBound) {
                 p.confirmation_s = 0.5;
               }),
               HasSubstr("confirmation_s (0.5) must last at least one control period (1 s)"));
+  EXPECT_EQ(message([](HandoverParams& p) { p.max_support_rate_N_per_s = -1.0; }),
+            "handover: max_support_rate_N_per_s must be in [0.1, 1000], got -1");
   HandoverParams bad;
   bad.zero_fraction = 0.2;
   EXPECT_THROW(HandoverSkill{bad}, InputError);

@@ -1,11 +1,12 @@
 #pragma once
 /// The safe hand-over (skills/handover.h, paper section 6) in a run, as one skill: configured from
 /// the scenario's `handover:` section, started at the first control tick at or after
-/// `handover.start_s`, it has the arm from then to the end of the run (mode 10-17 in the
-/// trajectory): it moves the arm to the hand-over pose, holds it while the state machine waits and
-/// confirms, opens the gripper only when the state machine commands it (the switched hold then
-/// lets the object go), and retracts. Finished as timed out or aborted it keeps the gripper closed
-/// and the arm where it is.
+/// `handover.start_s` at which no other skill has the arm (a payload calibration running then is
+/// finished first, and the hand-over starts with the model it leaves), it has the arm from then to
+/// the end of the run (mode 10-17 in the trajectory): it moves the arm to the hand-over pose, holds
+/// it while the state machine waits and confirms, opens the gripper only when the state machine
+/// commands it (the switched hold then lets the object go), and retracts. Finished as timed out or
+/// aborted it keeps the gripper closed and the arm where it is.
 ///
 /// The object model. The state machine needs the calibrated gripper + object model and the
 /// object's mass and centre of gravity: the first is the payload model the run has at the start
@@ -87,6 +88,7 @@ class HandoverCoordinator final : public Skill {
   double support_at_release_ = 0.0;
   double max_support_ = 0.0;
   long pulse_periods_ = 0;
+  long deferred_periods_ = 0;  ///< control periods the start waited for another skill
   long tone_add_failures_ = 0;
   double last_support_ = 0.0;
 };

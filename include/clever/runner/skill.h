@@ -36,6 +36,9 @@ class SkillHost {
 
 /// A skill's answer at the start of a control period.
 struct PeriodClaim {
+  /// In: the skill that has claimed the arm for this period before this one was asked (the
+  /// scheduler asks in its order), or null. A skill due to start waits while it is set.
+  const char* arm_taken_by = nullptr;
   bool has_arm = false;       ///< the skill drives the arm in this period
   bool released_arm = false;  ///< it had the arm and let go: the controllers resume from here
 };

@@ -113,6 +113,7 @@ struct HandoverSettings {
   double walk_away_s = 2.0;
   double max_horizontal_force_N = 30.0;
   double max_moment_Nm = 6.0;
+  double max_support_rate_N_per_s = 15.0;  ///< settled support before the release (handover.h)
   /// After the release: the object more than this below its height at the release (and below the
   /// worker's hand) is a drop; while held, moving more than slip_m in the gripper is a slip.
   double drop_fall_m = 0.03;

@@ -314,6 +314,10 @@ void VisitFields(V& v, HandoverSettings& s) {
   v.Field("max_moment_Nm", s.max_moment_Nm, "N m",
           "a larger moment about the object's centre (period mean) is a push: aborted",
           Range(0.1, 100));
+  v.Field("max_support_rate_N_per_s", s.max_support_rate_N_per_s, "N/s",
+          "released only once the hand's lift changes by at most this (period mean against the "
+          "one before): settled",
+          Range(0.1, 1000));
   v.Field("drop_fall_m", s.drop_fall_m, "m",
           "after the release, a fall below the release height (and the hand) of more than this is "
           "a drop",

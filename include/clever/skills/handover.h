@@ -39,7 +39,12 @@
 ///                 rose above touch_fraction and fell below zero_fraction for walk_away_s ->
 ///                 aborted (walked away); no release within support_timeout_s -> timed out
 ///   confirm   12  full support held: two pulses on entry, then silence; full for confirmation_s
-///                 (whole control periods) -> release; full support lost -> wait
+///                 (whole control periods) and settled -> release; full support lost -> wait.
+///                 Settled: the hand's lift changed by at most max_support_rate_N_per_s over the
+///                 last control period (period mean against the one before). A worker still
+///                 ramping through the band would go on pushing the released object up (or
+///                 letting it sink) until it reacts; the robot keeps confirming until the lift
+///                 settles or leaves the band.
 ///   release   13  gripper open until input.gripper_open (or release_timeout_s: retract anyway)
 ///   retract   14  the caller moves the arm away until input.at_retract_pose (or retract_timeout_s)
 ///   done      15  finished, the object handed over
@@ -47,6 +52,7 @@
 ///   aborted   17  finished, the object kept: a push (horizontal force above max_horizontal_force_N
 ///                 or a moment about the object's centre above max_moment_Nm, in present, wait or
 ///                 confirm), the worker walked away, an invalid object model, or Abort()
+/// (support_timeout_s also ends a confirmation that stays full but never settles: timed out.)
 /// The gripper command is kOpen only in release, retract and done: the object is never released in
 /// any other state.
 ///
@@ -58,6 +64,7 @@
 /// = 1.0 s with the defaults (handover_test's 60 seeded steps, 0.5-10 kg: 0.72 to 0.98 s).
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "clever/calibration/payload_model.h"
@@ -108,7 +115,10 @@ enum class HandoverCause {
   kHorizontalPush,        ///< aborted
   kMomentPush,            ///< aborted
   kInvalidModel,          ///< aborted: the object model cannot give a supported fraction
-  kExternalAbort          ///< aborted by Abort()
+  kExternalAbort,         ///< aborted by Abort()
+  /// timed out: full support that never settled (max_support_rate_N_per_s) within
+  /// support_timeout_s
+  kSupportNotSettled
 };
 
 const char* ToString(HandoverPhase phase);    ///< "idle", "present", "wait", ..., "timed out"
@@ -182,6 +192,13 @@ struct HandoverParams {
   /// The gripper opens in about 0.5 s; after this the arm retracts anyway.
   double release_timeout_s = 3.0;
   double retract_timeout_s = 30.0;
+  /// Settled support (confirm): at most this change of the hand's vertical force per second over
+  /// the last control period. 15 N/s moves the hand's force by about 5 N (half a kilogram) over a
+  /// reaction time of 0.35 s, the slowest of the virtual worker's (operator/object_hand.h); a
+  /// 10 kg release while the lift still rose by 21 N/s let the block rise 6 cm and sink 3.7 cm in
+  /// the worker's hand (the handover_10kg sweep, docs/skills.md). Tremor leaves far less in the
+  /// period means: 2 N of 10 Hz moves them by 0.25 N.
+  double max_support_rate_N_per_s = 15.0;
   /// A push, not a lift: a hand steadying an object pushes sideways by 10-15 N; a shove of the arm
   /// (through the object) is larger. On the period mean, so a shake averages out.
   double max_horizontal_force_N = 30.0;
@@ -240,6 +257,10 @@ class HandoverSkill {
     bool touched = false;              ///< support rose above touch_fraction since presenting
     bool full = false;                 ///< hysteresis state of full support
     double max_fraction = 0.0;         ///< since presenting
+    /// The previous period's hand lift F_hand_W.z (N) while waiting or confirming; NaN: none.
+    double prev_lift_N = std::numeric_limits<double>::quiet_NaN();
+    double lift_rate_N_per_s = 0.0;  ///< this period's change of it, per second (0 without one)
+    long unsettled_periods = 0;      ///< confirm ticks that were due but held: not settled
     HandoverOutcome outcome;
     // The current period's samples.
     Eigen::Matrix3d sum_R_WS = Eigen::Matrix3d::Zero();
