@@ -49,4 +49,17 @@ void WriteFileAtomically(const std::string& path, const std::string& bytes) {
   }
 }
 
+std::string OutputNameProblem(const std::string& name) {
+  if (name.empty()) return "an empty name";
+  if (name == "." || name == "..") return "'" + name + "' is not a name of its own";
+  if (name.size() > 128) return std::to_string(name.size()) + " bytes, more than 128";
+  for (const char c : name) {
+    if (c == '/' || c == '\\')
+      return "'" + name + "' holds a path separator: outputs would land outside runs/";
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      return "it holds a control character (a newline or tab)";
+  }
+  return "";
+}
+
 }  // namespace clever

@@ -285,6 +285,21 @@ RunRecorder::RunRecorder(const RecorderOptions& options, double timestep_s) : op
   }
   if (!options.video_path.empty()) {
     partial_video_path_ = PartialName(options.video_path);
+    // Only a file is replaced: a directory (even an empty one) or a device given as the video is
+    // refused, never removed.
+    std::error_code ec;
+    const fs::file_status st = fs::symlink_status(options.video_path, ec);
+    const bool trailing_slash = options.video_path.back() == '/';
+    if (trailing_slash || fs::is_directory(st) ||
+        (fs::exists(st) && !fs::is_regular_file(st) && !fs::is_symlink(st))) {
+      throw InputError(
+          "--video", 0, "",
+          options.video_path +
+              (trailing_slash || fs::is_directory(st) ? ": is a directory"
+                                                      : ": not a regular file") +
+              "; give the video's file name, e.g. " +
+              (fs::path(options.video_path) / "video.mp4").lexically_normal().string());
+    }
     // A stale video of an earlier run must not pass for this one's.
     fs::remove(options.video_path);
     fs::remove(partial_video_path_);

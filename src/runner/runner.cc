@@ -6,6 +6,8 @@
 #include <memory>
 #include <sstream>
 
+#include "clever/core/directory_lock.h"
+#include "clever/core/error.h"
 #include "clever/core/file_io.h"
 #include "clever/runner/expectations.h"
 #include "clever/runner/metric_registry.h"
@@ -56,6 +58,7 @@ struct LoopState {
 
 /// The run's files: trajectory.csv, state.bin and scenario.resolved.yaml (summary.json at the end).
 struct RunFiles {
+  std::unique_ptr<DirectoryLock> lock;  ///< first: held until the summary is written
   std::unique_ptr<TrajectoryWriter> trajectory;
   std::unique_ptr<sim::StateFileWriter> state;
 };
@@ -64,7 +67,14 @@ RunFiles OpenOutputs(const Scenario& s, const RunOptions& options, const sim::Cl
   RunFiles f;
   if (!options.write_outputs) return f;
   const fs::path dir(options.out_dir);
-  fs::create_directories(dir);
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InputError("--out", 0, "", options.out_dir + ": exists and is not a directory");
+  fs::create_directories(dir, ec);
+  if (ec)
+    throw InputError("--out", 0, "",
+                     options.out_dir + ": cannot create the directory (" + ec.message() + ")");
+  f.lock = std::make_unique<DirectoryLock>(options.out_dir, "--out");
   // Outputs of an earlier run in the same directory must not pass for this run's.
   for (const char* name :
        {"trajectory.csv", "trajectory.partial.csv", "summary.json", "scenario.resolved.yaml",

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "clever/core/error.h"
+#include "clever/core/file_io.h"
 #include "clever/core/number_format.h"
 #include "clever/scenario/scenario_fields.h"
 #include "clever/scenario/yaml_reader.h"
@@ -158,6 +159,10 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
 
   s.source_file = path;
   if (s.name.empty()) s.name = fs::path(path).stem().string();
+  if (const std::string why = OutputNameProblem(s.name); !why.empty()) {
+    reader.Fail(NodeAt(root, "name"), "name",
+                "expected a plain name for the run's directory runs/NAME: " + why);
+  }
   const fs::path model = fs::path(s.model);
   s.model_path = model.is_absolute()
                      ? model.string()

@@ -308,6 +308,9 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment, SourceInfo& 
   } catch (const YAML::ParserException& e) {
     throw InputError("--set " + assignment, 0, path, "the value is not valid YAML: " + e.msg);
   }
+  if (path.back() == '.')  // getline below would drop the empty last component
+    throw InputError("--set " + assignment, 0, path,
+                     "empty component in the key path (a trailing '.')");
   std::vector<std::string> parts;
   std::stringstream ss(path);
   for (std::string part; std::getline(ss, part, '.');) {

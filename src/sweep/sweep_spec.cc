@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "clever/core/error.h"
+#include "clever/core/file_io.h"
 #include "clever/scenario/yaml_reader.h"
 
 namespace clever::sweep {
@@ -102,6 +103,10 @@ SweepSpec LoadSweepSpec(const std::string& path) {
 
   s.source_file = path;
   if (s.name.empty()) s.name = DefaultName(path);
+  if (const std::string why = OutputNameProblem(s.name); !why.empty()) {
+    reader.Fail(root["name"].IsDefined() ? root["name"] : root, "name",
+                "expected a plain name for the sweep's directory runs/sweeps/NAME: " + why);
+  }
   const fs::path base(s.base);
   s.base_path = base.is_absolute()
                     ? base.string()

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "clever/core/directory_lock.h"
 #include "cli_util.h"
 
 namespace {
@@ -247,6 +248,80 @@ TEST_F(Cli, CheckRejectsAToleranceForAnUnknownColumn) {
                            "/tests/golden/demo_push.csv --tol base_xx=1");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("did you mean 'base_x'"));
+}
+
+// Issue 18, outputs that belong to one run: a second writer of the same --out is refused before it
+// touches anything (here the test holds the directory's lock, as a running `clever run` would).
+TEST_F(Cli, ASecondRunIntoTheSameOutputDirectoryExitsTwoAndLeavesTheFirstRunsFiles) {
+  const auto first = RunClever(
+      "run " + kDemo + " --set duration_s=0.5 --set expect=[] --no-plot --out " + Out("run"));
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const std::string trajectory = ReadFile(dir_ / "run" / "trajectory.csv");
+  {
+    const clever::DirectoryLock held((dir_ / "run").string(), "--out");
+    const auto second = RunClever(
+        "run " + kDemo + " --set duration_s=1 --set expect=[] --no-plot --out " + Out("run"));
+    EXPECT_EQ(second.exit_code, 2) << second.output;
+    EXPECT_THAT(second.output, HasSubstr("another clever process (pid " +
+                                         std::to_string(::getpid()) + ") is writing there"));
+  }
+  EXPECT_EQ(ReadFile(dir_ / "run" / "trajectory.csv"), trajectory);
+  EXPECT_TRUE(fs::exists(dir_ / "run" / "summary.json"));
+}
+
+// Issue 18, paths: a name with a path in it would put runs/NAME anywhere.
+TEST_F(Cli, AScenarioNameThatIsAPathExitsTwoNamingTheKey) {
+  const auto r =
+      RunClever("run " + kDemo + " --set duration_s=0.5 --no-plot --set name=../../escaped");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("key 'name': expected a plain name for the run's directory"));
+  const std::string file = WriteScenario("name: /tmp/escaped\nmodel: " + kSource +
+                                         "/models/clever.xml\nduration_s: 0.5\n");
+  const auto f = RunClever("validate " + file);
+  EXPECT_EQ(f.exit_code, 2) << f.output;
+  EXPECT_THAT(f.output, HasSubstr(file + ":1"));
+  EXPECT_THAT(f.output, HasSubstr("path separator"));
+}
+
+// Issue 18, inputs of the wrong kind: --out on a file, --video on a directory (which was removed
+// when empty).
+TEST_F(Cli, AnOutputThatIsTheWrongKindOfFileExitsTwoAndIsLeftAlone) {
+  std::ofstream(Out("a_file")) << "keep me";
+  const auto out =
+      RunClever("run " + kDemo + " --set duration_s=0.5 --no-plot --out " + Out("a_file"));
+  EXPECT_EQ(out.exit_code, 2) << out.output;
+  EXPECT_THAT(out.output, HasSubstr("--out: " + Out("a_file") + ": exists and is not a directory"));
+  EXPECT_EQ(ReadFile(dir_ / "a_file"), "keep me");
+  fs::create_directories(dir_ / "empty_dir");
+  const auto video = RunClever("run " + kDemo + " --set duration_s=0.5 --no-plot --out " +
+                               Out("run") + " --video " + Out("empty_dir"));
+  EXPECT_EQ(video.exit_code, 2) << video.output;
+  EXPECT_THAT(video.output, HasSubstr("is a directory; give the video's file name"));
+  EXPECT_TRUE(fs::is_directory(dir_ / "empty_dir"));
+}
+
+// Issue 18, unclear messages: NaN and infinity given to a number option (an unset --fps is NaN
+// inside, so a given "nan" was taken for "not given"), and a tolerance without its column.
+TEST_F(Cli, ANonFiniteNumberOnTheCommandLineExitsTwoNamingTheOption) {
+  const std::string run = "run " + kDemo + " --set duration_s=0.3 --no-plot --out " + Out("run");
+  for (const auto& [args, option] : std::vector<std::pair<std::string, std::string>>{
+           {run + " --video " + Out("v.mp4") + " --fps nan", "--fps"},
+           {run + " --frames " + Out("f") + " --every inf", "--every"},
+           {"scan " + kSource + "/models/scenes/factory_hall.xml --out " + Out("scan") +
+                " --resolution-deg nan",
+            "--resolution-deg"}}) {
+    const auto r = RunClever(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_THAT(r.output, HasSubstr(option + ": expected a finite number")) << args;
+  }
+  const std::string check =
+      "check " + kDemo + " --golden " + kSource + "/tests/golden/demo_push.csv";
+  auto r = RunClever(check + " --tol =1");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("--tol =1: no column name before '='"));
+  r = RunClever(check + " --tol base_x=inf");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("expected a finite non-negative number"));
 }
 
 }  // namespace

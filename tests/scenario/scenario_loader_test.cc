@@ -298,6 +298,35 @@ TEST_F(ScenarioFile, SetIntoAListByIndexAndOutOfRangeIndexIsAnError) {
   EXPECT_THAT(msg, HasSubstr("out of range"));
 }
 
+// Issue 18, results that look valid but are not: a time of 1e16 s overflowed the tick conversion
+// and its event silently never came. Every time is bounded, wherever it is.
+TEST_F(ScenarioFile, ATimeOfMoreThanAMillionSecondsIsOutOfRangeWhereverItIs) {
+  std::string msg = ErrorOf("duration_s: 2\nevents:\n  - {at_s: 1.0e16, action: close_gripper}\n");
+  EXPECT_THAT(msg, HasSubstr("s.yaml:4"));
+  EXPECT_THAT(msg,
+              HasSubstr("events.0.at_s': value 1e+16 is out of range: expected in [0, 1e+06]"));
+  msg = ErrorOf("duration_s: 2\n", {"handover.worker.let_go_at_s=-1e300"});
+  EXPECT_THAT(msg, HasSubstr("handover.worker.let_go_at_s"));
+  EXPECT_THAT(msg, HasSubstr("out of range"));
+  const Scenario s = LoadScenario(Write("duration_s: 2\n"), {"handover.start_s=999999"});
+  EXPECT_EQ(s.handover.start_s, 999999.0);
+}
+
+// Issue 18, unclear messages: a trailing dot in a --set path named a map instead of the mistake.
+TEST_F(ScenarioFile, ASetPathEndingInADotNamesTheEmptyComponent) {
+  const std::string msg = ErrorOf("duration_s: 2\n", {"control.=4"});
+  EXPECT_THAT(msg, HasSubstr("--set control.=4"));
+  EXPECT_THAT(msg, HasSubstr("empty component in the key path (a trailing '.')"));
+}
+
+// Issue 18, paths: the name makes the default output directory runs/NAME.
+TEST_F(ScenarioFile, ANameWithAPathInItIsAnErrorOnItsLine) {
+  const std::string msg = ErrorOf("duration_s: 2\nname: ../../elsewhere\n");
+  EXPECT_THAT(msg, HasSubstr("s.yaml:3"));
+  EXPECT_THAT(msg, HasSubstr("key 'name'"));
+  EXPECT_THAT(msg, HasSubstr("path separator"));
+}
+
 TEST_F(ScenarioFile, ResolvedYamlLoadsBackToTheSameScenario) {
   const Scenario a = LoadScenario(Write("duration_s: 2.5\nseed: 42\ncontrol: {f_c_hz: 8}\n"));
   const std::string resolved = ToResolvedYaml(a);

@@ -3,7 +3,9 @@
 #include <mujoco/mujoco.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -43,20 +45,41 @@ std::string DefaultOutDir(const scenario::Scenario& s) {
   return (fs::path("runs") / s.name).string();
 }
 
+// Every floating-point option of every command takes finite numbers only: CLI11 converts "nan"
+// and "inf", and an option whose unset value is NaN would take a given "nan" for "not given".
+void RequireFiniteNumbers(CLI::App* app) {
+  static const CLI::Validator kFinite(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
+          return "expected a finite number, got '" + text + "'";
+        return "";
+      },
+      "", "finite");
+  for (CLI::Option* opt : app->get_options()) {
+    if (opt->get_type_name().rfind("FLOAT", 0) == 0) opt->check(kFinite);
+  }
+  for (CLI::App* sub : app->get_subcommands({})) RequireFiniteNumbers(sub);
+}
+
 runner::Tolerances ParseTolerances(const std::vector<std::string>& specs) {
   runner::Tolerances tol;
   const auto& columns = runner::TrajectoryColumns();
   for (const auto& spec : specs) {
     const auto eq = spec.find('=');
+    if (eq == 0)
+      throw InputError("--tol " + spec, 0, "", "no column name before '=': expected COLUMN=NUMBER");
     const std::string col = eq == std::string::npos ? "" : spec.substr(0, eq);
     const std::string val = eq == std::string::npos ? spec : spec.substr(eq + 1);
     double v = 0;
     try {
       std::size_t used = 0;
       v = std::stod(val, &used);
-      if (used != val.size() || !(v >= 0)) throw std::invalid_argument("bad");
+      if (used != val.size() || !(v >= 0) || !std::isfinite(v)) throw std::invalid_argument("bad");
     } catch (const std::exception&) {
-      throw InputError("--tol " + spec, 0, "", "expected a non-negative number or COLUMN=NUMBER");
+      throw InputError("--tol " + spec, 0, "",
+                       "expected a finite non-negative number or COLUMN=NUMBER");
     }
     if (col.empty()) {
       tol.default_abs = v;
@@ -281,6 +304,7 @@ int Main(int argc, char** argv) {
   auto* metrics_cmd = app.add_subcommand(
       "metrics", "print every summary metric `expect:` can name, with unit and meaning (Markdown)");
 
+  RequireFiniteNumbers(&app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

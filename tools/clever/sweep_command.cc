@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "clever/core/data_root.h"
+#include "clever/core/directory_lock.h"
 #include "clever/core/error.h"
 #include "clever/runner/metric_registry.h"
 #include "clever/scenario/field_visit.h"
@@ -132,6 +133,15 @@ int RunSweep(const SweepOptions& o) {
   const sweep::SweepPlan plan =
       sweep::MakePlan(o.file, out, SelfExe(), runner::CheckExpectationMetrics);
   CheckSweepMetrics(plan.spec);
+  std::error_code ec;
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec))
+    throw InputError("--out", 0, "", out + ": exists and is not a directory");
+  fs::create_directories(out, ec);
+  if (ec)
+    throw InputError("--out", 0, "", out + ": cannot create the directory (" + ec.message() + ")");
+  // Bad input leaves nothing behind (checked above); then one sweep at a time in a directory
+  // (its variants lock their own directories as runs).
+  const DirectoryLock lock(out, "--out");
   sweep::WritePlan(plan);
   const std::size_t n = plan.variants.size();
 

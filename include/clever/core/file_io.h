@@ -19,4 +19,9 @@ std::string ReadFileBounded(const std::string& path, std::size_t max_bytes);
 /// (the temporary file is removed, `path` left as it was).
 void WriteFileAtomically(const std::string& path, const std::string& bytes);
 
+/// Why `name` cannot name an output directory under runs/ (a scenario's or a sweep's `name`), or
+/// "" when it can: it must be a single path component (no '/' or '\\', not "." or ".."), without
+/// control characters (a newline would split an emitted job script's line), at most 128 bytes.
+std::string OutputNameProblem(const std::string& name);
+
 }  // namespace clever

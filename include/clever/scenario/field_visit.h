@@ -36,6 +36,22 @@ inline Bounds Positive() { return {0.0, std::numeric_limits<double>::infinity(),
 inline Bounds NonNegative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
 inline Bounds Unbounded() { return {}; }
 
+/// Every time (a field in "s") is at most this far from zero, whatever its own bounds: 1e6 s is
+/// 28 times the longest run (duration_s <= 36000) and keeps every tick count (t / dt, dt >= 1e-6
+/// s) far inside std::int64_t, where a time of 1e16 s overflowed the conversion and the event
+/// silently never came.
+inline constexpr double kMaxTimeMagnitude_s = 1e6;
+
+/// `b` with the limits every field of `unit` has (times: kMaxTimeMagnitude_s). Applied by every
+/// visitor that checks or documents bounds.
+inline Bounds WithUnitLimits(Bounds b, const char* unit) {
+  if (unit != nullptr && unit[0] == 's' && unit[1] == '\0') {
+    if (b.max > kMaxTimeMagnitude_s) b = {b.min, kMaxTimeMagnitude_s, b.min_open, false};
+    if (b.min < -kMaxTimeMagnitude_s) b = {-kMaxTimeMagnitude_s, b.max, false, b.max_open};
+  }
+  return b;
+}
+
 /// Names of an enum's values for YAML, specialised next to each enum:
 ///   template <> struct EnumNames<Mode> { static const std::vector<std::pair<Mode, const char*>>&
 ///   Get(); };

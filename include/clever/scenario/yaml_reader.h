@@ -31,13 +31,12 @@ class YamlReader {
   /// Reads one field if present; checks its type and bounds.
   template <class T>
   void Field(const char* key, T& value, const char* unit, const char* doc, Bounds bounds = {}) {
-    (void)unit;
     (void)doc;
     known_.push_back(key);
     if (!node_.IsMap()) return;
     const YAML::Node child = node_[key];
     if (!child.IsDefined()) return;
-    Read(child, Join(key), value, bounds);
+    Read(child, Join(key), value, WithUnitLimits(bounds, unit));
   }
 
   /// A key that a struct no longer has under this name: its use is an error naming the new one

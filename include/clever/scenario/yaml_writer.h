@@ -96,7 +96,7 @@ class DocCollector {
   template <class T>
   void Field(const char* key, T& value, const char* unit, const char* doc, Bounds bounds = {}) {
     const std::string path = prefix_.empty() ? key : prefix_ + "." + key;
-    Describe(path, value, unit, doc, bounds);
+    Describe(path, value, unit, doc, WithUnitLimits(bounds, unit));
   }
   /// Variant structs (e.g. operator segment shapes) list all their fields when documenting.
   [[nodiscard]] bool documenting() const { return true; }
