@@ -29,6 +29,11 @@ std::string ReadFileBounded(const std::string& path, std::size_t max_bytes) {
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& bytes) {
+  WriteTemporary(path, bytes);
+  CommitTemporary(path);
+}
+
+void WriteTemporary(const std::string& path, const std::string& bytes) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -41,6 +46,10 @@ void WriteFileAtomically(const std::string& path, const std::string& bytes) {
       throw RunError(tmp + ": write failed (disk full?)");
     }
   }
+}
+
+void CommitTemporary(const std::string& path) {
+  const std::string tmp = path + ".tmp";
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {

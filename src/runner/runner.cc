@@ -367,11 +367,18 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
                                        std::max(result.sim_time_s, c.clock.dt_s));
   if (options.on_finish) options.on_finish(result.complete);
   if (options.write_outputs) {
-    // A failed run's trajectory is kept under a name that cannot pass for a complete one.
-    files.trajectory->Finish(
+    // Every file written in full first, then the renames, the summary last: a write that fails
+    // (a full disk) leaves only temporaries, which the writers remove; the summary marks a run
+    // whose files are all there. A failed run's trajectory is kept under a name that cannot pass
+    // for a complete one.
+    const std::string summary = (fs::path(options.out_dir) / "summary.json").string();
+    files.trajectory->Close();
+    if (files.state) files.state->Close();
+    WriteTemporary(summary, SummaryJson(s, result));
+    files.trajectory->Commit(
         result.complete ? "" : (fs::path(options.out_dir) / "trajectory.partial.csv").string());
-    if (files.state) files.state->Finish();
-    WriteSummary(options.out_dir, s, result);
+    if (files.state) files.state->Commit();
+    CommitTemporary(summary);
   }
   return result;
 }

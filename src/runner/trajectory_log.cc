@@ -130,10 +130,18 @@ void TrajectoryWriter::Write(const TrajectoryRow& row) {
 }
 
 void TrajectoryWriter::Finish(const std::string& final_path) {
+  Close();
+  Commit(final_path);
+}
+
+void TrajectoryWriter::Close() {
   out_.write(pending_.data(), static_cast<std::streamsize>(pending_.size()));
   pending_.clear();
   out_.close();
   if (!out_) throw std::runtime_error("error writing " + tmp_path_);
+}
+
+void TrajectoryWriter::Commit(const std::string& final_path) {
   const std::string dest = final_path.empty() ? path_ : final_path;
   if (std::rename(tmp_path_.c_str(), dest.c_str()) != 0)
     throw std::runtime_error("cannot rename to " + dest);

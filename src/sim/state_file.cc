@@ -132,10 +132,21 @@ void StateFileWriter::Append(const mjData* d) {
 }
 
 void StateFileWriter::Finish() {
-  if (finished_) return;
+  Close();
+  Commit();
+}
+
+void StateFileWriter::Close() {
+  if (finished_ || closed_) return;
   WritePending();
   out_.close();
   if (!out_) throw RunError("StateFileWriter: closing '" + partial_path_ + "' failed");
+  closed_ = true;
+}
+
+void StateFileWriter::Commit() {
+  if (finished_) return;
+  Close();
   if (std::rename(partial_path_.c_str(), path_.c_str()) != 0) {
     throw RunError("StateFileWriter: cannot rename '" + partial_path_ + "' to '" + path_ +
                    "': " + std::strerror(errno));

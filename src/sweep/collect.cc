@@ -8,7 +8,9 @@
 #include <sstream>
 
 #include "clever/core/error.h"
+#include "clever/core/file_io.h"
 #include "clever/scenario/yaml_writer.h"
+#include "clever/sweep/sweep_plan.h"
 
 namespace clever::sweep {
 
@@ -46,13 +48,7 @@ Json ParameterJson(const std::string& text) {
 }
 
 void WriteAtomically(const fs::path& p, const std::string& text) {
-  const fs::path tmp = p.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, p);
+  WriteFileAtomically(p.string(), text);
 }
 
 }  // namespace
@@ -90,7 +86,13 @@ SweepTable CollectSweep(const std::string& dir) {
       row.parameters.push_back(params.contains(p) ? params.at(p).get<std::string>() : "");
     }
     Json summary;
-    if (fs::exists(vdir / "summary.json")) {
+    const std::string problem =
+        fs::exists(vdir / "summary.json") ? SummaryProblem((vdir / "summary.json").string()) : "";
+    if (!problem.empty()) {
+      // Not a result: the table says so (and a resumed sweep runs the variant again).
+      row.failure = "unreadable summary.json (" + problem + "): run the sweep again to redo it";
+      ++t.unreadable;
+    } else if (fs::exists(vdir / "summary.json")) {
       summary = ReadJson(vdir / "summary.json");
       row.finished = true;
       row.complete = summary.value("complete", false);

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "clever/core/error.h"
+#include "clever/core/file_io.h"
 #include "clever/scenario/scenario_loader.h"
 
 namespace clever::sweep {
@@ -23,13 +24,7 @@ std::string ReadText(const fs::path& p) {
 }
 
 void WriteAtomically(const fs::path& p, const std::string& text) {
-  const fs::path tmp = p.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, p);
+  WriteFileAtomically(p.string(), text);
 }
 
 Json VariantJson(const Variant& v) {
@@ -134,7 +129,25 @@ void WritePlan(const SweepPlan& plan) {
 }
 
 bool VariantFinished(const SweepPlan& plan, const Variant& v) {
-  return fs::exists(fs::path(plan.VariantDir(v)) / "summary.json");
+  const fs::path summary = fs::path(plan.VariantDir(v)) / "summary.json";
+  return fs::exists(summary) && SummaryProblem(summary.string()).empty();
+}
+
+std::string SummaryProblem(const std::string& path) {
+  try {
+    const Json j = Json::parse(ReadFileBounded(path, kMaxTextInputBytes));
+    if (!j.is_object()) return "not a JSON object";
+    for (const char* key : {"complete", "passed"}) {
+      if (!j.contains(key) || !j.at(key).is_boolean())
+        return std::string("no boolean '") + key + "'";
+    }
+    if (j.contains("metrics") && !j.at("metrics").is_object()) return "'metrics' is not an object";
+  } catch (const InputError& e) {
+    return e.what();
+  } catch (const Json::exception& e) {
+    return std::string("malformed JSON: ") + e.what();
+  }
+  return "";
 }
 
 std::string ShellQuote(const std::string& word) {

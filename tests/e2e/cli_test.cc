@@ -324,4 +324,18 @@ TEST_F(Cli, ANonFiniteNumberOnTheCommandLineExitsTwoNamingTheOption) {
   EXPECT_THAT(r.output, HasSubstr("expected a finite non-negative number"));
 }
 
+// Issue 18, results that look valid but are not: the last write of a run failing (a full disk; here
+// the summary's temporary name is taken by a directory) left a trajectory.csv without a summary.
+// Now every file is written in full before any is renamed: nothing of the run's results is there.
+TEST_F(Cli, ARunWhoseLastWriteFailsLeavesNeitherTrajectoryNorSummary) {
+  fs::create_directories(dir_ / "run" / "summary.json.tmp" / "occupied");
+  const auto r = RunClever("run " + kDemo + " --set duration_s=0.5 --no-plot --out " + Out("run"));
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("summary.json.tmp: cannot open for writing"));
+  for (const char* f : {"trajectory.csv", "trajectory.csv.tmp", "trajectory.partial.csv",
+                        "summary.json", "state.bin", "state.bin.partial"}) {
+    EXPECT_FALSE(fs::exists(dir_ / "run" / f)) << f;
+  }
+}
+
 }  // namespace

@@ -16,6 +16,7 @@
 #include <string>
 #include <thread>
 
+#include "clever/core/directory_lock.h"
 #include "cli_util.h"
 
 namespace {
@@ -97,6 +98,37 @@ TEST_F(SweepCli, ARerunSkipsCompleteVariantsAndRedoesTheRest) {
   EXPECT_THAT(r.output, Not(HasSubstr("variant_0000 passed")));
   EXPECT_EQ(fs::last_write_time(kept), mtime);
   EXPECT_TRUE(fs::exists(dir_ / "s" / "variant_0002" / "summary.json"));
+}
+
+// Issue 18, results that look valid but are not: a corrupt summary.json kept the stale
+// results.csv (collect stopped at it) and a resumed sweep counted the variant as done.
+TEST_F(SweepCli, ACorruptSummaryIsNoResultCollectSaysSoAndTheRerunRedoesIt) {
+  ASSERT_EQ(RunClever("sweep " + Sweep() + " --jobs 2 --out " + Out("s")).exit_code, 0);
+  const std::string good = ReadFile(dir_ / "s" / "results.csv");
+  std::ofstream(dir_ / "s" / "variant_0001" / "summary.json") << "{\"complete\": tr";
+  std::ofstream(dir_ / "s" / "variant_0003" / "summary.json")
+      << "{\"complete\": 1, \"passed\": true}";
+  const auto c = RunClever("sweep collect " + Out("s"));
+  EXPECT_EQ(c.exit_code, 1) << c.output;
+  EXPECT_THAT(c.output, HasSubstr("2 variants have an unreadable summary.json"));
+  const std::string table = ReadFile(dir_ / "s" / "results.csv");
+  EXPECT_NE(table, good);  // rewritten, not left stale
+  EXPECT_THAT(table, HasSubstr("variant_0001,5,1,0,false,false,false,,,"));
+  EXPECT_THAT(ReadFile(dir_ / "s" / "results.json"), HasSubstr("no boolean 'complete'"));
+  const auto r = RunClever("sweep " + Sweep() + " --jobs 2 --out " + Out("s"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("2 already finished, 2 to run"));
+  EXPECT_EQ(WithoutWallTime(ReadFile(dir_ / "s" / "results.csv")), WithoutWallTime(good));
+}
+
+// Issue 18, outputs that belong to one run: a second sweep into the same directory is refused.
+TEST_F(SweepCli, ASecondSweepIntoTheSameDirectoryExitsTwo) {
+  fs::create_directories(dir_ / "s");
+  const clever::DirectoryLock held((dir_ / "s").string(), "--out");
+  const auto r = RunClever("sweep " + Sweep() + " --jobs 2 --out " + Out("s"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("is writing there"));
+  EXPECT_FALSE(fs::exists(dir_ / "s" / "sweep.json"));
 }
 
 TEST_F(SweepCli, AFailingVariantIsReportedWithItsErrorAndTheOthersFinish) {

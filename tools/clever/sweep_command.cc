@@ -63,6 +63,11 @@ int Collect(const std::string& dir, bool verbose) {
     finished += r.finished ? 1 : 0;
     passed += r.passed ? 1 : 0;
   }
+  if (t.unreadable > 0) {
+    std::cerr << "warning: " << t.unreadable
+              << " variants have an unreadable summary.json (their failure in results.json): "
+                 "counted as not finished; run the sweep again to redo them\n";
+  }
   for (std::size_t i = 0; i < t.metrics.size(); ++i) {
     bool any = false;
     for (const auto& r : t.rows) any = any || r.metrics[i].has_value();

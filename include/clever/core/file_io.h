@@ -19,6 +19,12 @@ std::string ReadFileBounded(const std::string& path, std::size_t max_bytes);
 /// (the temporary file is removed, `path` left as it was).
 void WriteFileAtomically(const std::string& path, const std::string& bytes);
 
+/// The two halves of WriteFileAtomically, for outputs that must appear together: writes and
+/// flushes `path + ".tmp"` (clever::RunError on failure, the temporary removed) ...
+void WriteTemporary(const std::string& path, const std::string& bytes);
+/// ... and later renames it onto `path` (clever::RunError on failure).
+void CommitTemporary(const std::string& path);
+
 /// Why `name` cannot name an output directory under runs/ (a scenario's or a sweep's `name`), or
 /// "" when it can: it must be a single path component (no '/' or '\\', not "." or ".."), without
 /// control characters (a newline would split an emitted job script's line), at most 128 bytes.

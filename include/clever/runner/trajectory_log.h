@@ -43,6 +43,11 @@ class TrajectoryWriter {
   /// Closes and renames to the final name (or `final_path` if given, e.g. for a failed run's
   /// partial file).
   void Finish(const std::string& final_path = "");
+  /// Finish() in two halves: writes what is pending and closes (std::runtime_error on a write
+  /// error, the temporary left for the destructor to remove) ...
+  void Close();
+  /// ... then renames the temporary to `final_path` (or the path given at construction).
+  void Commit(const std::string& final_path = "");
 
  private:
   std::string path_, tmp_path_;

@@ -34,6 +34,11 @@ class StateFileWriter {
   void Append(const mjData* d);
   /// Flushes, closes and renames. Throws clever::RunError on failure. Further calls do nothing.
   void Finish();
+  /// Finish() in two halves: flush and close (RunError on failure; the partial file is removed
+  /// when destroyed uncommitted) ...
+  void Close();
+  /// ... then the rename. Further calls of either do nothing.
+  void Commit();
 
   long frames_written() const { return frames_; }
   const std::string& partial_path() const { return partial_path_; }
@@ -51,6 +56,7 @@ class StateFileWriter {
   void WritePending();
   long frames_ = 0;
   bool finished_ = false;
+  bool closed_ = false;  ///< Close() done, Commit() not yet
 };
 
 /// Reads a recording made by StateFileWriter for the same model.

@@ -26,6 +26,7 @@ struct SweepTable {
   std::vector<std::string> parameters;
   std::vector<std::string> metrics;
   std::vector<CollectedRow> rows;
+  int unreadable = 0;  ///< variants whose summary.json did not read (counted as not finished)
 
   [[nodiscard]] int CountIncomplete() const;
 };

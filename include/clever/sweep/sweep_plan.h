@@ -41,9 +41,16 @@ SweepPlan MakePlan(const std::string& sweep_file, const std::string& out_dir,
 void WritePlan(const SweepPlan& plan);
 
 /// True when the variant's run finished: DIR/variant_xxxx/summary.json exists (the runner
-/// writes it last, by rename). The run may still have failed (complete: false) or an expectation
-/// may not hold (passed: false); both are results, not reasons to run again.
+/// writes it last, by rename) and reads as a run's summary (SummaryProblem). The run may still
+/// have failed (complete: false) or an expectation may not hold (passed: false); both are results,
+/// not reasons to run again. A summary that does not read (corrupt, truncated, of the wrong
+/// types) is no result: the variant runs again.
 bool VariantFinished(const SweepPlan& plan, const Variant& v);
+
+/// Why the file at `path` is not a run's summary.json ("" when it is): it must be a bounded
+/// regular file holding a JSON object with the booleans `complete` and `passed`, and `metrics`,
+/// when present, an object.
+std::string SummaryProblem(const std::string& path);
 
 /// `word` quoted for a POSIX shell when it needs quoting.
 std::string ShellQuote(const std::string& word);
