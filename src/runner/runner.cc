@@ -325,7 +325,7 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
       if (options.on_progress) options.on_progress(clock.t_s(tick), s.duration_s);
     }
     StepPhysics(c, tick, st);
-    const auto& health = c.monitor->Check(c.sim.data());
+    const auto& health = c.monitor->Check(c.sim.data(), clock.t_s(tick + 1));
     if (!health.ok) {
       std::ostringstream why;
       why << "physics became unstable at t = " << health.time_s << " s: " << health.cause;

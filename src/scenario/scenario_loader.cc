@@ -177,7 +177,12 @@ std::string ToResolvedYaml(const Scenario& s) {
   YAML::Emitter out;
   out.SetDoublePrecision(17);
   YamlWriter w(out);
-  w.WriteStruct(s);
+  // The model as an absolute path: the resolved file runs wherever it is (a path relative to the
+  // original scenario's directory would not resolve from the run's directory).
+  Scenario resolved = s;
+  if (!s.model_path.empty())
+    resolved.model = fs::absolute(s.model_path).lexically_normal().string();
+  w.WriteStruct(resolved);
   return std::string(out.c_str()) + "\n";
 }
 

@@ -1,12 +1,30 @@
 #include "clever/sim/mujoco_handles.h"
 
+#include <cstdio>
 #include <fstream>
+#include <string>
 
 #include "clever/core/error.h"
 
 namespace clever::sim {
 
+namespace {
+
+void WarnToStderr(const char* msg) { std::fprintf(stderr, "MuJoCo warning: %s\n", msg); }
+
+[[noreturn]] void ThrowMujocoError(const char* msg) {
+  throw RunError(std::string("MuJoCo error: ") + msg);
+}
+
+}  // namespace
+
+void RouteMujocoMessages() {
+  if (mju_user_warning == nullptr) mju_user_warning = WarnToStderr;
+  if (mju_user_error == nullptr) mju_user_error = ThrowMujocoError;
+}
+
 ModelPtr LoadModel(const std::string& path) {
+  RouteMujocoMessages();
   if (!std::ifstream(path).good())
     throw InputError(path, 0, "", "cannot open the model file (does it exist?)");
   char error[1024] = "";

@@ -33,14 +33,14 @@ const char* WarningName(int i) {
 StabilityMonitor::StabilityMonitor(const mjModel* m, StabilityParams params)
     : m_(m), params_(params), scratch_(static_cast<std::size_t>(m->nv)) {}
 
-void StabilityMonitor::Fail(const mjData* d, std::string cause) {
+void StabilityMonitor::Fail(std::string cause) {
   status_.ok = false;
-  status_.time_s = d->time;
   status_.cause = std::move(cause);
 }
 
-const StabilityStatus& StabilityMonitor::Check(const mjData* d) {
+const StabilityStatus& StabilityMonitor::Check(const mjData* d, double t_s) {
   if (!status_.ok) return status_;
+  status_.time_s = t_s;  // kept with the first failure
   ++steps_;
   for (int i = 0; i < mjNWARNING; ++i) {
     if (d->warning[i].number != warning_counts_[i]) {
@@ -48,19 +48,19 @@ const StabilityStatus& StabilityMonitor::Check(const mjData* d) {
       if (i == mjWARN_VGEOMFULL) continue;  // a rendering matter, not physics
       std::ostringstream s;
       s << "MuJoCo warning: " << WarningName(i) << " (info " << d->warning[i].lastinfo << ")";
-      Fail(d, s.str());
+      Fail(s.str());
       return status_;
     }
   }
   for (int i = 0; i < m_->nq; ++i) {
     if (!std::isfinite(d->qpos[i])) {
-      Fail(d, "NaN/Inf in qpos[" + std::to_string(i) + "]");
+      Fail("NaN/Inf in qpos[" + std::to_string(i) + "]");
       return status_;
     }
   }
   for (int i = 0; i < m_->nv; ++i) {
     if (!std::isfinite(d->qvel[i])) {
-      Fail(d, "NaN/Inf in qvel[" + std::to_string(i) + "]");
+      Fail("NaN/Inf in qvel[" + std::to_string(i) + "]");
       return status_;
     }
   }
@@ -76,7 +76,7 @@ const StabilityStatus& StabilityMonitor::Check(const mjData* d) {
                 ? mj_id2name(m_, mjOBJ_GEOM, d->contact[c].geom2)
                 : "?")
         << " exceeds " << params_.max_penetration_m << " m";
-      Fail(d, s.str());
+      Fail(s.str());
       return status_;
     }
   }
@@ -88,7 +88,7 @@ const StabilityStatus& StabilityMonitor::Check(const mjData* d) {
       std::ostringstream s;
       s << "energy blow-up: kinetic energy " << ke << " J exceeds " << params_.max_kinetic_energy_J
         << " J";
-      Fail(d, s.str());
+      Fail(s.str());
     }
   }
   return status_;

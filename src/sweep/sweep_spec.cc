@@ -19,6 +19,13 @@ std::string DefaultName(const std::string& path) {
   return stem;
 }
 
+bool HasControlCharacter(const std::string& text) {
+  for (const char c : text) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 SweepSpec LoadSweepSpec(const std::string& path) {
@@ -60,6 +67,12 @@ SweepSpec LoadSweepSpec(const std::string& path) {
     if (n["values"].IsDefined()) {
       p.kind = ParameterSpec::Kind::kValues;
       if (p.values.empty()) reader.Fail(n["values"], at + ".values", "expected at least one value");
+      for (std::size_t j = 0; j < p.values.size(); ++j) {
+        if (HasControlCharacter(p.values[j]))
+          reader.Fail(n["values"][j], at + ".values." + std::to_string(j),
+                      "a value with a control character (a newline, a tab) cannot be passed on "
+                      "the one-line commands of --emit parallel or slurm");
+      }
     } else if (n["grid"].IsDefined()) {
       p.kind = ParameterSpec::Kind::kGrid;
       for (const char* k : {"from", "to", "count"}) {
@@ -99,6 +112,10 @@ SweepSpec LoadSweepSpec(const std::string& path) {
     const auto eq = s.set[i].find('=');
     if (eq == std::string::npos || eq == 0)
       reader.Fail(root["set"][i], "set." + std::to_string(i), "expected key.path=value");
+    if (HasControlCharacter(s.set[i]))
+      reader.Fail(root["set"][i], "set." + std::to_string(i),
+                  "a control character (a newline, a tab) cannot be passed on the one-line "
+                  "commands of --emit parallel or slurm");
   }
 
   s.source_file = path;

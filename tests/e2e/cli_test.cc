@@ -69,12 +69,9 @@ TEST_F(Cli, TheResolvedScenarioReproducesTheRun) {
                       Out("a"))
                 .exit_code,
             0);
-  // The resolved file's model path is relative to the original scenario; run it from there.
-  const std::string resolved =
-      kSource + "/scenarios/.resolved_test_" + std::to_string(::getpid()) + ".yaml";
-  fs::copy_file(dir_ / "a" / "scenario.resolved.yaml", resolved);
-  const auto r = RunClever("run " + resolved + " --out " + Out("b"));
-  fs::remove(resolved);
+  // Issue 18, paths: the resolved file runs where it was written (its model path is absolute).
+  const auto r = RunClever("run " + (dir_ / "a" / "scenario.resolved.yaml").string() + " --out " +
+                           Out("b"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(ReadFile(dir_ / "a" / "trajectory.csv"), ReadFile(dir_ / "b" / "trajectory.csv"));
 }

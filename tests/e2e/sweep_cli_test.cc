@@ -131,6 +131,16 @@ TEST_F(SweepCli, ASecondSweepIntoTheSameDirectoryExitsTwo) {
   EXPECT_FALSE(fs::exists(dir_ / "s" / "sweep.json"));
 }
 
+// Issue 18, emitted scripts: a newline in a value split one variant's command line in two.
+TEST_F(SweepCli, AValueWithANewlineExitsTwoNamingItsLineBeforeAnythingIsWritten) {
+  const auto r =
+      RunClever("sweep " + Sweep("[0, \"1\\n2\"]") + " --emit parallel --out " + Out("s"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("small.sweep.yaml:5: key 'parameters.1.values.1'"));
+  EXPECT_THAT(r.output, HasSubstr("control character"));
+  EXPECT_FALSE(fs::exists(dir_ / "s"));
+}
+
 TEST_F(SweepCli, AFailingVariantIsReportedWithItsErrorAndTheOthersFinish) {
   // A noise of 1000 N is beyond the key's bound of 100: that run exits 2.
   const auto r = RunClever("sweep " + Sweep("[0, 1000]") + " --jobs 2 --out " + Out("s"));

@@ -59,7 +59,7 @@ TEST_F(StabilityMonitorTest, ABoxRestingOnTheFloorStaysOk) {
   StabilityMonitor monitor(model_.get(), StabilityParams{});
   for (int i = 0; i < 500; ++i) {
     mj_step(model_.get(), data_.get());
-    ASSERT_TRUE(monitor.Check(data_.get()).ok) << monitor.status().cause;
+    ASSERT_TRUE(monitor.Check(data_.get(), data_->time).ok) << monitor.status().cause;
   }
   EXPECT_TRUE(monitor.status().cause.empty());
 }
@@ -69,7 +69,7 @@ TEST_F(StabilityMonitorTest, ANaNInQposFailsWithTheIndexAndTheTime) {
   StabilityMonitor monitor(model_.get(), StabilityParams{});
   for (int i = 0; i < 3; ++i) mj_step(model_.get(), data_.get());
   data_->qpos[2] = std::numeric_limits<double>::quiet_NaN();
-  const StabilityStatus& s = monitor.Check(data_.get());
+  const StabilityStatus& s = monitor.Check(data_.get(), data_->time);
   EXPECT_FALSE(s.ok);
   EXPECT_EQ(s.cause, "NaN/Inf in qpos[2]");
   EXPECT_DOUBLE_EQ(s.time_s, 3 * model_->opt.timestep);
@@ -79,10 +79,10 @@ TEST_F(StabilityMonitorTest, AnInfiniteQvelFailsAndTheFailureStays) {
   Load(BoxXml(0.2));
   StabilityMonitor monitor(model_.get(), StabilityParams{});
   data_->qvel[4] = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(monitor.Check(data_.get()).cause, "NaN/Inf in qvel[4]");
+  EXPECT_EQ(monitor.Check(data_.get(), data_->time).cause, "NaN/Inf in qvel[4]");
   // Once failed it stays failed with the first cause, even with a good state.
   data_->qvel[4] = 0.0;
-  EXPECT_FALSE(monitor.Check(data_.get()).ok);
+  EXPECT_FALSE(monitor.Check(data_.get(), data_->time).ok);
   EXPECT_EQ(monitor.status().cause, "NaN/Inf in qvel[4]");
 }
 
@@ -91,11 +91,15 @@ TEST_F(StabilityMonitorTest, AMujocoWarningFailsTheRun) {
   StabilityMonitor monitor(model_.get(), StabilityParams{});
   // A NaN velocity makes mj_step warn (mjWARN_BADQVEL, info: the index) and reset the state, so
   // only the warning tells that something went wrong.
+  data_->time = 0.1;
   data_->qvel[1] = std::numeric_limits<double>::quiet_NaN();
   mj_step(model_.get(), data_.get());
-  const StabilityStatus& s = monitor.Check(data_.get());
+  // Stepped from 0.1 s: MuJoCo reset the data, its clock too, before stepping on.
+  EXPECT_NEAR(data_->time, 0.002, 1e-12);
+  const StabilityStatus& s = monitor.Check(data_.get(), 0.102);
   EXPECT_FALSE(s.ok);
   EXPECT_EQ(s.cause, "MuJoCo warning: bad number in qvel (info 1)");
+  EXPECT_EQ(s.time_s, 0.102);  // the run's time of the blow-up, not MuJoCo's reset clock
   // The fixture fails a test on any MuJoCo warning: this one was provoked.
   ASSERT_EQ(test::MujocoWarnings().size(), 1u);
   EXPECT_THAT(test::MujocoWarnings()[0], HasSubstr("Nan, Inf or huge value in QVEL"));
@@ -107,7 +111,7 @@ TEST_F(StabilityMonitorTest, TooManyVisualGeomsIsNoPhysicsFailure) {
   StabilityMonitor monitor(model_.get(), StabilityParams{});
   // What mjv_addGeoms records when a scene is full: a rendering matter.
   data_->warning[mjWARN_VGEOMFULL].number += 1;
-  EXPECT_TRUE(monitor.Check(data_.get()).ok);
+  EXPECT_TRUE(monitor.Check(data_.get(), data_->time).ok);
 }
 
 TEST_F(StabilityMonitorTest, KineticEnergyAboveTheLimitFailsAtTheNextEnergyCheck) {
@@ -118,10 +122,10 @@ TEST_F(StabilityMonitorTest, KineticEnergyAboveTheLimitFailsAtTheNextEnergyCheck
   StabilityMonitor monitor(model_.get(), StabilityParams{});  // energy every 10 steps
   for (int i = 1; i < 10; ++i) {
     mj_step(model_.get(), data_.get());
-    ASSERT_TRUE(monitor.Check(data_.get()).ok) << "step " << i;
+    ASSERT_TRUE(monitor.Check(data_.get(), data_->time).ok) << "step " << i;
   }
   mj_step(model_.get(), data_.get());
-  const StabilityStatus& s = monitor.Check(data_.get());
+  const StabilityStatus& s = monitor.Check(data_.get(), data_->time);
   EXPECT_FALSE(s.ok);
   EXPECT_EQ(s.cause, "energy blow-up: kinetic energy 3200 J exceeds 2000 J");
 }
@@ -135,13 +139,13 @@ TEST_F(StabilityMonitorTest, KineticEnergyBelowTheLimitIsOk) {
   StabilityMonitor monitor(model_.get(), p);
   for (int i = 0; i < 20; ++i) {
     mj_step(model_.get(), data_.get());
-    ASSERT_TRUE(monitor.Check(data_.get()).ok) << monitor.status().cause;
+    ASSERT_TRUE(monitor.Check(data_.get(), data_->time).ok) << monitor.status().cause;
   }
   // The same with a 500 J limit fails at the first step.
   p.max_kinetic_energy_J = 500.0;
   StabilityMonitor strict(model_.get(), p);
   mj_step(model_.get(), data_.get());
-  EXPECT_EQ(strict.Check(data_.get()).cause, "energy blow-up: kinetic energy 800 J exceeds 500 J");
+  EXPECT_EQ(strict.Check(data_.get(), data_->time).cause, "energy blow-up: kinetic energy 800 J exceeds 500 J");
 }
 
 TEST_F(StabilityMonitorTest, AContactDeeperThanTheLimitFailsNamingBothGeoms) {
@@ -150,7 +154,7 @@ TEST_F(StabilityMonitorTest, AContactDeeperThanTheLimitFailsNamingBothGeoms) {
   mj_forward(model_.get(), data_.get());
   ASSERT_GT(data_->ncon, 0);
   StabilityMonitor monitor(model_.get(), StabilityParams{});
-  const StabilityStatus& s = monitor.Check(data_.get());
+  const StabilityStatus& s = monitor.Check(data_.get(), data_->time);
   EXPECT_FALSE(s.ok);
   EXPECT_THAT(s.cause, HasSubstr("exploding contact: penetration 0.1 m between geoms "));
   EXPECT_THAT(s.cause, HasSubstr("floor"));
@@ -164,7 +168,7 @@ TEST_F(StabilityMonitorTest, AShallowContactIsOk) {
   mj_forward(model_.get(), data_.get());
   ASSERT_GT(data_->ncon, 0);
   StabilityMonitor monitor(model_.get(), StabilityParams{});
-  EXPECT_TRUE(monitor.Check(data_.get()).ok) << monitor.status().cause;
+  EXPECT_TRUE(monitor.Check(data_.get(), data_->time).ok) << monitor.status().cause;
 }
 
 }  // namespace

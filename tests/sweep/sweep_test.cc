@@ -250,8 +250,9 @@ TEST_F(SweepFiles, WritePlanRecordsVariantsAndForgetsResultsOfChangedVariants) {
   WritePlan(plan);
   ASSERT_TRUE(fs::exists(fs::path(out) / "sweep.json"));
   ASSERT_TRUE(fs::exists(fs::path(out) / "variant_0001" / "variant.json"));
-  std::ofstream(fs::path(out) / "variant_0000" / "summary.json") << "{}";
-  std::ofstream(fs::path(out) / "variant_0001" / "summary.json") << "{}";
+  const char* summary = R"({"complete": true, "passed": true, "metrics": {}})";
+  std::ofstream(fs::path(out) / "variant_0000" / "summary.json") << summary;
+  std::ofstream(fs::path(out) / "variant_0001" / "summary.json") << summary;
   EXPECT_TRUE(VariantFinished(plan, plan.variants[0]));
   WritePlan(plan);  // unchanged: results kept
   EXPECT_TRUE(VariantFinished(plan, plan.variants[0]));
@@ -261,6 +262,25 @@ TEST_F(SweepFiles, WritePlanRecordsVariantsAndForgetsResultsOfChangedVariants) {
   WritePlan(plan);
   EXPECT_TRUE(VariantFinished(plan, plan.variants[0]));
   EXPECT_FALSE(VariantFinished(plan, plan.variants[1]));
+}
+
+// Issue 18: a summary that does not read as a run's is no result (the variant runs again).
+TEST_F(SweepFiles, OnlyASummaryOfTheRightShapeCountsAsAFinishedVariant) {
+  const fs::path p = dir_ / "summary.json";
+  const auto problem = [&](const std::string& text) {
+    std::ofstream(p, std::ios::trunc) << text;
+    return SummaryProblem(p.string());
+  };
+  EXPECT_EQ(problem(R"({"complete": false, "passed": false, "failure": "x"})"), "");
+  EXPECT_THAT(problem(R"({"complete": tr)"), HasSubstr("malformed JSON"));
+  EXPECT_THAT(problem("[1, 2]"), HasSubstr("not a JSON object"));
+  EXPECT_THAT(problem(R"({"complete": 1, "passed": true})"), HasSubstr("no boolean 'complete'"));
+  EXPECT_THAT(problem(R"({"complete": true})"), HasSubstr("no boolean 'passed'"));
+  EXPECT_THAT(problem(R"({"complete": true, "passed": true, "metrics": 3})"),
+              HasSubstr("'metrics' is not an object"));
+  fs::remove(p);
+  fs::create_directories(p);
+  EXPECT_THAT(SummaryProblem(p.string()), HasSubstr("not a regular file"));
 }
 
 TEST_F(SweepFiles, EmittedSlurmScriptIsAThrottledArrayOverTheJobList) {

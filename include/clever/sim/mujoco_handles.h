@@ -19,7 +19,14 @@ using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
 using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
 /// Loads an MJCF (or .mjb) file. Throws clever::InputError naming the file and MuJoCo's message.
+/// Routes MuJoCo's messages first (RouteMujocoMessages).
 ModelPtr LoadModel(const std::string& path);
+
+/// Installs MuJoCo's message handlers where none is installed (a test's own is kept): a warning
+/// goes to stderr ("MuJoCo warning: ...") instead of MUJOCO_LOG.TXT in the working directory, and
+/// an error throws clever::RunError ("MuJoCo error: ...") instead of MuJoCo's default, which
+/// appends to that file, waits for Enter on stdin and exits. Idempotent.
+void RouteMujocoMessages();
 
 /// A MuJoCo position and row-major rotation matrix (xpos/xmat, site_xpos/site_xmat) as a Transform.
 inline Transform TransformFromMj(const mjtNum* pos, const mjtNum* mat) {

@@ -23,12 +23,15 @@ struct StabilityStatus {
 class StabilityMonitor {
  public:
   StabilityMonitor(const mjModel* m, StabilityParams params);
-  /// Call after every mj_step. Returns the first failure; once failed it stays failed.
-  [[nodiscard]] const StabilityStatus& Check(const mjData* d);
+  /// Call after every mj_step with the simulated time of the instant the step reached (the
+  /// caller's clock: after a bad number MuJoCo resets the data, d->time included, so d->time
+  /// would date a blow-up at 0.101 s to 0.001 s). Returns the first failure; once failed it stays
+  /// failed.
+  [[nodiscard]] const StabilityStatus& Check(const mjData* d, double t_s);
   [[nodiscard]] const StabilityStatus& status() const { return status_; }
 
  private:
-  void Fail(const mjData* d, std::string cause);
+  void Fail(std::string cause);
 
   const mjModel* m_;
   StabilityParams params_;
