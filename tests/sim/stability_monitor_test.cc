@@ -145,7 +145,8 @@ TEST_F(StabilityMonitorTest, KineticEnergyBelowTheLimitIsOk) {
   p.max_kinetic_energy_J = 500.0;
   StabilityMonitor strict(model_.get(), p);
   mj_step(model_.get(), data_.get());
-  EXPECT_EQ(strict.Check(data_.get(), data_->time).cause, "energy blow-up: kinetic energy 800 J exceeds 500 J");
+  EXPECT_EQ(strict.Check(data_.get(), data_->time).cause,
+            "energy blow-up: kinetic energy 800 J exceeds 500 J");
 }
 
 TEST_F(StabilityMonitorTest, AContactDeeperThanTheLimitFailsNamingBothGeoms) {
