@@ -70,8 +70,8 @@ TEST_F(Cli, TheResolvedScenarioReproducesTheRun) {
                 .exit_code,
             0);
   // Issue 18, paths: the resolved file runs where it was written (its model path is absolute).
-  const auto r = RunClever("run " + (dir_ / "a" / "scenario.resolved.yaml").string() + " --out " +
-                           Out("b"));
+  const auto r =
+      RunClever("run " + (dir_ / "a" / "scenario.resolved.yaml").string() + " --out " + Out("b"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(ReadFile(dir_ / "a" / "trajectory.csv"), ReadFile(dir_ / "b" / "trajectory.csv"));
 }
