@@ -210,7 +210,7 @@ void HandoverCoordinator::AddMetrics(std::map<std::string, double>& m) {
   m["handover_max_support"] = max_support_;
   m["handover_final_mode"] = static_cast<double>(skills::ModeOf(skill_.state().phase));
   m["handover_pulse_periods"] = static_cast<double>(pulse_periods_);
-  m["handover_unsettled_periods"] = static_cast<double>(skill_.state().unsettled_periods);
+  m["handover_release_held_periods"] = static_cast<double>(skill_.state().held_periods);
   m["handover_object_mass_kg"] = object_.mass_kg;
   m["handover_tone_events_refused"] = static_cast<double>(tone_add_failures_);
 }

@@ -300,9 +300,10 @@ const Entry kAfter[] = {
     {"handover_max_support", "1", "largest estimated supported fraction of a control period",
      P::kHandover},
     {"handover_final_mode", "1", "the hand-over's `mode` at the end (10-17; 0 idle)", P::kHandover},
-    {"handover_unsettled_periods", "count",
-     "control periods in which the confirmation was due but the hand's lift still changed faster "
-     "than handover.max_support_rate_N_per_s (the release waited)",
+    {"handover_release_held_periods", "count",
+     "control periods in which the confirmation was due but the release waited: the hand's lift "
+     "still changed faster than handover.max_support_rate_N_per_s, or the support was outside "
+     "the band full support begins in (0.95-1.10)",
      P::kHandover},
     {"handover_pulse_periods", "count",
      "control periods in which the two pulses of full support were played", P::kHandover},

@@ -363,7 +363,8 @@ HandoverOutput HandoverSkill::Step(const HandoverInput& in) {
       if (state_.phase == HandoverPhase::kConfirm) {
         if (!state_.full) {
           Enter(HandoverPhase::kWait, tick);  // support lost: keep holding, wait again
-        } else if (tick - state_.confirm_tick >= confirmation_ticks_ && settled) {
+        } else if (tick - state_.confirm_tick >= confirmation_ticks_ && settled &&
+                   s >= p.full_on_fraction && s <= p.full_max_on_fraction) {
           Finish(HandoverPhase::kRelease, HandoverResult::kReleased,
                  HandoverCause::kFullSupportConfirmed, tick,
                  "full support (" + Num(s) + ") held for " +
@@ -371,15 +372,24 @@ HandoverOutput HandoverSkill::Step(const HandoverInput& in) {
                      " s, settled (" + Num(state_.lift_rate_N_per_s) + " N/s)");
           break;
         } else if (since_presented >= support_ticks_) {
-          // Full but never settled (a lift that keeps swinging within the band): kept.
-          Finish(HandoverPhase::kTimedOut, HandoverResult::kTimedOut,
-                 HandoverCause::kSupportNotSettled, tick,
-                 "support full but not settled within " + Num(p.support_timeout_s) +
-                     " s (last change " + Num(state_.lift_rate_N_per_s) + " N/s > " +
-                     Num(p.max_support_rate_N_per_s) + " N/s)");
+          // Confirming but never released: a lift that keeps changing, or one that stays in the
+          // hysteresis band below (or above) where full support begins. Kept.
+          if (!settled) {
+            Finish(HandoverPhase::kTimedOut, HandoverResult::kTimedOut,
+                   HandoverCause::kSupportNotSettled, tick,
+                   "support full but not settled within " + Num(p.support_timeout_s) +
+                       " s (last change " + Num(state_.lift_rate_N_per_s) + " N/s > " +
+                       Num(p.max_support_rate_N_per_s) + " N/s)");
+          } else {
+            Finish(HandoverPhase::kTimedOut, HandoverResult::kTimedOut,
+                   HandoverCause::kSupportNotFull, tick,
+                   "support not full within " + Num(p.support_timeout_s) + " s (" + Num(s) +
+                       ", outside [" + Num(p.full_on_fraction) + ", " +
+                       Num(p.full_max_on_fraction) + "])");
+          }
           break;
         } else {
-          if (tick - state_.confirm_tick >= confirmation_ticks_) ++state_.unsettled_periods;
+          if (tick - state_.confirm_tick >= confirmation_ticks_) ++state_.held_periods;
           out.tone = HandoverTone::kSilent;
           break;
         }

@@ -414,7 +414,7 @@ TEST(HandoverTest, AWorkerStillRampingUpThroughTheBandIsNotReleased) {
   const Trace tr = w.Run(20.0);
   EXPECT_EQ(tr.release_tick, -1);
   EXPECT_EQ(tr.pulses, 1);  // it did reach full support and said so
-  EXPECT_GE(w.skill.state().unsettled_periods, 1);
+  EXPECT_GE(w.skill.state().held_periods, 1);
   for (const auto& out : tr.outputs) EXPECT_EQ(out.gripper, HandoverGripperCommand::kHold);
   // Timed out at 130 % (too much: the tone says lift less), not "not settled".
   EXPECT_EQ(w.skill.state().outcome.cause, HandoverCause::kSupportNotFull);
@@ -439,6 +439,29 @@ TEST(HandoverTest, ARampThatSettlesAtFullSupportIsReleasedOnceSettled) {
   EXPECT_GT(tr.release_tick, 7250);
   EXPECT_LT(tr.release_tick, 7250 + 1000);  // within 1 s of the settled support
   EXPECT_THAT(w.skill.state().outcome.message, HasSubstr("settled"));
+}
+
+TEST(HandoverTest, ALiftThatSinksIntoTheHysteresisBandIsNeverReleased) {
+  // 5 kg: full (97 %) from 2 s, then the worker sinks to 92 % at 2.3 s, before the confirmation
+  // ends, and stays: still "full" for the hysteresis (above 0.90), so the confirmation goes on,
+  // but 92 % is not the full weight: no release (the handover_5kg sweep's variant 128 hesitated
+  // at 0.899 of the weight and was released at a true 0.8996).
+  HandoverParams p;
+  p.support_timeout_s = 10.0;
+  World w(5.0, p);
+  w.hand = [](double t) { return Lift(t < 2.0 ? 0.0 : t < 2.3 ? 0.97 : 0.92, 5.0); };
+  const Trace tr = w.Run(20.0);
+  EXPECT_EQ(tr.release_tick, -1);
+  EXPECT_EQ(tr.pulses, 1);
+  bool confirming_at_92 = false;
+  for (std::size_t i = 0; i < tr.outputs.size(); ++i) {
+    if (tr.ticks[i] > 3000 && tr.outputs[i].phase == HandoverPhase::kConfirm)
+      confirming_at_92 = true;
+  }
+  EXPECT_TRUE(confirming_at_92);  // the hysteresis held the confirmation, the band the release
+  EXPECT_GE(w.skill.state().held_periods, 1);
+  EXPECT_EQ(w.skill.state().outcome.cause, HandoverCause::kSupportNotFull);
+  EXPECT_THAT(w.skill.state().outcome.message, HasSubstr("outside [0.95, 1.1]"));
 }
 
 TEST(HandoverTest, AFullLiftThatNeverSettlesTimesOutAndKeepsTheObject) {

@@ -39,7 +39,10 @@
 ///                 rose above touch_fraction and fell below zero_fraction for walk_away_s ->
 ///                 aborted (walked away); no release within support_timeout_s -> timed out
 ///   confirm   12  full support held: two pulses on entry, then silence; full for confirmation_s
-///                 (whole control periods) and settled -> release; full support lost -> wait.
+///                 (whole control periods), settled, and this period's support inside the band
+///                 full support begins in ([full_on_fraction, full_max_on_fraction]: the
+///                 hysteresis keeps a confirmation through a dip, never releases in one) ->
+///                 release; full support lost -> wait.
 ///                 Settled: the hand's lift changed by at most max_support_rate_N_per_s over the
 ///                 last control period (period mean against the one before). A worker still
 ///                 ramping through the band would go on pushing the released object up (or
@@ -260,7 +263,7 @@ class HandoverSkill {
     /// The previous period's hand lift F_hand_W.z (N) while waiting or confirming; NaN: none.
     double prev_lift_N = std::numeric_limits<double>::quiet_NaN();
     double lift_rate_N_per_s = 0.0;  ///< this period's change of it, per second (0 without one)
-    long unsettled_periods = 0;      ///< confirm ticks that were due but held: not settled
+    long held_periods = 0;  ///< confirm ticks that were due but held (not settled or off band)
     HandoverOutcome outcome;
     // The current period's samples.
     Eigen::Matrix3d sum_R_WS = Eigen::Matrix3d::Zero();
