@@ -1,6 +1,7 @@
 #include "clever/sim/state_file.h"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -216,7 +217,43 @@ void StateFileReader::ReadFrame(long index, mjData* d) {
   get(d->ctrl, m->nu);
   get(d->xfrc_applied, 6 * m->nbody);
   if (!in_) throw InputError(path_, 0, "", "read of frame " + std::to_string(index) + " failed");
+  CheckFrame(index, d);
   next_ = index + 1;
+}
+
+void StateFileReader::CheckFrame(long index, const mjData* d) const {
+  const mjModel* m = model_;
+  const auto bad = [&](const std::string& what) {
+    throw InputError(path_, 0, "",
+                     "frame " + std::to_string(index) + ": " + what +
+                         ": not a state the model can be in (a corrupt state file)");
+  };
+  // Every number finite and of a size a run can reach (positions within 1000 km, speeds,
+  // controls and forces within 1e9); time within what a run can last.
+  constexpr double kLargest = 1e9;
+  if (!(d->time >= 0.0 && d->time <= 1e6)) bad("time " + std::to_string(d->time) + " s");
+  const auto check = [&](const mjtNum* p, int n, const char* name) {
+    for (int i = 0; i < n; ++i) {
+      if (!(std::abs(p[i]) <= kLargest))
+        bad(std::string(name) + "[" + std::to_string(i) + "] = " + std::to_string(p[i]));
+    }
+  };
+  check(d->qpos, m->nq, "qpos");
+  check(d->qvel, m->nv, "qvel");
+  check(d->act, m->na, "act");
+  check(d->ctrl, m->nu, "ctrl");
+  check(d->xfrc_applied, 6 * m->nbody, "xfrc_applied");
+  // The quaternions of free and ball joints are unit ones (MuJoCo normalises them every step).
+  for (int j = 0; j < m->njnt; ++j) {
+    const int type = m->jnt_type[j];
+    if (type != mjJNT_FREE && type != mjJNT_BALL) continue;
+    const int a = m->jnt_qposadr[j] + (type == mjJNT_FREE ? 3 : 0);
+    const double norm =
+        std::sqrt(d->qpos[a] * d->qpos[a] + d->qpos[a + 1] * d->qpos[a + 1] +
+                  d->qpos[a + 2] * d->qpos[a + 2] + d->qpos[a + 3] * d->qpos[a + 3]);
+    if (!(std::abs(norm - 1.0) <= 1e-6))
+      bad("joint " + std::to_string(j) + "'s quaternion has norm " + std::to_string(norm));
+  }
 }
 
 bool StateFileReader::ReadNext(mjData* d) {

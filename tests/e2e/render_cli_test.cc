@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "cli_util.h"
@@ -90,6 +91,27 @@ TEST_F(RenderCli, RenderReplaysARecordedRunToAVideoAndStills) {
   EXPECT_TRUE(fs::exists(Out("stills/frame_00000.png")));
   EXPECT_TRUE(fs::exists(Out("stills/frame_00001.png")));
   EXPECT_FALSE(fs::exists(Out("stills/frame_00003.png")));
+}
+
+// Issue 18, results that look valid but are not: a state file with NaN frames rendered garbage and
+// exited 0. Now the corrupt frame is named, the exit is 2 and no video is left.
+TEST_F(RenderCli, RenderOfACorruptStateFileExitsTwoNamingTheFrameAndLeavesNoVideo) {
+  ASSERT_EQ(RunClever("run " + kShort + " --out " + Out("run")).exit_code, 0);
+  const fs::path state = dir_ / "run" / "state.bin";
+  {
+    std::fstream f(state, std::ios::in | std::ios::out | std::ios::binary);
+    const auto middle = static_cast<std::streamoff>(fs::file_size(state) / 2 / 8 * 8);
+    f.seekp(middle);
+    const std::string nans(64, '\xff');  // eight NaN doubles
+    f.write(nans.data(), static_cast<std::streamsize>(nans.size()));
+  }
+  const auto r = RunClever("render " + Out("run") + " --video " + Out("replay.mp4") +
+                           " --size 320x240 --quality draft");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("corrupt state file"));
+  EXPECT_THAT(r.output, ::testing::ContainsRegex("frame [0-9]+: "));
+  EXPECT_FALSE(fs::exists(Out("replay.mp4")));
+  EXPECT_FALSE(fs::exists(Out("replay.partial.mp4")));
 }
 
 TEST_F(RenderCli, RenderFindsTheModelFromAnotherWorkingDirectory) {

@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -179,6 +182,46 @@ TEST(StateFile, ATruncatedOrForeignFileIsRefused) {
       << "hello, this is not a state file at all; padding padding padding padding";
   EXPECT_THROW(StateFileReader(dir.File("junk.state"), m.get()), InputError);
   EXPECT_THROW(StateFileReader(dir.File("missing.state"), m.get()), InputError);
+}
+
+// Issue 18, results that look valid but are not: `clever render` of a state file holding NaN or
+// random frames rendered garbage and exited 0.
+TEST(StateFile, AFrameHoldingNaNOrRandomBytesIsRefusedNamingTheFrame) {
+  TempDir dir;
+  ModelPtr m = LoadInline(dir, "arm.xml", "0.05 0.05 0.05");
+  const std::string path = dir.File("run.state");
+  Record(m.get(), path, 10);
+  const std::size_t frame_bytes =
+      sizeof(double) * (1 + m->nq + m->nv + m->na + m->nu + 6 * m->nbody);
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    f.seekp(static_cast<std::streamoff>(64 + 3 * frame_bytes + sizeof(double) * 2));  // qpos[1]
+    f.write(reinterpret_cast<const char*>(&nan), sizeof nan);
+    std::uint64_t x = 0x9E3779B97F4A7C15ull;  // frame 6: random bytes (a fixed xorshift stream)
+    f.seekp(static_cast<std::streamoff>(64 + 6 * frame_bytes));
+    for (std::size_t i = 0; i < frame_bytes / 8; ++i) {
+      x ^= x << 13;
+      x ^= x >> 7;
+      x ^= x << 17;
+      f.write(reinterpret_cast<const char*>(&x), sizeof x);
+    }
+  }
+  StateFileReader reader(path, m.get());
+  DataPtr d(mj_makeData(m.get()));
+  EXPECT_NO_THROW(reader.ReadFrame(2, d.get()));
+  for (long frame : {3L, 6L}) {
+    try {
+      reader.ReadFrame(frame, d.get());
+      ADD_FAILURE() << "frame " << frame << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("frame " + std::to_string(frame) + ": "),
+                std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("corrupt state file"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_NO_THROW(reader.ReadFrame(9, d.get()));
 }
 
 }  // namespace

@@ -72,12 +72,16 @@ class StateFileReader {
   double timestep() const { return timestep_; }
 
   /// Writes frame `index` into d (time, qpos, qvel, act, ctrl, xfrc_applied); run mj_forward before
-  /// rendering. Throws clever::InputError for an index out of range.
+  /// rendering. Throws clever::InputError for an index out of range and for a frame the model
+  /// cannot be in (a number not finite or beyond 1e9, a time outside [0, 1e6] s, a free or ball
+  /// joint's quaternion not of unit norm): a corrupt file, never rendered as if it were a run.
   void ReadFrame(long index, mjData* d);
   /// Reads the frame after the last one read (the first at the start); false at the end.
   bool ReadNext(mjData* d);
 
  private:
+  void CheckFrame(long index, const mjData* d) const;
+
   std::string path_;
   const mjModel* model_;
   std::ifstream in_;
