@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -119,9 +120,13 @@ class Progress {
 // The child after fork: its log as stdout and stderr, /dev/null as stdin, then the variant's
 // command. Never returns.
 [[noreturn]] void ExecVariant(const std::string& log, const std::vector<char*>& argv,
-                              const sigset_t& old_mask) {
+                              const sigset_t& old_mask, pid_t sweep_pid) {
   // Own process group: a terminal's Ctrl-C reaches only the sweep, which forwards it.
   setpgid(0, 0);
+  // A sweep killed outright (SIGKILL, no chance to forward) takes its running variants with it
+  // instead of leaving them orphaned; the check covers a sweep that died before the prctl.
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (getppid() != sweep_pid) _exit(137);
   sigprocmask(SIG_SETMASK, &old_mask, nullptr);
   const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   const int null_fd = open("/dev/null", O_RDONLY);
@@ -156,12 +161,13 @@ class Children {
     const std::string dir = plan_.VariantDir(v);
     fs::create_directories(dir);
     const std::string log = (fs::path(dir) / "log.txt").string();
+    const pid_t sweep_pid = getpid();
     const pid_t pid = fork();
     if (pid < 0) {
       progress_.Message(v.name + ": cannot fork: " + std::strerror(errno), 0);
       return false;
     }
-    if (pid == 0) ExecVariant(log, argv, old_mask_);
+    if (pid == 0) ExecVariant(log, argv, old_mask_, sweep_pid);
     running_[pid] = Running{&v, Clock::now()};
     return true;
   }

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "clever/core/directory_lock.h"
+#include "clever/core/error.h"
 #include "cli_util.h"
 
 namespace {
@@ -196,6 +197,45 @@ TEST_F(SweepCli, SigintStopsCleanlyAndTheRerunCompletesOnlyWhatIsMissing) {
   EXPECT_EQ(fs::last_write_time(first), mtime);
   for (int i = 0; i < 4; ++i)
     EXPECT_TRUE(fs::exists(dir_ / "s" / ("variant_000" + std::to_string(i)) / "summary.json"));
+}
+
+// Issue 18, emitted scripts and processes: a sweep killed outright (SIGKILL: nothing to forward)
+// left its running variant orphaned, still writing into the sweep's directory.
+TEST_F(SweepCli, ASweepKilledOutrightTakesItsRunningVariantWithIt) {
+  const std::string sweep = Sweep("[0, 1]", "set: [duration_s=600]\n");  // minutes per variant
+  const std::string log = Out("killed.log");
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::freopen(log.c_str(), "w", stdout);
+    std::freopen(log.c_str(), "a", stderr);
+    execl(CLEVER_EXE, CLEVER_EXE, "sweep", sweep.c_str(), "--jobs", "1", "--out", Out("s").c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // The variant's run holds its directory's lock (with its pid) while it runs.
+  const fs::path variant = dir_ / "s" / "variant_0000";
+  const auto running = [&] {
+    try {
+      const clever::DirectoryLock probe(variant.string(), "--out");
+      return false;
+    } catch (const clever::InputError&) {
+      return true;
+    }
+  };
+  auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!(fs::exists(variant / ".clever.lock") && running()) &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(running()) << ReadFile(log);
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (running() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_FALSE(running()) << "the variant's run outlived its sweep";
+  EXPECT_FALSE(fs::exists(variant / "summary.json"));
 }
 
 TEST_F(SweepCli, OneAndTwoJobsCollectIdenticalResults) {
