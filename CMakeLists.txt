@@ -22,6 +22,7 @@ option(CLEVER_BUILD_BENCH "Build the benchmarks" ON)
 option(CLEVER_BUILD_E2E "Build the end-to-end tests (the clever CLI, the shipped scenarios)" ON)
 option(CLEVER_WITH_RENDER "Build the OSMesa off-screen renderer" ON)
 option(CLEVER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CLEVER_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; tools/fuzz)" OFF)
 
 include(cmake/CleverWarnings.cmake)
 include(cmake/CleverInstall.cmake)
@@ -39,6 +40,11 @@ if(CLEVER_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(CLEVER_BUILD_FUZZ)
+  # Coverage instrumentation for libFuzzer in every library the fuzzers link.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 configure_file(cmake/build_info.h.in ${PROJECT_BINARY_DIR}/generated/clever/build_info.h @ONLY)
 add_subdirectory(src)
 add_subdirectory(tools)
@@ -48,6 +54,10 @@ if(CLEVER_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(CLEVER_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(CLEVER_BUILD_BENCH)

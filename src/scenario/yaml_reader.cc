@@ -1,5 +1,8 @@
 #include "clever/scenario/yaml_reader.h"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -266,6 +269,45 @@ void CheckKeys(const YAML::Node& n, const std::string& path, const std::string& 
   }
 }
 
+/// Counts the parser's events and stops it beyond a bound. yaml-cpp 0.7 can loop on some malformed
+/// inputs (found by fuzz/fuzz_scenario: a line that begins with ',' after a comment), emitting node
+/// after node without reading on until memory runs out; a document of B bytes has at most about 2 B
+/// events (every scalar takes a byte, every collection a start and an end).
+class EventBudget final : public YAML::EventHandler {
+ public:
+  explicit EventBudget(std::size_t limit) : limit_(limit) {}
+  struct Exceeded {
+    YAML::Mark mark;
+  };
+  void OnDocumentStart(const YAML::Mark& m) override { Count(m); }
+  void OnDocumentEnd() override { Count(last_); }
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { Count(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { Count(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    Count(m);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    Count(m);
+  }
+  void OnSequenceEnd() override { Count(last_); }
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    Count(m);
+  }
+  void OnMapEnd() override { Count(last_); }
+
+ private:
+  void Count(const YAML::Mark& m) {
+    last_ = m;
+    if (++events_ > limit_) throw Exceeded{m};
+  }
+  std::size_t limit_;
+  std::size_t events_ = 0;
+  YAML::Mark last_;
+};
+
 }  // namespace
 
 YAML::Node LoadYamlFile(const std::string& path) {
@@ -280,7 +322,18 @@ YAML::Node LoadYamlFile(const std::string& path) {
   }
   std::vector<YAML::Node> documents;
   try {
+    // First the events alone, within a budget (no nodes are built), then the nodes.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    EventBudget budget(2 * text.size() + 64);
+    while (parser.HandleNextDocument(budget)) {
+    }
     documents = YAML::LoadAll(text);
+  } catch (const EventBudget::Exceeded& e) {
+    throw InputError(path, e.mark.line + 1, "",
+                     "malformed YAML: the parser stopped advancing here (more than " +
+                         std::to_string(2 * text.size() + 64) + " events from " +
+                         std::to_string(text.size()) + " bytes)");
   } catch (const YAML::ParserException& e) {
     throw InputError(path, e.mark.line + 1, "", "malformed YAML: " + e.msg);
   }

@@ -327,6 +327,21 @@ TEST_F(ScenarioFile, ANameWithAPathInItIsAnErrorOnItsLine) {
   EXPECT_THAT(msg, HasSubstr("path separator"));
 }
 
+// Issue 18, inputs that never end: found by fuzz/fuzz_scenario. yaml-cpp 0.7 loops on a line that
+// begins with ',' ("# c\n, x\n"), building nodes without reading on until memory runs out (a
+// scenario so edited took 100 s and gigabytes). The parser's events are now counted first.
+TEST_F(ScenarioFile, AnInputThatStallsTheYamlParserIsRefusedAtItsLine) {
+  const std::string path = Write("");  // the fixture's directory; the file rewritten below
+  std::ofstream(path, std::ios::trunc) << "# a comment\n, paper section 3\nduration_s: 2\n";
+  try {
+    LoadScenario(path);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("s.yaml:2"));
+    EXPECT_THAT(e.what(), HasSubstr("malformed YAML: the parser stopped advancing here"));
+  }
+}
+
 TEST_F(ScenarioFile, ResolvedYamlLoadsBackToTheSameScenario) {
   const Scenario a = LoadScenario(Write("duration_s: 2.5\nseed: 42\ncontrol: {f_c_hz: 8}\n"));
   const std::string resolved = ToResolvedYaml(a);

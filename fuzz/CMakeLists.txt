@@ -1,0 +1,21 @@
+# libFuzzer targets for the readers of hostile input (issue 18). Configured only with
+# -DCLEVER_BUILD_FUZZ=ON and clang (Debian clang-14 and libclang-rt-14-dev); tools/fuzz builds and runs
+# them: CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -DCLEVER_BUILD_FUZZ=ON ...
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "CLEVER_BUILD_FUZZ needs clang for libFuzzer: configure with CC=clang-14 CXX=clang++-14")
+endif()
+
+function(clever_add_fuzzer name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${name}.cc ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS})
+  target_compile_definitions(${name} PRIVATE CLEVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
+clever_add_fuzzer(fuzz_scenario DEPS clever::scenario)
+clever_add_fuzzer(fuzz_set DEPS clever::scenario)
+clever_add_fuzzer(fuzz_sweep DEPS clever::sweep)
+# The golden reader alone (runner/golden.cc needs only core): the rest of the runner layer is not built.
+clever_add_fuzzer(fuzz_golden SOURCES ${PROJECT_SOURCE_DIR}/src/runner/golden.cc DEPS clever::core)
