@@ -121,7 +121,7 @@ ControlInput MakeControlInput(const RunComponents& c, std::int64_t tick, const L
 /// One control tick: the skills claim the arm or not, the controllers run, then the arm bridge,
 /// the platform's velocity limits and the wheel servo take the commands.
 SkillStatus ControlTick(RunComponents& c, std::int64_t tick, LoopState& st,
-                        MetricsAccumulator& metrics) {
+                        MetricsAccumulator& metrics, const RunOptions& options) {
   const ControlInput in = MakeControlInput(c, tick, st);
   SkillStatus status = c.skills->BeginPeriod(in, c);
   if (!status.ok()) return status;
@@ -142,6 +142,7 @@ SkillStatus ControlTick(RunComponents& c, std::int64_t tick, LoopState& st,
   }
   status = c.skills->EndPeriod(in, c, st.control);
   if (!status.ok()) return status;
+  if (options.on_control) options.on_control(in, st.control);  // a caller's own law (RunOptions)
   if (st.control.gripper_command_m >= 0.0) c.sim.SetGripperOpening(st.control.gripper_command_m);
   st.reports.Count(st.control);
   metrics.OnControlTick(c.sim, st.control);
@@ -307,7 +308,7 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
   for (; tick < clock.total_ticks; ++tick) {
     if (ApplyEvents(c, tick)) break;
     if (tick % clock.control_ticks == 0) {
-      const SkillStatus status = ControlTick(c, tick, st, metrics);
+      const SkillStatus status = ControlTick(c, tick, st, metrics, options);
       if (!status.ok()) {
         result.failure = status.failure;
         break;

@@ -64,6 +64,11 @@ struct RunOptions {
   std::string skipped_reason;
   /// Called once when the run ends (complete or not), e.g. to finish or discard a video.
   std::function<void(bool complete)> on_finish;
+  /// Called at every control tick, after the controllers and skills and before the arm bridge and
+  /// the platform's limits take the commands, with the readings they had and what they produced:
+  /// a caller's own control law (the Python bindings) may rewrite `out.q_goal`, `out.v_lin_mps` and
+  /// `out.v_rot_radps` (the platform's velocity limits still apply). Not called when unset.
+  std::function<void(const ControlInput& in, ControlOutput& out)> on_control;
 };
 
 /// Runs the scenario. Bad models or names throw clever::InputError before anything is written.

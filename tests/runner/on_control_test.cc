@@ -1,0 +1,100 @@
+// RunOptions::on_control: a caller's own law sees every control tick's readings and rewrites the
+// arm goal and the platform command before the bridges take them (the Python bindings' stepping).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "clever/runner/runner.h"
+#include "clever/scenario/scenario_loader.h"
+
+namespace clever::runner {
+namespace {
+
+const std::string kSource = CLEVER_SOURCE_DIR;
+
+// demo_push cut to 2 s with nothing scripted: no platform or arm script, no operator segment (the
+// tremor stays), so whatever moves is what the hook commands.
+scenario::Scenario QuietDemo() {
+  return scenario::LoadScenario(
+      kSource + "/scenarios/demo_push.yaml",
+      {"duration_s=2", "platform_script=[]", "arm_script=[]", "operator.segments=[]", "expect=[]"});
+}
+
+RunOptions Quiet() {
+  RunOptions o;
+  o.write_outputs = false;
+  o.quiet = true;
+  return o;
+}
+
+double Distance(const Pose2& a, const Pose2& b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }
+
+TEST(OnControl, IsCalledOnceAtEveryControlTickWithTheTicksReadings) {
+  const scenario::Scenario s = QuietDemo();
+  RunOptions o = Quiet();
+  std::vector<std::int64_t> ticks;
+  std::vector<double> times;
+  o.on_control = [&](const ControlInput& in, ControlOutput&) {
+    ticks.push_back(in.tick);
+    times.push_back(in.t_s);
+  };
+  const RunResult r = Run(s, o);
+  ASSERT_TRUE(r.complete) << r.failure;
+  // 2 s at 4 Hz with 1 ms ticks: control ticks 0, 250, ..., 1750.
+  ASSERT_EQ(ticks.size(), 8u);
+  for (std::size_t i = 0; i < ticks.size(); ++i) {
+    EXPECT_EQ(ticks[i], static_cast<std::int64_t>(250 * i));
+    EXPECT_NEAR(times[i], 0.25 * static_cast<double>(i), 1e-12);
+  }
+}
+
+TEST(OnControl, APlatformCommandWrittenByTheHookDrivesThePlatform) {
+  const scenario::Scenario s = QuietDemo();
+  Pose2 first;
+  Pose2 last;
+  auto run = [&](bool drive) {
+    RunOptions o = Quiet();
+    bool seen = false;
+    o.on_control = [&](const ControlInput& in, ControlOutput& out) {
+      if (!seen) first = in.p_W;
+      seen = true;
+      last = in.p_W;
+      if (drive) out.v_lin_mps = 0.2;
+    };
+    const RunResult r = Run(s, o);
+    EXPECT_TRUE(r.complete) << r.failure;
+  };
+  run(false);
+  // Nothing commanded: the platform stays (odometry within 1 cm).
+  EXPECT_LT(Distance(first, last), 0.01);
+  run(true);
+  // 0.2 m/s from t = 0 until the last reading at 1.75 s is at most 0.35 m; the wheel servo's
+  // acceleration and the bridge's one period of delay take a part of it.
+  EXPECT_GT(Distance(first, last), 0.2);
+  EXPECT_LT(Distance(first, last), 0.36);
+}
+
+TEST(OnControl, AnArmGoalWrittenByTheHookMovesTheArm) {
+  const scenario::Scenario s = QuietDemo();
+  RunOptions o = Quiet();
+  ArmVector q0 = ArmVector::Zero();
+  ArmVector q_last = ArmVector::Zero();
+  bool seen = false;
+  o.on_control = [&](const ControlInput& in, ControlOutput& out) {
+    if (!seen) q0 = in.q;
+    seen = true;
+    q_last = in.q;
+    out.q_goal = q0;
+    out.q_goal(0) = q0(0) + 0.1;  // joint 1, 0.1 rad from where it started
+  };
+  const RunResult r = Run(s, o);
+  ASSERT_TRUE(r.complete) << r.failure;
+  EXPECT_NEAR(q_last(0) - q0(0), 0.1, 0.01);
+  for (int j = 1; j < 7; ++j) EXPECT_NEAR(q_last(j), q0(j), 0.01) << "joint " << j + 1;
+}
+
+}  // namespace
+}  // namespace clever::runner
