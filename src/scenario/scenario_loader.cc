@@ -131,10 +131,10 @@ void CheckScenario(const Scenario& s, const YAML::Node& root, const SourceInfo& 
   }
 }
 
-}  // namespace
-
-Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
-  YAML::Node root = LoadYamlFile(path);
+/// Both loads after the YAML is parsed: `path` names the source in errors, `base_dir` is where a
+/// relative model path starts.
+Scenario LoadScenarioNode(YAML::Node root, const std::string& path, const fs::path& base_dir,
+                          const std::vector<std::string>& overrides) {
   if (!root.IsMap() && !root.IsNull()) {
     throw InputError(path, root.Mark().line + 1, "", "a scenario must be a map of keys");
   }
@@ -159,13 +159,24 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   s.source_file = path;
   if (s.name.empty()) s.name = fs::path(path).stem().string();
   const fs::path model = fs::path(s.model);
-  s.model_path = model.is_absolute()
-                     ? model.string()
-                     : (fs::path(path).parent_path() / model).lexically_normal().string();
+  s.model_path =
+      model.is_absolute() ? model.string() : (base_dir / model).lexically_normal().string();
   if (!fs::exists(s.model_path)) {
     reader.Fail(NodeAt(root, "model"), "model", "model file '" + s.model_path + "' does not exist");
   }
   return s;
+}
+
+}  // namespace
+
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  return LoadScenarioNode(LoadYamlFile(path), path, fs::path(path).parent_path(), overrides);
+}
+
+Scenario LoadScenarioText(const std::string& text, const std::string& source_name,
+                          const std::string& base_dir, const std::vector<std::string>& overrides) {
+  return LoadScenarioNode(LoadYamlText(text, source_name), source_name, fs::path(base_dir),
+                          overrides);
 }
 
 std::string ToResolvedYaml(const Scenario& s) {

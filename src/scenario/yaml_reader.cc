@@ -278,6 +278,10 @@ YAML::Node LoadYamlFile(const std::string& path) {
     throw InputError(path, 0, "",
                      what.rfind(path + ": ", 0) == 0 ? what.substr(path.size() + 2) : what);
   }
+  return LoadYamlText(text, path);
+}
+
+YAML::Node LoadYamlText(const std::string& text, const std::string& path) {
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(text);

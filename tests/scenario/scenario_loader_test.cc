@@ -326,5 +326,29 @@ TEST(ScenarioReadme, EmbedsTheCurrentSchema) {
       << "scenarios/README.md is out of date: run tools/update-scenario-docs";
 }
 
+// LoadScenarioText: the same strict loader over text in memory (what the Python bindings' dicts
+// become, as JSON), errors naming the given source and the line in the text.
+TEST(ScenarioText, LoadsLikeAFileWithTheModelResolvedAgainstTheBaseDirectory) {
+  const Scenario s = LoadScenarioText("{\"model\": \"models/clever.xml\", \"duration_s\": 2}",
+                                      "<dict>", CLEVER_SOURCE_DIR, {"control.f_c_hz=8"});
+  EXPECT_EQ(s.duration_s, 2.0);
+  EXPECT_EQ(s.control.f_c_hz, 8.0);
+  EXPECT_EQ(s.model_path, std::string(CLEVER_SOURCE_DIR) + "/models/clever.xml");
+  EXPECT_EQ(s.source_file, "<dict>");
+}
+
+TEST(ScenarioText, AnUnknownKeyNamesTheSourceTheLineAndTheKey) {
+  try {
+    LoadScenarioText("{\n  \"model\": \"models/clever.xml\",\n  \"control\": {\"f_c_hzz\": 4}\n}",
+                     "<dict>", CLEVER_SOURCE_DIR);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "<dict>");
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.key(), "control.f_c_hzz");
+    EXPECT_THAT(e.what(), HasSubstr("did you mean 'f_c_hz'"));
+  }
+}
+
 }  // namespace
 }  // namespace clever::scenario

@@ -13,6 +13,13 @@ namespace clever::scenario {
 /// the cross-field rules, and resolves the model path. The model itself is loaded by the runner.
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
 
+/// The same strict load of a scenario given as YAML text (JSON is YAML too), e.g. built by a
+/// program: errors name `source_name` as their file and the line in `text`; a relative model path
+/// is resolved against `base_dir`, and the name defaults to `source_name`'s stem.
+Scenario LoadScenarioText(const std::string& text, const std::string& source_name,
+                          const std::string& base_dir,
+                          const std::vector<std::string>& overrides = {});
+
 /// The effective scenario as YAML, after defaults and overrides (scenario.resolved.yaml).
 std::string ToResolvedYaml(const Scenario& s);
 

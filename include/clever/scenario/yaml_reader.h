@@ -129,6 +129,8 @@ class YamlReader {
 
 /// Loads a YAML file with a clear error (file, line) on syntax errors or a missing file.
 YAML::Node LoadYamlFile(const std::string& path);
+/// The same for YAML text already in memory; errors name `source_name` as their file.
+YAML::Node LoadYamlText(const std::string& text, const std::string& source_name);
 
 /// Applies `key.path=value` (value parsed as YAML; list items by index, e.g.
 /// `operator.segments.0.start_s=2`) to `root`, recording the path in `source.overrides`. Throws
