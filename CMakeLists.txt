@@ -34,6 +34,25 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(Threads REQUIRED)
 
+# The Python bindings (python/, docs/python.md): built where pybind11 (Debian's pybind11-dev) and the
+# interpreter's headers (python3-dev) are found. Debian's python3-numpy, -pandas and -pytest are
+# installed for /usr/bin/python3: a python3 found first on PATH (pyenv, a venv without the system's
+# packages) would not see them, so /usr/bin/python3 is the default (-DPython3_EXECUTABLE=... for
+# another).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter of the bindings and tests")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+if(Python3_Development.Module_FOUND)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+option(CLEVER_BUILD_PYTHON "Build the Python bindings (python/: needs pybind11 and the Python headers)"
+       ${pybind11_FOUND})
+if(CLEVER_BUILD_PYTHON AND NOT pybind11_FOUND)
+  message(FATAL_ERROR "CLEVER_BUILD_PYTHON is ON but pybind11 (Debian: pybind11-dev) or the Python headers "
+                      "(python3-dev) were not found; tools/install-deps installs them")
+endif()
+
 if(CLEVER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -42,6 +61,9 @@ endif()
 configure_file(cmake/build_info.h.in ${PROJECT_BINARY_DIR}/generated/clever/build_info.h @ONLY)
 add_subdirectory(src)
 add_subdirectory(tools)
+if(CLEVER_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 clever_install_package()
 
 if(CLEVER_BUILD_TESTS)

@@ -93,3 +93,15 @@ if(TARGET clever AND CLEVER_BUILD_E2E AND CLEVER_WITH_RENDER)
     set_tests_properties(docs.checker_fails_bad_docs_and_passes_good_ones PROPERTIES LABELS docs)
   endif()
 endif()
+# The Python API (tests/python/*.py, pytest) against the module built into BUILD/python, one ctest per
+# file (label python). Not in the sanitizer tree: a Python interpreter cannot load an ASan-built
+# module without preloading the runtime (.ci/run leaves the label out there).
+if(TARGET _clever AND NOT CLEVER_SANITIZE)
+  file(GLOB _py_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py")
+  foreach(_py_test IN LISTS _py_tests)
+    get_filename_component(_name "${_py_test}" NAME_WE)
+    add_test(NAME python.${_name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${_py_test})
+    set_tests_properties(python.${_name} PROPERTIES LABELS python TIMEOUT 600
+                         ENVIRONMENT "CLEVER_PYTHON_DIR=${PROJECT_BINARY_DIR}/python")
+  endforeach()
+endif()

@@ -1,0 +1,108 @@
+"""Stepping: a Python control law called at every control tick reads the plant's readings and
+drives the arm and the platform (RunOptions::on_control underneath)."""
+import math
+
+import numpy as np
+import pytest
+
+import clever
+
+QUIET = ["duration_s=2", "platform_script=[]", "arm_script=[]", "operator.segments=[]", "expect=[]"]
+
+
+@pytest.fixture
+def quiet_demo(scenario_file):
+    """demo_push cut to 2 s with nothing scripted: what moves is what the Python law commands."""
+    return clever.load(scenario_file("demo_push"), set=QUIET)
+
+
+def test_the_callback_sees_every_control_tick_and_the_readings(quiet_demo):
+    seen = []
+
+    def law(inp, out):
+        assert isinstance(inp, clever.ControlInput) and isinstance(out, clever.ControlOutput)
+        seen.append((inp.tick, inp.t_s, inp.odometry.copy(), inp.ft.copy(), inp.q.copy()))
+
+    r = clever.run(quiet_demo, controller=law, write_outputs=False)
+    assert r.summary["complete"]
+    assert [s[0] for s in seen] == [250 * i for i in range(8)]
+    assert [s[1] for s in seen] == pytest.approx([0.25 * i for i in range(8)])
+    tick, t, odometry, ft, q = seen[-1]
+    assert odometry.shape == (3,) and ft.shape == (6,) and q.shape == (7,)
+    # The gripper's weight hangs on the sensor: a reading of some newtons, not nothing.
+    assert np.linalg.norm(ft[:3]) > 1.0
+
+
+def test_every_n_calls_the_law_at_every_nth_control_tick(quiet_demo):
+    ticks = []
+    clever.run(quiet_demo, controller=lambda inp, out: ticks.append(inp.tick), every=3,
+               write_outputs=False)
+    assert ticks == [0, 750, 1500]
+
+
+def test_a_python_platform_command_drives_the_platform(quiet_demo):
+    poses = []
+
+    def drive(inp, out):
+        poses.append(inp.odometry.copy())
+        out.v_lin_mps = 0.2
+        out.v_rot_radps = 0.0
+
+    r = clever.run(quiet_demo, controller=drive)
+    travelled = math.hypot(*(poses[-1][:2] - poses[0][:2]))
+    # 0.2 m/s for at most 1.75 s (the last reading) is 0.35 m; the wheel servo's acceleration and
+    # one period of delay take a part of it (the C++ test on_control_test.cc has the same bounds).
+    assert 0.2 < travelled < 0.36
+    # The command is what the trajectory logs (after the limits: 0.2 m/s is inside them).
+    np.testing.assert_allclose(r.trajectory["v_lin"][1:], 0.2)
+
+
+def test_a_python_arm_goal_moves_the_arm(quiet_demo):
+    state = {}
+
+    def move(inp, out):
+        if "q0" not in state:
+            state["q0"] = inp.q.copy()
+        state["q"] = inp.q.copy()
+        goal = state["q0"].copy()
+        goal[0] += 0.1
+        out.q_goal = goal
+
+    clever.run(quiet_demo, controller=move, write_outputs=False)
+    dq = state["q"] - state["q0"]
+    assert dq[0] == pytest.approx(0.1, abs=0.01)
+    np.testing.assert_allclose(dq[1:], 0.0, atol=0.01)
+
+
+def test_the_controllers_output_is_readable(scenario_file):
+    s = clever.load(scenario_file("zigzag_shunting"), set=["duration_s=2", "expect=[]"])
+    modes = []
+
+    def watch(inp, out):
+        modes.append(out.mode)
+        assert out.user_P.shape == (6,) and out.tcp_goal_W.shape == (3,) and out.pref_W.shape == (2,)
+        assert math.isfinite(out.kappa)
+
+    clever.run(s, controller=watch, write_outputs=False)
+    assert set(modes) == {2}  # shunting
+
+
+def test_an_exception_in_the_law_is_raised_after_the_run(quiet_demo):
+    calls = []
+
+    def broken(inp, out):
+        calls.append(inp.tick)
+        if inp.tick == 500:
+            raise RuntimeError("my law broke")
+
+    with pytest.raises(RuntimeError, match="my law broke"):
+        clever.run(quiet_demo, controller=broken, write_outputs=False)
+    assert calls == [0, 250, 500]  # no call after the one that raised
+
+
+def test_a_bad_arm_goal_is_a_type_error(quiet_demo):
+    def bad(inp, out):
+        out.q_goal = [0.0, 1.0]  # seven joints expected
+
+    with pytest.raises(TypeError):
+        clever.run(quiet_demo, controller=bad, write_outputs=False)
