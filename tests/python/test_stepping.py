@@ -74,17 +74,19 @@ def test_a_python_arm_goal_moves_the_arm(quiet_demo):
     np.testing.assert_allclose(dq[1:], 0.0, atol=0.01)
 
 
-def test_the_controllers_output_is_readable(scenario_file):
+def test_the_controllers_output_is_what_the_trajectory_logs(scenario_file):
     s = clever.load(scenario_file("zigzag_shunting"), set=["duration_s=2", "expect=[]"])
-    modes = []
+    modes, kappas = [], []
 
     def watch(inp, out):
         modes.append(out.mode)
+        kappas.append(out.kappa)
         assert out.user_P.shape == (6,) and out.tcp_goal_W.shape == (3,) and out.pref_W.shape == (2,)
-        assert math.isfinite(out.kappa)
 
-    clever.run(s, controller=watch, write_outputs=False)
-    assert set(modes) == {2}  # shunting
+    r = clever.run(s, controller=watch)
+    # Row i (t = i / f_c) holds the output of control tick i - 1 (the row at t = 0 is the initial one).
+    np.testing.assert_array_equal(modes, r.trajectory["mode"][1:])
+    np.testing.assert_array_equal(kappas, r.trajectory["kappa"][1:])
 
 
 def test_an_exception_in_the_law_is_raised_after_the_run(quiet_demo):
