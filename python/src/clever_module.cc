@@ -194,7 +194,8 @@ PYBIND11_MODULE(_clever, m) {
                              [](const ControlOutput& o) { return Eigen::Vector2d(o.pref_W); })
       .def_property_readonly("user_P", [](const ControlOutput& o) { return cp::Stack(o.user_P); })
       .def_readonly("kappa", &ControlOutput::kappa)
-      .def_property_readonly("mode", [](const ControlOutput& o) { return static_cast<int>(o.mode); })
+      .def_property_readonly("mode",
+                             [](const ControlOutput& o) { return static_cast<int>(o.mode); })
       .def_readonly("support", &ControlOutput::support);
 
   m.def("run", &cp::RunScenario, py::arg("scenario"), py::arg("out_dir"), py::arg("write_outputs"),

@@ -50,9 +50,9 @@ def test_a_python_platform_command_drives_the_platform(quiet_demo):
 
     r = clever.run(quiet_demo, controller=drive)
     travelled = math.hypot(*(poses[-1][:2] - poses[0][:2]))
-    # 0.2 m/s for at most 1.75 s (the last reading) is 0.35 m; the wheel servo's acceleration and
-    # one period of delay take a part of it (the C++ test on_control_test.cc has the same bounds).
-    assert 0.2 < travelled < 0.36
+    # 0.2 m/s from t = 0 to the last reading at 1.75 s: 0.35 m (measured 0.35012; the same bound
+    # as tests/runner/on_control_test.cc).
+    assert travelled == pytest.approx(0.35, abs=0.002)
     # The command is what the trajectory logs (after the limits: 0.2 m/s is inside them).
     np.testing.assert_allclose(r.trajectory["v_lin"][1:], 0.2)
 
@@ -70,8 +70,8 @@ def test_a_python_arm_goal_moves_the_arm(quiet_demo):
 
     clever.run(quiet_demo, controller=move, write_outputs=False)
     dq = state["q"] - state["q0"]
-    assert dq[0] == pytest.approx(0.1, abs=0.01)
-    np.testing.assert_allclose(dq[1:], 0.0, atol=0.01)
+    assert dq[0] == pytest.approx(0.1, abs=1e-9)  # measured to 1e-15
+    np.testing.assert_allclose(dq[1:], 0.0, atol=1e-9)
 
 
 def test_the_controllers_output_is_what_the_trajectory_logs(scenario_file):

@@ -41,7 +41,7 @@ TEST(OnControl, IsCalledOnceAtEveryControlTickWithTheTicksReadings) {
     ticks.push_back(in.tick);
     times.push_back(in.t_s);
   };
-  const RunResult r = Run(s, o);
+  const RunResult r = runner::Run(s, o);
   ASSERT_TRUE(r.complete) << r.failure;
   // 2 s at 4 Hz with 1 ms ticks: control ticks 0, 250, ..., 1750.
   ASSERT_EQ(ticks.size(), 8u);
@@ -64,17 +64,16 @@ TEST(OnControl, APlatformCommandWrittenByTheHookDrivesThePlatform) {
       last = in.p_W;
       if (drive) out.v_lin_mps = 0.2;
     };
-    const RunResult r = Run(s, o);
+    const RunResult r = runner::Run(s, o);
     EXPECT_TRUE(r.complete) << r.failure;
   };
   run(false);
   // Nothing commanded: the platform stays (odometry within 1 cm).
   EXPECT_LT(Distance(first, last), 0.01);
   run(true);
-  // 0.2 m/s from t = 0 until the last reading at 1.75 s is at most 0.35 m; the wheel servo's
-  // acceleration and the bridge's one period of delay take a part of it.
-  EXPECT_GT(Distance(first, last), 0.2);
-  EXPECT_LT(Distance(first, last), 0.36);
+  // 0.2 m/s from t = 0 to the last reading at 1.75 s: 0.35 m. Measured 0.35012 (the wheel servo
+  // reaches the speed within a few ticks); the tolerance is about ten times that residual.
+  EXPECT_NEAR(Distance(first, last), 0.35, 0.002);
 }
 
 TEST(OnControl, AnArmGoalWrittenByTheHookMovesTheArm) {
@@ -90,10 +89,11 @@ TEST(OnControl, AnArmGoalWrittenByTheHookMovesTheArm) {
     out.q_goal = q0;
     out.q_goal(0) = q0(0) + 0.1;  // joint 1, 0.1 rad from where it started
   };
-  const RunResult r = Run(s, o);
+  const RunResult r = runner::Run(s, o);
   ASSERT_TRUE(r.complete) << r.failure;
-  EXPECT_NEAR(q_last(0) - q0(0), 0.1, 0.01);
-  for (int j = 1; j < 7; ++j) EXPECT_NEAR(q_last(j), q0(j), 0.01) << "joint " << j + 1;
+  // The arm bridge reaches a goal given at least one period earlier: measured to 1e-15.
+  EXPECT_NEAR(q_last(0) - q0(0), 0.1, 1e-9);
+  for (int j = 1; j < 7; ++j) EXPECT_NEAR(q_last(j), q0(j), 1e-9) << "joint " << j + 1;
 }
 
 }  // namespace
