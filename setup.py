@@ -8,6 +8,7 @@ import os
 import shutil
 import subprocess
 import sys
+import sysconfig
 
 from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
@@ -19,13 +20,19 @@ class CMakeBuild(build_ext):
     def build_extension(self, ext):
         build_dir = os.environ.get("CLEVER_BUILD_DIR", os.path.join(ROOT, "build"))
         jobs = os.environ.get("CLEVER_BUILD_JOBS", "1")
-        subprocess.check_call([
-            "cmake", "-S", ROOT, "-B", build_dir, "-DCMAKE_BUILD_TYPE=Release", "-DCLEVER_BUILD_PYTHON=ON",
-            f"-DPython3_EXECUTABLE={sys.executable}",
-        ])
+        configure = ["cmake", "-S", ROOT, "-B", build_dir, "-DCLEVER_BUILD_PYTHON=ON"]
+        if not os.path.exists(os.path.join(build_dir, "CMakeCache.txt")):
+            # A new build directory: this interpreter's base (a venv's is gone once the venv is).
+            base = getattr(sys, "_base_executable", sys.executable)
+            configure += ["-DCMAKE_BUILD_TYPE=Release", f"-DPython3_EXECUTABLE={base}"]
+        subprocess.check_call(configure)
         subprocess.check_call(["cmake", "--build", build_dir, "--target", "_clever", "-j", jobs])
         built = os.path.join(build_dir, "python", "clever")
-        module = next(f for f in os.listdir(built) if f.startswith("_clever") and f.endswith(".so"))
+        module = "_clever" + sysconfig.get_config_var("EXT_SUFFIX")
+        if not os.path.exists(os.path.join(built, module)):
+            raise RuntimeError(f"{build_dir} builds the module for another Python than this one "
+                               f"({sys.executable}: {module}, found {os.listdir(built)}); set "
+                               "CLEVER_BUILD_DIR to a new directory")
         target = self.get_ext_fullpath(ext.name)
         os.makedirs(os.path.dirname(target), exist_ok=True)
         shutil.copyfile(os.path.join(built, module), target)

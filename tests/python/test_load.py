@@ -30,7 +30,7 @@ def test_a_dict_loads_to_the_same_scenario_as_its_file(scenario_file):
     with open(path) as f:
         d = yaml.safe_load(f)
     from_file = clever.load(path)
-    from_dict = clever.Scenario.from_dict(d, source_name="zigzag_shunting")
+    from_dict = clever.Scenario.from_dict(d, base_dir=os.path.dirname(path), source_name="zigzag_shunting")
     assert from_dict.resolved_yaml() == from_file.resolved_yaml()
     assert os.path.realpath(from_dict.model_path) == os.path.realpath(from_file.model_path)
     assert from_dict.source_file == "zigzag_shunting"
