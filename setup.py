@@ -48,5 +48,7 @@ setup(
     package_dir={"": "python"},
     ext_modules=[Extension("clever._clever", sources=[])],
     cmdclass={"build_ext": CMakeBuild},
+    # setuptools' own staging, inside the CMake build directory's tree rather than beside it.
+    options={"build": {"build_base": os.path.join("build", "setuptools")}},
     zip_safe=False,
 )

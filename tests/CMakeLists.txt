@@ -104,4 +104,9 @@ if(TARGET _clever AND NOT CLEVER_SANITIZE)
     set_tests_properties(python.${_name} PROPERTIES LABELS python TIMEOUT 600
                          ENVIRONMENT "CLEVER_PYTHON_DIR=${PROJECT_BINARY_DIR}/python")
   endforeach()
+  # `pip install .` offline into a fresh venv (tests/python/pip_install_test.sh); RUN_SERIAL: pip builds the
+  # module in this build tree.
+  add_test(NAME python.pip_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install_test.sh
+                                           ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${Python3_EXECUTABLE})
+  set_tests_properties(python.pip_install PROPERTIES LABELS "python;install" TIMEOUT 600 RUN_SERIAL TRUE)
 endif()

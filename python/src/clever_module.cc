@@ -134,7 +134,9 @@ PYBIND11_MODULE(_clever, m) {
   m.doc() = "clever's scenario loader and runner (use the `clever` package)";
 
   // clever::InputError becomes clever.InputError (python/clever/__init__.py) with file, line, key;
-  // clever::RunError becomes clever.RunError.
+  // clever::RunError becomes clever.RunError. The translator's type is pybind11's
+  // void (*)(std::exception_ptr): the parameter cannot be a reference.
+  // NOLINTNEXTLINE(performance-unnecessary-value-param)
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
