@@ -14,7 +14,10 @@ a machine that is busy for a while slows all three alike):
 Each run's wall time is the runner's own (summary["wall_time_s"]: set-up, loop and outputs, as the
 CLI reports it), and beside it the process's CPU time over clever.run (time.process_time: what
 other processes on a busy machine do not inflate, unlike the wall time). Printed: the best and median wall time of each way, and each way's best and median
-over `none`'s. The best-of ratio is the figure: the least disturbed runs of each. --check LIMIT exits
+over `none`'s, and the difference of the medians per call. The best-of ratio is the figure: the
+least disturbed runs of each. A 4 Hz callback's cost is below the noise of a busy machine; to see
+it, make the calls many (`--set control.f_c_hz=1000`: a call every physics tick) and read the cost
+per call. --check LIMIT exits
 1 when the noop or law best-of ratio exceeds 1 + LIMIT.
 """
 import argparse
@@ -54,6 +57,7 @@ def main():
     walls = {k: [] for k in ways}
     cpus = {k: [] for k in ways}
     calls = {}
+    sim_time_s = 0.0
     with tempfile.TemporaryDirectory(prefix="clever_pybench_") as tmp:
         for i in range(a.repeats):
             for name, fn in ways.items():
@@ -70,10 +74,11 @@ def main():
                     sys.exit(f"{name}: the run failed: {r.summary['failure']}")
                 cpus[name].append(time.process_time() - cpu0)
                 walls[name].append(r.summary["wall_time_s"])
+                sim_time_s = r.summary["sim_time_s"]
                 calls[name] = counter[0]
     # The counting wrapper is one more Python call per control tick in noop and law: it is in the
     # figures (so they are, if anything, high).
-    print(f"scenario {s.name}: {s.duration_s:g} s simulated, control at {s.f_c_hz:g} Hz, "
+    print(f"scenario {s.name}: {sim_time_s:g} s simulated, control at {s.f_c_hz:g} Hz, "
           f"{a.repeats} runs of each, outputs {'off' if a.no_outputs else 'on'}")
     failed = False
     for what, times in (("wall", walls), ("cpu", cpus)):
@@ -84,6 +89,9 @@ def main():
             if name != "none":
                 ratio = best / base_best
                 line += f"  ratio best {ratio:.4f}  median {median / base_median:.4f}"
+                if calls[name]:
+                    per_call = (median - base_median) / calls[name]
+                    line += f"  per call (medians) {per_call * 1e6:+.1f} us"
                 if what == "wall" and a.check is not None and ratio > 1 + a.check:
                     failed = True
                     line += f"  > {1 + a.check:g}: FAIL"
