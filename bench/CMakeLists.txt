@@ -34,3 +34,16 @@ if(CLEVER_BUILD_TESTS)
                    ${PROJECT_SOURCE_DIR}/scenarios/grasp_lift_place_release.yaml)
   set_tests_properties(bench.share_inside_mujoco_step PROPERTIES LABELS "bench;slow" TIMEOUT 120)
 endif()
+
+# Issue 17's bound: a Python control law at 4 Hz costs less than 5 % of a run's wall time. The cost of one
+# call is measured where calls are many (a call every other physics tick, 2,000 calls, best of 3 runs each way)
+# and scaled to 4 calls per simulated second (bench/python_callback_bench.py, docs/python.md); at 4 Hz itself
+# the cost is far below the noise between identical runs. RUN_SERIAL: timings.
+if(CLEVER_BUILD_TESTS AND TARGET _clever AND NOT CLEVER_SANITIZE)
+  add_test(NAME bench.python_callback_4hz
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_callback_bench.py --repeats 3
+                   --scenario ${PROJECT_SOURCE_DIR}/scenarios/demo_push.yaml --set control.f_c_hz=500
+                   --set duration_s=4 --check 0.05)
+  set_tests_properties(bench.python_callback_4hz PROPERTIES LABELS "bench;slow;python" TIMEOUT 300 RUN_SERIAL TRUE
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+endif()

@@ -12,13 +12,15 @@ a machine that is busy for a while slows all three alike):
   law     a Python callback that reads every input (odometry, F/T, q, the controllers' output) and
           writes the arm goal and the platform command back unchanged.
 Each run's wall time is the runner's own (summary["wall_time_s"]: set-up, loop and outputs, as the
-CLI reports it), and beside it the process's CPU time over clever.run (time.process_time: what
-other processes on a busy machine do not inflate, unlike the wall time). Printed: the best and median wall time of each way, and each way's best and median
-over `none`'s, and the difference of the medians per call. The best-of ratio is the figure: the
-least disturbed runs of each. A 4 Hz callback's cost is below the noise of a busy machine; to see
-it, make the calls many (`--set control.f_c_hz=1000`: a call every physics tick) and read the cost
-per call. --check LIMIT exits
-1 when the noop or law best-of ratio exceeds 1 + LIMIT.
+CLI reports it), and beside it the process's CPU time over clever.run (time.process_time: less
+inflated by other processes than the wall time, not immune). Printed: the best and median time of
+each way, each way's best and median over `none`'s, the cost of one call (the difference of the best-of times over the number of calls)
+and what that cost is at 4 Hz: 4 calls per simulated second against the run's wall time without a
+callback. The best-of figures are the least disturbed runs of each. A 4 Hz callback's cost is far
+below the noise of a busy machine (a few per cent between identical runs); to measure it, make the
+calls many (`--set control.f_c_hz=500`: a call every other physics tick) and read the cost per call.
+--check LIMIT exits 1 when the noop or law cost at 4 Hz (from the wall times) exceeds LIMIT (0.05:
+5 %).
 """
 import argparse
 import os
@@ -86,15 +88,16 @@ def main():
         for name in ways:
             best, median = min(times[name]), statistics.median(times[name])
             line = f"{what:4s} {name:5s} calls {calls[name]:5d}  best {best:7.3f} s  median {median:7.3f} s"
-            if name != "none":
-                ratio = best / base_best
-                line += f"  ratio best {ratio:.4f}  median {median / base_median:.4f}"
-                if calls[name]:
-                    per_call = (median - base_median) / calls[name]
-                    line += f"  per call (medians) {per_call * 1e6:+.1f} us"
-                if what == "wall" and a.check is not None and ratio > 1 + a.check:
+            if name != "none" and calls[name]:
+                line += f"  ratio best {best / base_best:.4f}  median {median / base_median:.4f}"
+                per_call = (best - base_best) / calls[name]
+                # What the same call costs a run at 4 Hz: 4 calls per simulated second against the
+                # run's own wall time per simulated second.
+                at_4hz = per_call * 4.0 * sim_time_s / base_best
+                line += f"  per call (best) {per_call * 1e6:+.1f} us  at 4 Hz {100 * at_4hz:+.3f} %"
+                if what == "wall" and a.check is not None and at_4hz > a.check:
                     failed = True
-                    line += f"  > {1 + a.check:g}: FAIL"
+                    line += f"  > {100 * a.check:g} %: FAIL"
             print(line)
     sys.exit(1 if failed else 0)
 
