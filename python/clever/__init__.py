@@ -26,6 +26,7 @@ __all__ = [
     "Result",
     "ControlInput",
     "ControlOutput",
+    "OperatorObservation",
     "load",
     "run",
     "data_dir",
@@ -34,6 +35,7 @@ __all__ = [
 
 ControlInput = _clever.ControlInput
 ControlOutput = _clever.ControlOutput
+OperatorObservation = _clever.OperatorObservation
 
 
 class InputError(ValueError):
@@ -164,7 +166,7 @@ class Result:
         return pandas.DataFrame(self.trajectory, columns=list(self.trajectory))
 
 
-def run(scenario, out_dir=None, controller=None, every=1, write_outputs=True, quiet=True):
+def run(scenario, out_dir=None, controller=None, every=1, operator=None, write_outputs=True, quiet=True):
     """Runs the scenario (a clever.Scenario or a path) headless and returns a clever.Result.
 
     out_dir: where trajectory.csv, summary.json, ... go (created); None: a temporary directory,
@@ -175,8 +177,15 @@ def run(scenario, out_dir=None, controller=None, every=1, write_outputs=True, qu
       q_goal_prev, gripper_opening_m) and what the controllers produced (out: tcp_goal_W, pref_W,
       user_P, kappa, mode, support), and may set out.q_goal (7 joints, rad), out.v_lin_mps and
       out.v_rot_radps, which the arm bridge and the platform (through its velocity limits) then
-      take. Both objects are valid only during the call. An exception in it ends the calls and is
-      raised again when the run returns.
+      take. Both objects are valid only during the call.
+    operator: None, or a callable operator(tick, obs, wrench_W) called at every physics tick (tick by
+      tick), after the scenario's own operator and before the step: obs (clever.OperatorObservation:
+      p_tcp_W, R_W_tcp, v_tcp_W, w_tcp_W, platform_W [x, y, phi], ground truth) is what an operator
+      sees, wrench_W [fx fy fz mx my mz] what the scenario's operator applies at the TCP (force in W,
+      moment in W about the TCP). It returns None (that wrench stays) or six numbers that replace
+      it; the op_* columns and the operator metrics report what was applied.
+    An exception in a callback ends the calls of both and is raised again when the run returns (the
+    run itself goes on to its end without them).
     """
     if not isinstance(scenario, Scenario):
         scenario = load(scenario)
@@ -187,7 +196,7 @@ def run(scenario, out_dir=None, controller=None, every=1, write_outputs=True, qu
     else:
         target = os.fspath(out_dir) if out_dir is not None else ""
     try:
-        summary = _clever.run(scenario._native, target, write_outputs, quiet, controller, every)
+        summary = _clever.run(scenario._native, target, write_outputs, quiet, controller, every, operator)
         trajectory = {}
         if write_outputs:
             for name in ("trajectory.csv", "trajectory.partial.csv"):

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "clever/core/error.h"
+#include "clever/operator/observation.h"
 #include "clever/runner/control_io.h"
 #include "clever/runner/runner.h"
 #include "clever/scenario/scenario.h"
@@ -90,7 +91,8 @@ py::dict SummaryDict(const scenario::Scenario& s, const runner::RunResult& r) {
 /// ControlInput and the ControlOutput (valid only during the call). The GIL is released while the
 /// simulation runs and taken for each call.
 py::dict RunScenario(const scenario::Scenario& s, const std::string& out_dir, bool write_outputs,
-                     bool quiet, const py::object& on_control, std::int64_t every) {
+                     bool quiet, const py::object& on_control, std::int64_t every,
+                     const py::object& on_operator) {
   if (every < 1) throw py::value_error("every must be at least 1, got " + std::to_string(every));
   runner::RunOptions o;
   o.out_dir = out_dir;
@@ -108,6 +110,32 @@ py::dict RunScenario(const scenario::Scenario& s, const std::string& out_dir, bo
                    py::cast(&out, py::return_value_policy::reference));
       } catch (...) {
         // Kept for after the run: the loop is not built to unwind through; no later call.
+        callback_error = std::current_exception();
+        stop = true;
+      }
+    };
+  }
+  if (!on_operator.is_none()) {
+    // `on_operator(tick, obs, wrench_W)` returns None (the scenario's wrench stays) or six numbers,
+    // force then moment, in W about the TCP.
+    o.on_operator = [&](std::int64_t tick, const op::Observation& obs, Wrench& hand_W) {
+      if (stop) return;
+      py::gil_scoped_acquire gil;
+      try {
+        const py::object w =
+            on_operator(tick, py::cast(&obs, py::return_value_policy::reference), Stack(hand_W));
+        if (w.is_none()) return;
+        Vector6 v;
+        try {
+          v = w.cast<Vector6>();
+        } catch (const py::cast_error&) {
+          throw py::type_error("the operator callback returned " +
+                               std::string(py::str(py::repr(w))) +
+                               ": None or six numbers (force, moment) are expected");
+        }
+        hand_W.force_N = v.head<3>();
+        hand_W.torque_Nm = v.tail<3>();
+      } catch (...) {
         callback_error = std::current_exception();
         stop = true;
       }
@@ -200,7 +228,22 @@ PYBIND11_MODULE(_clever, m) {
                              [](const ControlOutput& o) { return static_cast<int>(o.mode); })
       .def_readonly("support", &ControlOutput::support);
 
+  py::class_<clever::op::Observation>(
+      m, "OperatorObservation",
+      "What the operator sees at a physics tick, ground truth (valid only during the callback)")
+      .def_property_readonly(
+          "p_tcp_W", [](const clever::op::Observation& o) { return Eigen::Vector3d(o.X_W_tcp.p); })
+      .def_property_readonly(
+          "R_W_tcp", [](const clever::op::Observation& o) { return Eigen::Matrix3d(o.X_W_tcp.R); })
+      .def_property_readonly(
+          "v_tcp_W", [](const clever::op::Observation& o) { return Eigen::Vector3d(o.v_tcp_W); })
+      .def_property_readonly(
+          "w_tcp_W", [](const clever::op::Observation& o) { return Eigen::Vector3d(o.w_tcp_W); })
+      .def_property_readonly("platform_W", [](const clever::op::Observation& o) {
+        return Eigen::Vector3d(o.platform_W.x_m, o.platform_W.y_m, o.platform_W.phi_rad);
+      });
+
   m.def("run", &cp::RunScenario, py::arg("scenario"), py::arg("out_dir"), py::arg("write_outputs"),
-        py::arg("quiet"), py::arg("on_control"), py::arg("every"),
+        py::arg("quiet"), py::arg("on_control"), py::arg("every"), py::arg("on_operator"),
         "Runs the scenario; returns the summary dict");
 }

@@ -193,7 +193,14 @@ Wrench VirtualOperator::Step(std::int64_t tick, const Observation& obs) {
   if (!active_.empty()) sum_W = Plus(sum_W, tremor_W);
   last_W_ = sum_W;
   last_P_ = Rotated(PlatformTransform(obs.platform_W).R.transpose(), sum_W);
+  replaced_active_ = false;
   return sum_W;
+}
+
+void VirtualOperator::ReplaceLast(const Wrench& hand_W, const Observation& obs) {
+  last_W_ = hand_W;
+  last_P_ = Rotated(PlatformTransform(obs.platform_W).R.transpose(), hand_W);
+  replaced_active_ = !hand_W.force_N.isZero(0.0) || !hand_W.torque_Nm.isZero(0.0);
 }
 
 bool VirtualOperator::lead_done() const {

@@ -159,12 +159,16 @@ SkillStatus ControlTick(RunComponents& c, std::int64_t tick, LoopState& st,
 }
 
 /// The operator's hand and the arm's servo setpoints of this tick, then one physics step.
-void StepPhysics(RunComponents& c, std::int64_t tick, LoopState& st) {
+void StepPhysics(RunComponents& c, std::int64_t tick, LoopState& st, const RunOptions& options) {
   op::Observation obs;
   obs.X_W_tcp = c.sim.X_WTcp();
   c.sim.TcpVelocity_W(&obs.v_tcp_W, &obs.w_tcp_W);
   obs.platform_W = c.sim.BaseTruePose_W();
-  const Wrench hand_W = c.op->Step(tick, obs);
+  Wrench hand_W = c.op->Step(tick, obs);
+  if (options.on_operator) {  // a caller's own operator model (RunOptions)
+    options.on_operator(tick, obs, hand_W);
+    c.op->ReplaceLast(hand_W, obs);
+  }
   if (st.operator_done_time_s < 0 && c.op->lead_done()) {
     st.operator_done_time_s = c.clock.t_s(tick);
     st.operator_done_tick = tick;
@@ -315,7 +319,7 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
       }
       if (options.on_progress) options.on_progress(clock.t_s(tick), s.duration_s);
     }
-    StepPhysics(c, tick, st);
+    StepPhysics(c, tick, st, options);
     const auto& health = c.monitor->Check(c.sim.data());
     if (!health.ok) {
       std::ostringstream why;

@@ -108,3 +108,62 @@ def test_a_bad_arm_goal_is_a_type_error(quiet_demo):
 
     with pytest.raises(TypeError):
         clever.run(quiet_demo, controller=bad, write_outputs=False)
+
+
+# --- tick by tick: a Python operator model writes the hand's wrench (RunOptions::on_operator) ---
+
+
+def test_the_operator_callback_is_called_at_every_physics_tick(scenario_file):
+    s = clever.load(scenario_file("demo_push"), set=[
+        "duration_s=0.5", "platform_script=[]", "arm_script=[]", "expect=[]",
+        "operator.tremor.force_std_N=0", "operator.tremor.torque_std_Nm=0",
+        "operator.segments=[{start_s: 0.1, duration_s: 0.2, frame: world, shape: constant, force_N: [0, 7, 0]}]"])
+    ticks, forces = [], []
+
+    def watch(tick, obs, wrench_W):
+        assert isinstance(obs, clever.OperatorObservation)
+        assert obs.p_tcp_W.shape == (3,) and obs.R_W_tcp.shape == (3, 3) and obs.platform_W.shape == (3,)
+        ticks.append(tick)
+        forces.append(wrench_W[:3].copy())
+        return None  # the scenario's wrench stays
+
+    clever.run(s, operator=watch, write_outputs=False)
+    assert ticks == list(range(500))
+    f = np.array(forces)
+    np.testing.assert_array_equal(f[100:300], np.tile([0.0, 7.0, 0.0], (200, 1)))  # ticks [100, 300)
+    np.testing.assert_array_equal(f[:100], 0.0)
+
+
+def test_a_python_operator_pushes_the_robot_and_the_log_says_so(quiet_demo):
+    def push(tick, obs, wrench_W):
+        return [0.0, 20.0, 0.0, 0.0, 0.0, 0.0] if 500 <= tick < 1500 else None
+
+    r = clever.run(quiet_demo, operator=push)
+    assert r.summary["metrics"]["operator_max_force_N"] == pytest.approx(20.0, abs=1e-9)
+    t, op_force = r.trajectory["t"], np.hypot(r.trajectory["op_fx"], r.trajectory["op_fy"])
+    inside = (t > 0.5) & (t < 1.5)
+    np.testing.assert_allclose(op_force[inside], 20.0, atol=1e-9)  # in P, still 20 N
+    np.testing.assert_array_equal(op_force[t < 0.5], 0.0)
+
+
+def test_an_operator_and_a_controller_together(quiet_demo):
+    """The two hooks at once: a Python worker pushes sideways, a Python law follows with the
+    platform's rotation (a toy admittance on the estimated user force)."""
+    def push(tick, obs, wrench_W):
+        return [0.0, 15.0, 0.0, 0.0, 0.0, 0.0] if tick >= 250 else None
+
+    rates = []
+
+    def follow(inp, out):
+        out.v_rot_radps = 0.02 * out.user_P[1]
+        rates.append(out.v_rot_radps)
+
+    r = clever.run(quiet_demo, controller=follow, operator=push, write_outputs=False)
+    assert r.summary["complete"]
+    assert rates[0] == pytest.approx(0.0, abs=0.02)  # before the push: the estimate is near zero
+    assert abs(rates[-1]) > 0.1  # 15 N seen by the estimate turns the platform
+
+
+def test_a_bad_operator_wrench_is_a_type_error(quiet_demo):
+    with pytest.raises(TypeError):
+        clever.run(quiet_demo, operator=lambda tick, obs, w: [1.0, 2.0], write_outputs=False)

@@ -1,12 +1,16 @@
 // RunOptions::on_control: a caller's own law sees every control tick's readings and rewrites the
-// arm goal and the platform command before the bridges take them (the Python bindings' stepping).
+// arm goal and the platform command before the bridges take them; RunOptions::on_operator: a
+// caller's own operator model rewrites the hand's wrench at every physics tick (the Python
+// bindings' stepping).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "clever/operator/observation.h"
 #include "clever/runner/runner.h"
 #include "clever/scenario/scenario_loader.h"
 
@@ -94,6 +98,55 @@ TEST(OnControl, AnArmGoalWrittenByTheHookMovesTheArm) {
   // The arm bridge reaches a goal given at least one period earlier: measured to 1e-15.
   EXPECT_NEAR(q_last(0) - q0(0), 0.1, 1e-9);
   for (int j = 1; j < 7; ++j) EXPECT_NEAR(q_last(j), q0(j), 1e-9) << "joint " << j + 1;
+}
+
+TEST(OnOperator, IsCalledAtEveryPhysicsTickWithTheScenariosWrench) {
+  scenario::Scenario s = scenario::LoadScenario(
+      kSource + "/scenarios/demo_push.yaml",
+      {"duration_s=0.5", "platform_script=[]", "arm_script=[]", "expect=[]",
+       "operator.tremor.force_std_N=0", "operator.tremor.torque_std_Nm=0",
+       "operator.segments=[{start_s: 0.1, duration_s: 0.2, frame: world, shape: constant, force_N: "
+       "[0, 7, 0]}]"});
+  RunOptions o = Quiet();
+  std::vector<std::int64_t> ticks;
+  double max_seen_N = 0.0;
+  o.on_operator = [&](std::int64_t tick, const op::Observation&, Wrench& hand_W) {
+    ticks.push_back(tick);
+    max_seen_N = std::max(max_seen_N, hand_W.force_N.norm());
+  };
+  const RunResult r = runner::Run(s, o);
+  ASSERT_TRUE(r.complete) << r.failure;
+  ASSERT_EQ(ticks.size(), 500u);
+  for (std::size_t i = 0; i < ticks.size(); ++i) EXPECT_EQ(ticks[i], static_cast<std::int64_t>(i));
+  EXPECT_DOUBLE_EQ(max_seen_N, 7.0);  // the scenario's constant push, passed on untouched
+}
+
+TEST(OnOperator, AWrenchWrittenByTheHookIsAppliedAndReported) {
+  // Nobody in the scenario touches the arm; the hook pushes 20 N along W's y from 0.5 s to 1.5 s.
+  const scenario::Scenario s = QuietDemo();
+  Eigen::Vector3d ft_at_1s_N[2];
+  auto run = [&](bool push) {
+    RunOptions o = Quiet();
+    o.on_control = [&](const ControlInput& in, ControlOutput&) {
+      if (in.tick == 1000) ft_at_1s_N[push ? 1 : 0] = in.ft_S.force_N;
+    };
+    o.on_operator = [&](std::int64_t tick, const op::Observation&, Wrench& hand_W) {
+      if (push && tick >= 500 && tick < 1500) hand_W.force_N = Eigen::Vector3d(0.0, 20.0, 0.0);
+    };
+    const RunResult r = runner::Run(s, o);
+    EXPECT_TRUE(r.complete) << r.failure;
+    return r.metrics;
+  };
+  const auto quiet = run(false);
+  const auto pushed = run(true);
+  // The operator metrics report what was applied: nothing without the push (no segment, so no
+  // tremor either), the push's 20 N with it.
+  EXPECT_EQ(quiet.at("operator_max_force_N"), 0.0);
+  EXPECT_NEAR(pushed.at("operator_max_force_N"), 20.0, 1e-9);
+  // And the push is on the robot: the wrist's sensor reads it 0.5 s into the push (measured
+  // 20.0007 N; the tolerance about ten times that residual).
+  const double seen_N = (ft_at_1s_N[1] - ft_at_1s_N[0]).norm();
+  EXPECT_NEAR(seen_N, 20.0, 0.01);
 }
 
 }  // namespace

@@ -44,6 +44,12 @@ class VirtualOperator {
   /// TCP.
   Wrench Step(std::int64_t tick, const Observation& obs);
 
+  /// Replaces the wrench the last Step() returned by `hand_W` (force in W, moment in W about the
+  /// TCP), e.g. with a caller's own operator model (RunOptions::on_operator): last_wrench_W() and
+  /// last_wrench_P() report it, and active() is also true while it is not zero. The segments' own
+  /// state (leads, workers, tremor) is untouched.
+  void ReplaceLast(const Wrench& hand_W, const Observation& obs);
+
   /// The last returned wrench (W, about the TCP); zero before the first Step().
   [[nodiscard]] const Wrench& last_wrench_W() const { return last_W_; }
   /// The same wrench expressed in the platform frame P (rotated by the platform yaw), still about
@@ -52,7 +58,7 @@ class VirtualOperator {
 
   /// Indices into timeline.segments of the segments active in the last Step(), ascending.
   [[nodiscard]] const std::vector<std::size_t>& active_segments() const { return active_; }
-  [[nodiscard]] bool active() const { return !active_.empty(); }
+  [[nodiscard]] bool active() const { return !active_.empty() || replaced_active_; }
   /// The phase code (SidewaysWorker::phase_code) of the last active `sideways` segment's worker in
   /// the last Step(); -1 when none is active.
   [[nodiscard]] int sideways_phase() const;
@@ -95,6 +101,7 @@ class VirtualOperator {
   Wrench last_W_;
   Wrench last_P_;
   std::vector<std::size_t> active_;
+  bool replaced_active_ = false;  ///< ReplaceLast() gave a non-zero wrench for this tick
 };
 
 }  // namespace clever::op

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "clever/core/types.h"
+#include "clever/operator/observation.h"
 #include "clever/runner/control_io.h"
 #include "clever/runner/expectations.h"
 #include "clever/scenario/scenario.h"
@@ -69,6 +70,11 @@ struct RunOptions {
   /// a caller's own control law (the Python bindings) may rewrite `out.q_goal`, `out.v_lin_mps` and
   /// `out.v_rot_radps` (the platform's velocity limits still apply). Not called when unset.
   std::function<void(const ControlInput& in, ControlOutput& out)> on_control;
+  /// Called at every physics tick, after the scenario's operator and before the step, with what the
+  /// operator sees and the wrench it applies at the TCP (force in W, moment in W about the TCP): a
+  /// caller's own operator model may rewrite `hand_W`. The op_* columns and the operator metrics
+  /// report the rewritten wrench. Not called when unset.
+  std::function<void(std::int64_t tick, const op::Observation& obs, Wrench& hand_W)> on_operator;
 };
 
 /// Runs the scenario. Bad models or names throw clever::InputError before anything is written.
