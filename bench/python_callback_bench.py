@@ -5,12 +5,13 @@ must cost less than 5 % of a headless run's wall time).
   PYTHONPATH=build/python python3 bench/python_callback_bench.py [--scenario FILE] [--repeats N]
       [--set key=value ...] [--no-outputs] [--check 0.05]
 
-In one process, the same scenario runs `repeats` times in each of three ways, interleaved (so that
-a machine that is busy for a while slows all three alike):
+In one process, the same scenario runs `repeats` times in each of three ways, interleaved, each
+round starting with the next way (so that a machine that is busy for a while slows all alike):
   none    no callback (RunOptions::on_control unset), as `clever run` runs;
   noop    a Python callback that does nothing;
   law     a Python callback that reads every input (odometry, F/T, q, the controllers' output) and
-          writes the arm goal and the platform command back unchanged.
+          writes the arm goal and the platform command back unchanged;
+  op      (with --operator) a Python operator callback at every physics tick that returns None.
 Each run's wall time is the runner's own (summary["wall_time_s"]: set-up, loop and outputs, as the
 CLI reports it), and beside it the process's CPU time over clever.run (time.process_time: less
 inflated by other processes than the wall time, not immune). Printed: the best and median time of
@@ -52,26 +53,41 @@ def main():
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--no-outputs", action="store_true", help="write no outputs (the loop alone)")
     ap.add_argument("--check", type=float, default=None, metavar="LIMIT")
+    ap.add_argument("--operator", action="store_true",
+                    help="also a no-op Python operator callback (every physics tick): way `op`")
     a = ap.parse_args()
 
     s = clever.load(a.scenario, set=a.set + ["expect=[]"])
     ways = {"none": None, "noop": noop, "law": law}
+    if a.operator:
+        ways["op"] = "operator"
     walls = {k: [] for k in ways}
     cpus = {k: [] for k in ways}
     calls = {}
     sim_time_s = 0.0
     with tempfile.TemporaryDirectory(prefix="clever_pybench_") as tmp:
+        names = list(ways)
         for i in range(a.repeats):
-            for name, fn in ways.items():
+            # Each round starts with another way: a position in the round that costs (the first run
+            # after a pause, say) is shared out.
+            for name in names[i % len(names):] + names[:i % len(names)]:
+                fn = ways[name]
                 counter = [0]
 
                 def counted(inp, out, fn=fn, counter=counter):
                     counter[0] += 1
                     fn(inp, out)
 
+                def operator(tick, obs, wrench_W, counter=counter):
+                    counter[0] += 1
+
+                hooks = {}
+                if fn == "operator":
+                    hooks["operator"] = operator
+                elif fn:
+                    hooks["controller"] = counted
                 cpu0 = time.process_time()
-                r = clever.run(s, out_dir=os.path.join(tmp, name), controller=counted if fn else None,
-                               write_outputs=not a.no_outputs)
+                r = clever.run(s, out_dir=os.path.join(tmp, name), write_outputs=not a.no_outputs, **hooks)
                 if not r.summary["complete"]:
                     sys.exit(f"{name}: the run failed: {r.summary['failure']}")
                 cpus[name].append(time.process_time() - cpu0)
@@ -95,7 +111,7 @@ def main():
                 # run's own wall time per simulated second.
                 at_4hz = per_call * 4.0 * sim_time_s / base_best
                 line += f"  per call (best) {per_call * 1e6:+.1f} us  at 4 Hz {100 * at_4hz:+.3f} %"
-                if what == "wall" and a.check is not None and at_4hz > a.check:
+                if what == "wall" and a.check is not None and name != "op" and at_4hz > a.check:
                     failed = True
                     line += f"  > {100 * a.check:g} %: FAIL"
             print(line)

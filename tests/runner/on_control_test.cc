@@ -101,12 +101,14 @@ TEST(OnControl, AnArmGoalWrittenByTheHookMovesTheArm) {
 }
 
 TEST(OnOperator, IsCalledAtEveryPhysicsTickWithTheScenariosWrench) {
-  scenario::Scenario s = scenario::LoadScenario(
+  // A constant 7 N push from 0.1 s to 0.3 s, without tremor.
+  const std::string push =
+      "operator.segments=[{start_s: 0.1, duration_s: 0.2, frame: world, shape: constant, "
+      "force_N: [0, 7, 0]}]";
+  const scenario::Scenario s = scenario::LoadScenario(
       kSource + "/scenarios/demo_push.yaml",
       {"duration_s=0.5", "platform_script=[]", "arm_script=[]", "expect=[]",
-       "operator.tremor.force_std_N=0", "operator.tremor.torque_std_Nm=0",
-       "operator.segments=[{start_s: 0.1, duration_s: 0.2, frame: world, shape: constant, force_N: "
-       "[0, 7, 0]}]"});
+       "operator.tremor.force_std_N=0", "operator.tremor.torque_std_Nm=0", push});
   RunOptions o = Quiet();
   std::vector<std::int64_t> ticks;
   double max_seen_N = 0.0;
