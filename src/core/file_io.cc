@@ -29,6 +29,11 @@ std::string ReadFileBounded(const std::string& path, std::size_t max_bytes) {
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& bytes) {
+  WriteTemporary(path, bytes);
+  CommitTemporary(path);
+}
+
+void WriteTemporary(const std::string& path, const std::string& bytes) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -41,12 +46,29 @@ void WriteFileAtomically(const std::string& path, const std::string& bytes) {
       throw RunError(tmp + ": write failed (disk full?)");
     }
   }
+}
+
+void CommitTemporary(const std::string& path) {
+  const std::string tmp = path + ".tmp";
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     std::remove(tmp.c_str());
     throw RunError(path + ": cannot rename " + tmp + " onto it: " + ec.message());
   }
+}
+
+std::string OutputNameProblem(const std::string& name) {
+  if (name.empty()) return "an empty name";
+  if (name == "." || name == "..") return "'" + name + "' is not a name of its own";
+  if (name.size() > 128) return std::to_string(name.size()) + " bytes, more than 128";
+  for (const char c : name) {
+    if (c == '/' || c == '\\')
+      return "'" + name + "' holds a path separator: outputs would land outside runs/";
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      return "it holds a control character (a newline or tab)";
+  }
+  return "";
 }
 
 }  // namespace clever

@@ -6,6 +6,8 @@
 #include <memory>
 #include <sstream>
 
+#include "clever/core/directory_lock.h"
+#include "clever/core/error.h"
 #include "clever/core/file_io.h"
 #include "clever/runner/expectations.h"
 #include "clever/runner/metric_registry.h"
@@ -56,6 +58,7 @@ struct LoopState {
 
 /// The run's files: trajectory.csv, state.bin and scenario.resolved.yaml (summary.json at the end).
 struct RunFiles {
+  std::unique_ptr<DirectoryLock> lock;  ///< first: held until the summary is written
   std::unique_ptr<TrajectoryWriter> trajectory;
   std::unique_ptr<sim::StateFileWriter> state;
 };
@@ -64,7 +67,14 @@ RunFiles OpenOutputs(const Scenario& s, const RunOptions& options, const sim::Cl
   RunFiles f;
   if (!options.write_outputs) return f;
   const fs::path dir(options.out_dir);
-  fs::create_directories(dir);
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InputError("--out", 0, "", options.out_dir + ": exists and is not a directory");
+  fs::create_directories(dir, ec);
+  if (ec)
+    throw InputError("--out", 0, "",
+                     options.out_dir + ": cannot create the directory (" + ec.message() + ")");
+  f.lock = std::make_unique<DirectoryLock>(options.out_dir, "--out");
   // Outputs of an earlier run in the same directory must not pass for this run's.
   for (const char* name :
        {"trajectory.csv", "trajectory.partial.csv", "summary.json", "scenario.resolved.yaml",
@@ -362,11 +372,18 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
                                        std::max(result.sim_time_s, c.clock.dt_s));
   if (options.on_finish) options.on_finish(result.complete);
   if (options.write_outputs) {
-    // A failed run's trajectory is kept under a name that cannot pass for a complete one.
-    files.trajectory->Finish(
+    // Every file written in full first, then the renames, the summary last: a write that fails
+    // (a full disk) leaves only temporaries, which the writers remove; the summary marks a run
+    // whose files are all there. A failed run's trajectory is kept under a name that cannot pass
+    // for a complete one.
+    const std::string summary = (fs::path(options.out_dir) / "summary.json").string();
+    files.trajectory->Close();
+    if (files.state) files.state->Close();
+    WriteTemporary(summary, SummaryJson(s, result));
+    files.trajectory->Commit(
         result.complete ? "" : (fs::path(options.out_dir) / "trajectory.partial.csv").string());
-    if (files.state) files.state->Finish();
-    WriteSummary(options.out_dir, s, result);
+    if (files.state) files.state->Commit();
+    CommitTemporary(summary);
   }
   return result;
 }

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "clever/core/data_root.h"
+#include "clever/core/directory_lock.h"
 #include "clever/core/error.h"
 #include "clever/runner/metric_registry.h"
 #include "clever/scenario/field_visit.h"
@@ -61,6 +62,11 @@ int Collect(const std::string& dir, bool verbose) {
   for (const auto& r : t.rows) {
     finished += r.finished ? 1 : 0;
     passed += r.passed ? 1 : 0;
+  }
+  if (t.unreadable > 0) {
+    std::cerr << "warning: " << t.unreadable
+              << " variants have an unreadable summary.json (their failure in results.json): "
+                 "counted as not finished; run the sweep again to redo them\n";
   }
   for (std::size_t i = 0; i < t.metrics.size(); ++i) {
     bool any = false;
@@ -132,6 +138,15 @@ int RunSweep(const SweepOptions& o) {
   const sweep::SweepPlan plan =
       sweep::MakePlan(o.file, out, SelfExe(), runner::CheckExpectationMetrics);
   CheckSweepMetrics(plan.spec);
+  std::error_code ec;
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec))
+    throw InputError("--out", 0, "", out + ": exists and is not a directory");
+  fs::create_directories(out, ec);
+  if (ec)
+    throw InputError("--out", 0, "", out + ": cannot create the directory (" + ec.message() + ")");
+  // Bad input leaves nothing behind (checked above); then one sweep at a time in a directory
+  // (its variants lock their own directories as runs).
+  const DirectoryLock lock(out, "--out");
   sweep::WritePlan(plan);
   const std::size_t n = plan.variants.size();
 
