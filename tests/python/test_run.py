@@ -93,3 +93,12 @@ def test_a_misspelled_expectation_metric_is_an_input_error_before_the_run(scenar
     with pytest.raises(clever.InputError) as e:
         clever.run(s, write_outputs=False)
     assert "base_forward_displacement_m" in str(e.value)  # the "did you mean"
+
+
+def test_the_contract_check_itself_catches_a_missing_an_extra_and_a_moved_column(short_zigzag, source_dir):
+    documented = documented_columns(source_dir)
+    columns = list(short_zigzag.trajectory)
+    assert not matches_contract([c for c in columns if c != "kappa"], documented)[0]
+    assert not matches_contract(columns + ["extra"], documented)[0]
+    assert not matches_contract(columns[1:] + columns[:1], documented)[0]
+    assert not matches_contract([c for c in columns if not c.startswith("tcp_goal_")], documented)[0]
