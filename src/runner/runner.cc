@@ -131,7 +131,7 @@ ControlInput MakeControlInput(const RunComponents& c, std::int64_t tick, const L
 /// One control tick: the skills claim the arm or not, the controllers run, then the arm bridge,
 /// the platform's velocity limits and the wheel servo take the commands.
 SkillStatus ControlTick(RunComponents& c, std::int64_t tick, LoopState& st,
-                        MetricsAccumulator& metrics) {
+                        MetricsAccumulator& metrics, const RunOptions& options) {
   const ControlInput in = MakeControlInput(c, tick, st);
   SkillStatus status = c.skills->BeginPeriod(in, c);
   if (!status.ok()) return status;
@@ -152,6 +152,7 @@ SkillStatus ControlTick(RunComponents& c, std::int64_t tick, LoopState& st,
   }
   status = c.skills->EndPeriod(in, c, st.control);
   if (!status.ok()) return status;
+  if (options.on_control) options.on_control(in, st.control);  // a caller's own law (RunOptions)
   if (st.control.gripper_command_m >= 0.0) c.sim.SetGripperOpening(st.control.gripper_command_m);
   st.reports.Count(st.control);
   metrics.OnControlTick(c.sim, st.control);
@@ -168,12 +169,16 @@ SkillStatus ControlTick(RunComponents& c, std::int64_t tick, LoopState& st,
 }
 
 /// The operator's hand and the arm's servo setpoints of this tick, then one physics step.
-void StepPhysics(RunComponents& c, std::int64_t tick, LoopState& st) {
+void StepPhysics(RunComponents& c, std::int64_t tick, LoopState& st, const RunOptions& options) {
   op::Observation obs;
   obs.X_W_tcp = c.sim.X_WTcp();
   c.sim.TcpVelocity_W(&obs.v_tcp_W, &obs.w_tcp_W);
   obs.platform_W = c.sim.BaseTruePose_W();
-  const Wrench hand_W = c.op->Step(tick, obs);
+  Wrench hand_W = c.op->Step(tick, obs);
+  if (options.on_operator) {  // a caller's own operator model (RunOptions)
+    options.on_operator(tick, obs, hand_W);
+    c.op->ReplaceLast(hand_W, obs);
+  }
   if (st.operator_done_time_s < 0 && c.op->lead_done()) {
     st.operator_done_time_s = c.clock.t_s(tick);
     st.operator_done_tick = tick;
@@ -317,14 +322,14 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
   for (; tick < clock.total_ticks; ++tick) {
     if (ApplyEvents(c, tick)) break;
     if (tick % clock.control_ticks == 0) {
-      const SkillStatus status = ControlTick(c, tick, st, metrics);
+      const SkillStatus status = ControlTick(c, tick, st, metrics, options);
       if (!status.ok()) {
         result.failure = status.failure;
         break;
       }
       if (options.on_progress) options.on_progress(clock.t_s(tick), s.duration_s);
     }
-    StepPhysics(c, tick, st);
+    StepPhysics(c, tick, st, options);
     const auto& health = c.monitor->Check(c.sim.data(), clock.t_s(tick + 1));
     if (!health.ok) {
       std::ostringstream why;
