@@ -1,5 +1,5 @@
-// libFuzzer target: a golden trajectory (CSV). Reads or is refused with clever::InputError; a table that
-// reads is compared with itself, as `clever check` compares a run with its golden file.
+// libFuzzer target: a golden trajectory (CSV). Reads or is refused with clever::InputError; a table
+// that reads is compared with itself, as `clever check` compares a run with its golden file.
 #include <cstddef>
 #include <cstdint>
 

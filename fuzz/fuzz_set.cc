@@ -1,5 +1,5 @@
-// libFuzzer target: `--set` overrides on a valid scenario. The input is split at newlines into up to 8
-// assignments (key.path=value), applied as the CLI applies them.
+// libFuzzer target: `--set` overrides on a valid scenario. The input is split at newlines into up
+// to 8 assignments (key.path=value), applied as the CLI applies them.
 #include <cstddef>
 #include <cstdint>
 #include <fstream>
@@ -13,9 +13,10 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string base = [] {
     const std::string p = clever::fuzz::WriteInput(nullptr, 0, "_base.yaml");
-    std::ofstream(p) << "model: " << CLEVER_SOURCE_DIR << "/models/clever.xml\nduration_s: 1\n"
-                     << "operator:\n  segments:\n    - {start_s: 0.1, duration_s: 0.5, frame: tool, "
-                        "shape: constant, force_N: [1, 0, 0]}\n";
+    std::ofstream(p)
+        << "model: " << CLEVER_SOURCE_DIR << "/models/clever.xml\nduration_s: 1\n"
+        << "operator:\n  segments:\n    - {start_s: 0.1, duration_s: 0.5, frame: tool, "
+           "shape: constant, force_N: [1, 0, 0]}\n";
     return p;
   }();
   const std::string text(reinterpret_cast<const char*>(data), size);
