@@ -24,7 +24,7 @@ class ScenarioFile : public ::testing::Test {
            ("clever_scn_" + std::to_string(::getpid()) + "_" +
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
-    const std::string path = (dir_ / "s.yaml").string();
+    std::string path = (dir_ / "s.yaml").string();
     std::ofstream(path) << "model: " << CLEVER_SOURCE_DIR << "/models/clever.xml\n" << body;
     return path;
   }
