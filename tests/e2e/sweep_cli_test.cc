@@ -50,9 +50,23 @@ class SweepCli : public ::clever::test::TempDirTest {
         << "    - {start_s: 0.2, duration_s: 0.6, frame: platform, shape: constant, "
            "force_N: [0, 10, 0]}\n";
   }
+  /// `clever sweep SWEEP --jobs 1 --out OUT` as a child process, its output in `log`; its pid.
+  static pid_t StartSweep(const std::string& sweep, const std::string& log,
+                          const std::string& out) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      std::freopen(log.c_str(), "w", stdout);
+      std::freopen(log.c_str(), "a", stderr);
+      execl(CLEVER_EXE, CLEVER_EXE, "sweep", sweep.c_str(), "--jobs", "1", "--out", out.c_str(),
+            static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    return pid;
+  }
   /// A 2 x 2 sweep (4 variants) of the base scenario; `noise` is the list of noise values.
-  std::string Sweep(const std::string& noise = "[0, 1]", const std::string& extra = "") const {
-    const std::string p = (dir_ / "small.sweep.yaml").string();
+  [[nodiscard]] std::string Sweep(const std::string& noise = "[0, 1]",
+                                  const std::string& extra = "") const {
+    std::string p = (dir_ / "small.sweep.yaml").string();
     std::ofstream(p) << "base: base.yaml\n"
                      << extra << "metrics: [operator_max_force_N, user_max_force_N]\n"
                      << "parameters:\n"
@@ -165,15 +179,8 @@ TEST_F(SweepCli, SigintStopsCleanlyAndTheRerunCompletesOnlyWhatIsMissing) {
   // falls inside variant_0001.
   const std::string sweep = Sweep("[0, 1]", "set: [duration_s=60]\n");
   const std::string log = Out("first.log");
-  const pid_t pid = fork();
+  const pid_t pid = StartSweep(sweep, log, Out("s"));
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    std::freopen(log.c_str(), "w", stdout);
-    std::freopen(log.c_str(), "a", stderr);
-    execl(CLEVER_EXE, CLEVER_EXE, "sweep", sweep.c_str(), "--jobs", "1", "--out", Out("s").c_str(),
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
   const fs::path first = dir_ / "s" / "variant_0000" / "summary.json";
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (!fs::exists(first) && std::chrono::steady_clock::now() < deadline)
@@ -204,15 +211,8 @@ TEST_F(SweepCli, SigintStopsCleanlyAndTheRerunCompletesOnlyWhatIsMissing) {
 TEST_F(SweepCli, ASweepKilledOutrightTakesItsRunningVariantWithIt) {
   const std::string sweep = Sweep("[0, 1]", "set: [duration_s=600]\n");  // minutes per variant
   const std::string log = Out("killed.log");
-  const pid_t pid = fork();
+  const pid_t pid = StartSweep(sweep, log, Out("s"));
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    std::freopen(log.c_str(), "w", stdout);
-    std::freopen(log.c_str(), "a", stderr);
-    execl(CLEVER_EXE, CLEVER_EXE, "sweep", sweep.c_str(), "--jobs", "1", "--out", Out("s").c_str(),
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
   // The variant's run holds its directory's lock (with its pid) while it runs.
   const fs::path variant = dir_ / "s" / "variant_0000";
   const auto running = [&] {
