@@ -49,7 +49,22 @@ RunComponents::RunComponents(const scenario::Scenario& scen)
   const double dt = clock.dt_s;
   q_init = InitialArm(s, sim);
   base_init_W = Pose2{s.initial.base_x_m, s.initial.base_y_m, s.initial.base_yaw_rad};
-  sim.Reset(base_init_W, &q_init);
+  std::vector<sim::CleverSim::BodyPlacement> placements;
+  for (std::size_t i = 0; i < s.initial.objects.size(); ++i) {
+    const auto& o = s.initial.objects[i];
+    try {
+      (void)sim.BodyId(o.body);
+    } catch (const InputError&) {
+      throw InputError(s.source_file, 0, "initial.objects." + std::to_string(i) + ".body",
+                       "the model '" + sim.model_path() + "' has no body '" + o.body + "'");
+    }
+    placements.push_back({o.body, o.x_m, o.y_m, o.yaw_deg * kPi / 180.0});
+  }
+  try {
+    sim.Reset(base_init_W, &q_init, placements);
+  } catch (const InputError& e) {
+    throw InputError(s.source_file, 0, "initial.objects", e.what());
+  }
   sim.SetGripperOpening(s.initial.gripper_opening_m);
   sim.SetWheelRateCommand(0.0, 0.0);  // the wheel servo holds the platform from the first tick
 
@@ -114,12 +129,78 @@ RunComponents::RunComponents(const scenario::Scenario& scen)
     handover_watch = std::make_unique<HandoverWatch>(s.handover, sim, *handover, hand.get(),
                                                      clock.control_ticks);
   }
+  if (s.teach.enabled) {
+    auto t = std::make_unique<TeachCoordinator>(s, sim);
+    teach = t.get();
+    list.push_back(std::move(t));
+  }
+  if (s.replay.enabled) {
+    auto r = std::make_unique<ReplayCoordinator>(s, sim);
+    replay = r.get();
+    list.push_back(std::move(r));
+  }
   skills = std::make_unique<SkillScheduler>(std::move(list));
   for (const auto& e : s.events) events.push_back({ToTicks(e.at_s, dt), e});
   if (!s.grasp.object_body.empty()) {
     object = std::make_unique<ObjectMetrics>(sim, s.grasp.object_body, s.source_file);
     object->OnStep(sim);
   }
+}
+
+void RunComponents::RequestHeadScan(const std::string& skill,
+                                    const scenario::HeadScanSettings& scan) {
+  if (head_scan_) {
+    head_scan_failure = "skill " + skill + " asked for a head scan while " + head_scan_skill_ +
+                        "'s was running";
+    return;
+  }
+  constexpr double kDeg = kPi / 180.0;
+  sensors::LaserRangeModel::Params scanner;
+  scanner.angular_resolution_deg = scan.resolution_deg;
+  scanner.field_of_view_deg = scan.field_of_view_deg;
+  sensors::HeadSweepPlan::Params sweep;
+  sweep.start_rad = scan.tilt_start_deg * kDeg;
+  sweep.end_rad = scan.tilt_end_deg * kDeg;
+  sweep.step_per_line_rad = scan.tilt_step_deg * kDeg;
+  sweep.line_period_s = scanner.LinePeriod_s();
+  // Each scan of a run its own noise, all of them from the run's seed.
+  const std::uint64_t seed = s.seed * 1000003ULL + static_cast<std::uint64_t>(head_scans);
+  head_scan_ = std::make_unique<sim::HeadSweepRecorder>(
+      sim, sensors::HeadSweepPlan::Create(sweep, clock.dt_s), scanner, seed);
+  head_scan_skill_ = skill;
+}
+
+void RunComponents::HeadScanBeforeStep() {
+  if (head_scan_) head_scan_->BeforeStep(&sim);
+}
+
+void RunComponents::HeadScanAfterStep() {
+  if (!head_scan_) return;
+  head_scan_->AfterStep(sim);
+  if (!head_scan_->done()) return;
+  const sim::HeadSweep& sweep = head_scan_->sweep();
+  HeadScan scan;
+  std::vector<Eigen::Vector3d> points_P;
+  for (const sim::ScanLine& line : sweep.lines)
+    points_P.insert(points_P.end(), line.points_P.begin(), line.points_P.end());
+  scan.cloud_P = perception::PointCloud("P", std::move(points_P));
+  if (!sweep.lines.empty()) {
+    const sim::ScanLine& first = sweep.lines.front();
+    scan.viewpoint_P = first.X_WP.inverse() * first.X_WL.p;
+    scan.t_first_s = first.t_s;
+    scan.t_last_s = sweep.lines.back().t_s;
+  }
+  scan.lines = sweep.lines.size();
+  const std::string skill = head_scan_skill_;
+  head_scan_.reset();
+  head_scan_skill_.clear();
+  ++head_scans;
+  // The truth at the scan's end, for the localisation metrics only (the skills never see it).
+  if (teach && teach->truth_body() >= 0 && skill == teach->name())
+    teach->SetTruthAtScan(sim.BodyPose_W(teach->truth_body()));
+  if (replay && replay->truth_body() >= 0 && skill == replay->name())
+    replay->SetTruthAtScan(sim.BodyPose_W(replay->truth_body()));
+  skills->OnHeadScan(skill, scan, odometry->pose());
 }
 
 void RunComponents::SetPayloadModel(const calibration::PayloadParams& payload) {

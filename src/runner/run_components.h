@@ -12,6 +12,8 @@
 #include "clever/runner/handover_watch.h"
 #include "clever/runner/mobile_manipulator.h"
 #include "clever/runner/object_metrics.h"
+#include "clever/runner/replay_coordinator.h"
+#include "clever/runner/teach_coordinator.h"
 #include "clever/runner/skill_scheduler.h"
 #include "clever/scenario/scenario.h"
 #include "clever/sensors/arm_bridge.h"
@@ -20,6 +22,7 @@
 #include "clever/sensors/wheel_kinematics.h"
 #include "clever/sensors/wheel_odometry.h"
 #include "clever/sim/clever_sim.h"
+#include "clever/sim/head_sweep.h"
 #include "clever/sim/stability_monitor.h"
 
 namespace clever::runner {
@@ -55,6 +58,16 @@ class RunComponents final : public SkillHost {
   [[nodiscard]] const calibration::PayloadParams& payload_model() const override {
     return controller->payload();
   }
+  // SkillHost: the head sweeps from the next physics tick on (HeadScanBeforeStep/AfterStep).
+  void RequestHeadScan(const std::string& skill, const scenario::HeadScanSettings& scan) override;
+
+  /// The run loop's part of a head scan: the tilt goal before the physics step, the line after
+  /// it; when the last line is taken the cloud goes to the skill that asked. A failure (a second
+  /// request while one runs) is kept in head_scan_failure.
+  void HeadScanBeforeStep();
+  void HeadScanAfterStep();
+  std::string head_scan_failure;
+  int head_scans = 0;  ///< scans finished
 
   const scenario::Scenario& s;
   const RunClock clock;
@@ -77,11 +90,16 @@ class RunComponents final : public SkillHost {
   HandoverCoordinator* handover = nullptr;
   std::unique_ptr<HandoverWatch> handover_watch;
   std::unique_ptr<op::ObjectHand> hand;
+  /// `teach.enabled` / `replay.enabled`: the skills (owned by `skills`).
+  TeachCoordinator* teach = nullptr;
+  ReplayCoordinator* replay = nullptr;
   int hand_body = -1;
   double jaws_closed_m = 0.0;  ///< the jaws' opening at the start (closed on the object)
 
  private:
   sim::DistalMassTruth arm_own_distal_;  ///< the arm's own bodies distal of the sensor
+  std::unique_ptr<sim::HeadSweepRecorder> head_scan_;
+  std::string head_scan_skill_;
 };
 
 }  // namespace clever::runner

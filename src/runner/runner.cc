@@ -195,6 +195,7 @@ void StepPhysics(RunComponents& c, std::int64_t tick, LoopState& st, const RunOp
   }
   c.sim.SetArmGoal(c.arm_bridge->Setpoint(tick + 1));
   c.sim.SetArmGoalVelocity(c.arm_bridge->SetpointVelocity(tick));
+  c.HeadScanBeforeStep();
   c.sim.Step();
 }
 
@@ -209,6 +210,7 @@ void ReadSensors(RunComponents& c, std::int64_t tick, LoopState& st, MetricsAccu
   st.op_active_in_period |= c.op->active() || c.sim.DistalExternalContacts() > 0;
   if (c.object) c.object->OnStep(c.sim);
   if (c.handover_watch) c.handover_watch->OnStep(c.sim, tick);
+  c.HeadScanAfterStep();
   if (!c.skills->WantsPhysicsTicks()) return;
   PhysicsSample sample;
   sample.tick = tick;
@@ -270,6 +272,10 @@ void AddRunMetrics(RunComponents& c, const LoopState& st, RunResult& result) {
   }
   m["user_max_force_no_contact_N"] = st.user_max_force_no_contact_N;
   m["user_max_torque_no_contact_Nm"] = st.user_max_torque_no_contact_Nm;
+  if (c.replay && c.replay->truth_body() >= 0 && c.replay->container_body() >= 0)
+    c.replay->SetTruthAtEnd(c.sim.BodyPose_W(c.replay->truth_body()),
+                            c.sim.BodyPose_W(c.replay->container_body()));
+  m["head_scans"] = static_cast<double>(c.head_scans);
   c.skills->AddMetrics(m);
   if (c.object) c.object->AddMetrics(c.sim, m);
   if (c.handover_watch) c.handover_watch->AddMetrics(m);
@@ -322,7 +328,9 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
   for (; tick < clock.total_ticks; ++tick) {
     if (ApplyEvents(c, tick)) break;
     if (tick % clock.control_ticks == 0) {
-      const SkillStatus status = ControlTick(c, tick, st, metrics, options);
+      SkillStatus status = ControlTick(c, tick, st, metrics, options);
+      if (status.ok() && !c.head_scan_failure.empty())
+        status = SkillStatus::Fail(c.head_scan_failure);
       if (!status.ok()) {
         result.failure = status.failure;
         break;
@@ -367,6 +375,9 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
 
   // The hand-over's sound beside the trajectory (temporary name, then renamed), before the
   // recorder finishes: it muxes the file into the video.
+  // The taught motion and the object's model beside the trajectory (the teaching run's product).
+  if (options.write_outputs && c.teach && result.complete)
+    c.teach->WriteOutputs(options.out_dir, s.source_file);
   if (options.write_outputs && c.handover)
     c.handover->audio_track().WriteWav((fs::path(options.out_dir) / "audio.wav").string(),
                                        std::max(result.sim_time_s, c.clock.dt_s));

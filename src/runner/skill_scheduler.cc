@@ -58,6 +58,12 @@ void SkillScheduler::AddMetrics(std::map<std::string, double>& metrics) {
   for (auto& skill : skills_) skill->AddMetrics(metrics);
 }
 
+void SkillScheduler::OnHeadScan(const std::string& skill, const HeadScan& scan, const Pose2& p_W) {
+  for (auto& s : skills_) {
+    if (skill == s->name()) s->OnHeadScan(scan, p_W);
+  }
+}
+
 std::string SkillScheduler::arm_owner() const {
   return arm_owner_ >= 0 ? skills_[static_cast<std::size_t>(arm_owner_)]->name() : "";
 }

@@ -126,6 +126,52 @@ void CheckScenario(const Scenario& s, const YAML::Node& root, const SourceInfo& 
         "handover.retract_offset_rad",
         "expected 7 joint offsets or none, got " + std::to_string(h.retract_offset_rad.size()));
   }
+  for (std::size_t i = 0; i < s.initial.objects.size(); ++i) {
+    c.Require(!s.initial.objects[i].body.empty(),
+              "initial.objects." + std::to_string(i) + ".body", "name the MJCF body to place");
+  }
+  auto check_scan = [&c](const HeadScanSettings& scan, const std::string& p) {
+    c.Require(scan.arm_offset_rad.empty() || scan.arm_offset_rad.size() == 7, p + ".arm_offset_rad",
+              "expected 7 joint offsets or none, got " + std::to_string(scan.arm_offset_rad.size()));
+    c.Require(scan.tilt_start_deg != scan.tilt_end_deg, p + ".tilt_end_deg",
+              "a sweep needs a tilt range (start and end are equal)");
+  };
+  if (s.teach.enabled) {
+    const auto& t = s.teach;
+    c.Require(t.crop_m.size() == 6, "teach.crop_m",
+              "expected [xmin, ymin, zmin, xmax, ymax, zmax], got " +
+                  std::to_string(t.crop_m.size()) + " values");
+    if (t.crop_m.size() == 6) {
+      c.Require(t.crop_m[0] < t.crop_m[3] && t.crop_m[1] < t.crop_m[4] && t.crop_m[2] < t.crop_m[5],
+                "teach.crop_m", "each minimum must be below its maximum");
+    }
+    c.Require(!t.object_frame.empty() && t.object_frame != "W", "teach.object_frame",
+              "a name other than W (the world's)");
+    c.Require(!t.phases.empty(), "teach.phases", "at least one phase mark starts the recording");
+    for (std::size_t i = 0; i < t.phases.size(); ++i) {
+      const std::string p = "teach.phases." + std::to_string(i);
+      c.Require(!t.phases[i].phase.empty(), p + ".phase", "a phase name is required");
+      if (i > 0)
+        c.Require(t.phases[i].at_s > t.phases[i - 1].at_s, p + ".at_s",
+                  "phase marks in time order (after " + FormatNumber(t.phases[i - 1].at_s) + " s)");
+    }
+    check_scan(t.scan, "teach.scan");
+  }
+  if (s.replay.enabled) {
+    const auto& r = s.replay;
+    c.Require(!r.taught_file.empty(), "replay.taught_file", "name the taught-motion file");
+    c.Require(!r.model_file.empty(), "replay.model_file", "name the object model's cloud file");
+    c.Require(r.guess.size() == 4, "replay.guess",
+              "expected [x_m, y_m, z_m, yaw_deg], got " + std::to_string(r.guess.size()) +
+                  " values");
+    c.Require(r.container_inside_m.empty() || r.container_inside_m.size() == 3,
+              "replay.container_inside_m",
+              "expected [half x, half y, wall height] or none, got " +
+                  std::to_string(r.container_inside_m.size()));
+    c.Require(r.container_body.empty() == r.container_inside_m.empty(),
+              "replay.container_inside_m", "give both container_body and its inside or neither");
+    check_scan(r.scan, "replay.scan");
+  }
   for (std::size_t i = 0; i < s.expect.size(); ++i) {
     c.Require(!s.expect[i].metric.empty(), "expect." + std::to_string(i) + ".metric",
               "a metric name is required");
@@ -169,6 +215,18 @@ Scenario LoadScenarioNode(YAML::Node root, const std::string& path, const fs::pa
   if (!fs::exists(s.model_path)) {
     reader.Fail(NodeAt(root, "model"), "model", "model file '" + s.model_path + "' does not exist");
   }
+  if (s.replay.enabled) {
+    auto resolve = [&](const std::string& file, const std::string& key) {
+      const fs::path f(file);
+      const std::string resolved =
+          f.is_absolute() ? f.string() : (base_dir / f).lexically_normal().string();
+      if (!fs::is_regular_file(resolved))
+        reader.Fail(NodeAt(root, key), key, "file '" + resolved + "' does not exist");
+      return resolved;
+    };
+    s.replay.taught_path = resolve(s.replay.taught_file, "replay.taught_file");
+    s.replay.model_path = resolve(s.replay.model_file, "replay.model_file");
+  }
   return s;
 }
 
@@ -193,6 +251,10 @@ std::string ToResolvedYaml(const Scenario& s) {
   Scenario resolved = s;
   if (!s.model_path.empty())
     resolved.model = fs::absolute(s.model_path).lexically_normal().string();
+  if (!s.replay.taught_path.empty())
+    resolved.replay.taught_file = fs::absolute(s.replay.taught_path).lexically_normal().string();
+  if (!s.replay.model_path.empty())
+    resolved.replay.model_file = fs::absolute(s.replay.model_path).lexically_normal().string();
   w.WriteStruct(resolved);
   return std::string(out.c_str()) + "\n";
 }

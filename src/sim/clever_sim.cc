@@ -184,6 +184,11 @@ ArmVector CleverSim::HomeArmQ() const {
 }
 
 void CleverSim::Reset(const Pose2& base_pose_W, const ArmVector* arm_q_rad) {
+  Reset(base_pose_W, arm_q_rad, {});
+}
+
+void CleverSim::Reset(const Pose2& base_pose_W, const ArmVector* arm_q_rad,
+                      const std::vector<BodyPlacement>& placements) {
   mjModel* m = model_.get();
   mjData* d = data_.get();
   if (home_key_ >= 0) {
@@ -213,6 +218,25 @@ void CleverSim::Reset(const Pose2& base_pose_W, const ArmVector* arm_q_rad) {
   const ArmVector arm = arm_q_rad ? *arm_q_rad : HomeArmQ();
   for (int i = 0; i < kArmDof; ++i) {
     d->qpos[arm_qpos_adr_[i]] = arm[i];
+  }
+  for (const BodyPlacement& p : placements) {
+    const int b = BodyId(p.body);
+    const int j = m->body_jntadr[b];
+    if (j < 0 || m->jnt_type[j] != mjJNT_FREE) {
+      throw InputError(model_path_, 0, p.body, "a placed body needs a free joint");
+    }
+    mjtNum* bq = d->qpos + m->jnt_qposadr[j];
+    // The keyframe's tilt kept: its heading removed, then the placement's put on.
+    mjtNum key[4];
+    mju_copy4(key, bq + 3);
+    mju_normalize4(key);
+    const double key_yaw = std::atan2(2.0 * (key[0] * key[3] + key[1] * key[2]),
+                                      1.0 - 2.0 * (key[2] * key[2] + key[3] * key[3]));
+    const double turn = p.yaw_rad - key_yaw;
+    const mjtNum q_turn[4] = {std::cos(turn / 2), 0, 0, std::sin(turn / 2)};
+    bq[0] = p.x_m;
+    bq[1] = p.y_m;
+    mju_mulQuat(bq + 3, q_turn, key);
   }
   CarryHeldBodies(key_gripper_pose);
   SetArmGoal(arm);
@@ -367,6 +391,13 @@ Transform CleverSim::BodyComPose_W(int body) const {
   Transform X;
   X.p = Eigen::Vector3d(data_->xipos + 3 * body);
   X.R = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(data_->ximat + 9 * body);
+  return X;
+}
+
+Transform CleverSim::BodyPose_W(int body) const {
+  Transform X;
+  X.p = Eigen::Vector3d(data_->xpos + 3 * body);
+  X.R = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(data_->xmat + 9 * body);
   return X;
 }
 

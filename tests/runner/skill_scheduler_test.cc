@@ -14,7 +14,11 @@ class FakeHost final : public SkillHost {
  public:
   void SetPayloadModel(const calibration::PayloadParams& p) override { set.push_back(p.mass_kg); }
   const calibration::PayloadParams& payload_model() const override { return payload; }
+  void RequestHeadScan(const std::string& skill, const scenario::HeadScanSettings&) override {
+    scans.push_back(skill);
+  }
   calibration::PayloadParams payload;
+  std::vector<std::string> scans;
   std::vector<double> set;
 };
 

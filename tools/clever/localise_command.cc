@@ -11,12 +11,9 @@
 #include "clever/core/error.h"
 #include "clever/core/number_list.h"
 #include "clever/perception/cloud_file.h"
-#include "clever/perception/crop_box.h"
-#include "clever/perception/icp.h"
-#include "clever/perception/kd_tree.h"
+#include "clever/perception/localiser.h"
 #include "clever/perception/normal_estimation.h"
 #include "clever/perception/recognition.h"
-#include "clever/perception/table_removal.h"
 #include "scan_viewpoint.h"
 
 namespace clever::cli {
@@ -85,41 +82,28 @@ int RunLocalise(const LocaliseOptions& o) {
   const perception::PointCloud scan = perception::ReadCloudFile(o.scan);
   const Eigen::Vector3d viewpoint = ScanViewpoint(o.scan);
 
-  // The region of interest: a cube about the guess, axes of the scan's frame.
-  perception::CropBox roi;
-  roi.min_B_m = X_SO_guess.p - Eigen::Vector3d::Constant(o.roi_half_size_m);
-  roi.max_B_m = X_SO_guess.p + Eigen::Vector3d::Constant(o.roi_half_size_m);
-  const perception::PointCloud near = perception::Crop(scan, roi);
-  perception::TableRemovalParams tp;
-  tp.plane.viewpoint = viewpoint;
-  Rng rng(o.seed, "ransac");
-  perception::TableRemoval table = perception::RemoveTablePlane(near, tp, rng);
-  perception::PointCloud scene = std::move(table.foreground);
-  perception::NormalEstimationParams np;
-  np.viewpoint = viewpoint;
-  if (scene.size() < static_cast<std::size_t>(np.k)) {
-    std::cout << "localise " << o.model << " in " << o.scan << ": " << scene.size()
+  perception::LocaliserParams lp;
+  lp.roi_half_size_m = o.roi_half_size_m;
+  lp.icp.metric = o.metric == "point-to-point" ? perception::IcpMetric::kPointToPoint
+                                               : perception::IcpMetric::kPointToPlane;
+  lp.icp.max_iterations = o.max_iterations;
+  lp.icp.upright = !o.six_dof;
+  lp.recognition = rp;
+  lp.seed = o.seed;
+  const perception::Localisation loc =
+      perception::Localiser(lp).Localise(model_O, scan, viewpoint, X_SO_guess);
+  if (loc.points_scene < static_cast<std::size_t>(perception::NormalEstimationParams{}.k)) {
+    std::cout << "localise " << o.model << " in " << o.scan << ": " << loc.points_scene
               << " scan points near the guess\nrecognised: no (nothing to align to)\n";
     return 1;
   }
-  {
-    const perception::KdTree normals_tree(scene);
-    scene.SetNormals(perception::EstimateNormals(scene, normals_tree, np));
-  }
-  const perception::KdTree tree(scene);
-  perception::IcpParams ip;
-  ip.metric = o.metric == "point-to-point" ? perception::IcpMetric::kPointToPoint
-                                           : perception::IcpMetric::kPointToPlane;
-  ip.max_iterations = o.max_iterations;
-  ip.upright = !o.six_dof;
-  perception::Icp icp(ip);
-  const perception::IcpResult r = icp.Align(tree, model_O, X_SO_guess);
-  const perception::Recognition rec = perception::Recognise(r, rp);
-
+  const perception::IcpResult& r = loc.recognition.icp;
+  const perception::Recognition& rec = loc.recognition;
+  const perception::IcpParams& ip = lp.icp;
   const Eigen::Vector3d ypr = r.X_SM.R.eulerAngles(2, 1, 0);
   std::printf("localise %s in %s: %zu scan points near the guess, %zu after the table plane (%s)\n",
-              o.model.c_str(), o.scan.c_str(), near.size(), scene.size(),
-              table.removed ? "removed" : "none found");
+              o.model.c_str(), o.scan.c_str(), loc.points_near, loc.points_scene,
+              loc.table_removed ? "removed" : "none found");
   std::printf("icp: %s, %s, %s after %d iterations, %d matches\n", o.metric.c_str(),
               ip.upright ? "upright" : "six dof", perception::ToString(r.status), r.iterations,
               r.correspondences);

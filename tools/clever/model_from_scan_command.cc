@@ -7,11 +7,8 @@
 #include "clever/core/error.h"
 #include "clever/perception/cloud_file.h"
 #include "clever/perception/crop_box.h"
-#include "clever/perception/kd_tree.h"
-#include "clever/perception/normal_estimation.h"
+#include "clever/perception/object_model.h"
 #include "clever/perception/scan_info.h"
-#include "clever/perception/table_removal.h"
-#include "clever/perception/voxel_grid.h"
 #include "scan_viewpoint.h"
 
 namespace clever::cli {
@@ -40,34 +37,24 @@ Command AddModelFromScanCommand(CLI::App* app) {
 int RunModelFromScan(const ModelFromScanOptions& o) {
   const perception::CropBox box = perception::CropBox::Parse(o.crop, "--crop");
   const perception::PointCloud scan = perception::ReadCloudFile(o.scan);
-  perception::PointCloud cut = perception::Crop(scan, box);
-  const std::size_t in_box = cut.size();
-  const Eigen::Vector3d viewpoint = ScanViewpoint(o.scan);
-  std::size_t table_points = 0;
-  if (o.remove_plane && !cut.empty()) {
-    perception::TableRemovalParams tp;
-    tp.plane.distance_threshold_m = o.plane_threshold_m;
-    tp.plane.viewpoint = viewpoint;
-    Rng rng(o.seed, "ransac");
-    perception::TableRemoval t = perception::RemoveTablePlane(cut, tp, rng);
-    if (!t.removed) std::cout << "  no horizontal plane in the box: nothing removed\n";
-    table_points = t.table_points;
-    cut = std::move(t.foreground);
+  perception::ObjectModelParams mp;
+  mp.box = box;
+  mp.remove_plane = o.remove_plane;
+  mp.plane_threshold_m = o.plane_threshold_m;
+  mp.voxel_m = o.voxel_m;
+  mp.seed = o.seed;
+  perception::ObjectModel made;
+  try {
+    made = perception::MakeObjectModel(scan, ScanViewpoint(o.scan), mp);
+  } catch (const InputError& e) {
+    throw InputError("--crop " + o.crop + " in " + o.scan + ": " + e.what());
   }
-  if (o.voxel_m > 0.0) cut = perception::VoxelDownsample(cut, o.voxel_m);
-  perception::NormalEstimationParams np;
-  np.viewpoint = viewpoint;
-  if (cut.size() < static_cast<std::size_t>(np.k)) {
-    throw InputError("--crop " + o.crop + ": " + std::to_string(cut.size()) + " points of " +
-                     o.scan + " left in the box (expected at least " + std::to_string(np.k) +
-                     " for a model)");
-  }
-  const perception::KdTree tree(cut);
-  cut.SetNormals(perception::EstimateNormals(cut, tree, np));
-  Transform X_WO;  // the scan's frame (W) to the model's
-  X_WO.p = Eigen::Vector3d(0.5 * (box.min_B_m.x() + box.max_B_m.x()),
-                           0.5 * (box.min_B_m.y() + box.max_B_m.y()), box.min_B_m.z());
-  const perception::PointCloud model_O = cut.Transformed(X_WO.inverse(), "O");
+  if (o.remove_plane && made.points_in_box > 0 && !made.table_removed)
+    std::cout << "  no horizontal plane in the box: nothing removed\n";
+  const std::size_t in_box = made.points_in_box;
+  const std::size_t table_points = made.table_points;
+  const Transform& X_WO = made.X_FO;
+  const perception::PointCloud& model_O = made.model_O;
   const auto parent = std::filesystem::path(o.out).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
   perception::WriteCloudFile(o.out, model_O);

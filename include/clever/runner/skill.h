@@ -15,20 +15,43 @@
 /// the moment it decides to.
 ///
 /// Skills see readings (joint encoders, odometry, the F/T model's reading), never the simulator.
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <string>
 
 #include "clever/calibration/payload_model.h"
+#include "clever/perception/point_cloud.h"
 #include "clever/runner/control_io.h"
 #include "clever/scenario/scenario.h"
 
 namespace clever::runner {
 
+/// A time as whole physics ticks (rounded to the nearest).
+inline std::int64_t TicksOf(double t_s, double dt_s) {
+  return static_cast<std::int64_t>(std::llround(t_s / dt_s));
+}
+
+/// A head scan a skill asked for (SkillHost::RequestHeadScan), as the robot has it: the points in
+/// the platform frame P (the platform stands while the head sweeps), the scanner's position in P
+/// at the first line, and when the lines were taken.
+struct HeadScan {
+  perception::PointCloud cloud_P;
+  Eigen::Vector3d viewpoint_P = Eigen::Vector3d::Zero();
+  double t_first_s = 0.0;
+  double t_last_s = 0.0;
+  std::size_t lines = 0;
+};
+
 /// What the runner lets a skill change besides the arm's goal.
 class SkillHost {
  public:
   virtual ~SkillHost() = default;
+  /// A 3D scan by the head: the tilt servo sweeps as `scan` says from the next physics tick on,
+  /// the laser takes its lines as the run goes on; when the last is taken the cloud reaches the
+  /// skill named `skill` through OnHeadScan (before a control tick). One scan at a time: a second
+  /// request while one runs fails the run.
+  virtual void RequestHeadScan(const std::string& skill, const scenario::HeadScanSettings& scan) = 0;
   /// The payload model the controllers compensate the user wrench with, and the servos' load data.
   virtual void SetPayloadModel(const calibration::PayloadParams& payload) = 0;
   [[nodiscard]] virtual const calibration::PayloadParams& payload_model() const = 0;
@@ -75,6 +98,8 @@ class Skill {
   /// so it is made only when some skill wants it).
   [[nodiscard]] virtual bool WantsPhysicsTicks() const { return false; }
   virtual void OnPhysicsTick(const PhysicsSample& /*sample*/) {}
+  /// The head scan this skill asked for, once its last line is taken.
+  virtual void OnHeadScan(const HeadScan& /*scan*/, const Pose2& /*p_W*/) {}
   /// When the run ends (complete or not): the skill's metrics.
   virtual void AddMetrics(std::map<std::string, double>& /*metrics*/) {}
 };

@@ -25,6 +25,8 @@ class SkillScheduler {
   [[nodiscard]] bool WantsPhysicsTicks() const;     ///< some skill wants OnPhysicsTick() now
   void OnPhysicsTick(const PhysicsSample& sample);  ///< to the skills that want it
   void AddMetrics(std::map<std::string, double>& metrics);
+  /// The scan to the skill named `skill` (none of that name: nothing).
+  void OnHeadScan(const std::string& skill, const HeadScan& scan, const Pose2& p_W);
 
   [[nodiscard]] bool has_arm() const {
     return arm_owner_ >= 0;

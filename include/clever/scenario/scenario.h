@@ -41,12 +41,22 @@ enum class OperatorFrame { kWorld, kPlatform, kTool };
 enum class OperatorShape { kConstant, kRamp, kSine, kZigzag, kLead, kSideways };
 enum class SidewaysStrategy { kClassic, kShunting };
 
+/// A free body placed elsewhere than the keyframe has it: on the same support (its height and
+/// tilt kept), moved in x and y and turned about the vertical.
+struct ObjectPlacement {
+  std::string body;        ///< MJCF body with a free joint
+  double x_m = 0.0;        ///< its origin's x in W
+  double y_m = 0.0;        ///< ... and y
+  double yaw_deg = 0.0;    ///< its heading in W (the keyframe's tilt kept)
+};
+
 struct InitialState {
   double base_x_m = 0.0;
   double base_y_m = 0.0;
   double base_yaw_rad = 0.0;
   std::vector<double> arm_q_rad;  ///< empty: the model's `home` keyframe
   double gripper_opening_m = 0.03;
+  std::vector<ObjectPlacement> objects;  ///< free bodies moved from the keyframe's poses
 };
 
 /// The arm's position-mode interface: the bridge's own Params (its joint limits and tick period
@@ -301,6 +311,74 @@ struct CalibrationSettings {
   std::string payload_body;
 };
 
+/// A 3D scan by the head inside a run (sim/head_sweep.h): the arm first moves out of the
+/// scanner's view, the tilt servo sweeps while the laser takes lines, the platform stands.
+struct HeadScanSettings {
+  double tilt_start_deg = 30.0;  ///< tilt of the first line (+ down)
+  double tilt_end_deg = 52.0;    ///< ... of the last
+  double tilt_step_deg = 0.1;    ///< between lines
+  double resolution_deg = 0.25;  ///< of the laser's fan
+  double field_of_view_deg = 100.0;
+  /// The arm's posture while scanning: 7 joint offsets from the posture at the skill's start.
+  std::vector<double> arm_offset_rad;
+  double joint_speed_radps = 0.4;  ///< of the moves to and from that posture
+};
+
+/// A point in a skill's timeline where the worker's activity changes (teach.phases).
+struct PhaseMark {
+  double at_s = 0.0;
+  std::string phase;  ///< approach, grasp, lift, transfer, place, retract ...
+};
+
+/// Teaching by compliant motion (paper section 5, skills/teaching.h): the robot scans the object,
+/// cuts its model out of the scan, then records the tool's path while the operator leads it.
+struct TeachSettings {
+  bool enabled = false;
+  double start_s = 0.5;      ///< the scan starts at the first control tick at or after this
+  std::string object_frame = "cup";  ///< the name the taught motion gives the object's frame
+  /// The crop box around the object in W: [xmin, ymin, zmin, xmax, ymax, zmax]; zmin on the table
+  /// top puts the model's frame on the table under the object.
+  std::vector<double> crop_m;
+  HeadScanSettings scan;
+  std::vector<PhaseMark> phases;  ///< recording runs from the first mark to `end_s`
+  /// Phases whose waypoints are stored relative to the object; the others in W (the container).
+  std::vector<std::string> object_phases = {"approach", "grasp", "lift"};
+  double end_s = 0.0;  ///< recording stops here; 0: at the end of the run
+  /// The object's MJCF body: the model frame's pose in it is kept beside the model (ground truth
+  /// for the replay's localisation error, never used by the robot). Empty: none kept.
+  std::string truth_body;
+};
+
+/// Replay of a taught motion where the object stands now (skills/replay.h): scan, recognise and
+/// localise the object by ICP, transform the motion, perform it through the 4 Hz bridge.
+struct ReplaySettings {
+  bool enabled = false;
+  double start_s = 0.5;
+  std::string taught_file;  ///< relative to the scenario file
+  std::string model_file;   ///< the object model (PLY or PCD, frame O), relative to the scenario
+  /// Where the robot expects the model frame in W: [x, y, z, yaw_deg].
+  std::vector<double> guess;
+  HeadScanSettings scan;
+  double roi_half_size_m = 0.25;
+  double max_mse_m2 = 3e-5;           ///< recognition (perception/recognition.h)
+  double max_surface_mse_m2 = 9e-6;
+  double min_inlier_fraction = 0.5;
+  double joint_speed_radps = 0.4;  ///< of the move to the motion's first waypoint
+  /// The motion's clock advances only when the IK came within this of the path (skills/replay.h),
+  /// waiting at most max_wait_s at a time.
+  double max_tracking_error_m = 0.002;
+  double max_wait_s = 5.0;
+  std::string truth_body;  ///< the object's body, for the localisation error (metrics only)
+  /// The container (metrics only): its body and its inside in its frame, [half x, half y, wall
+  /// height] about its origin (on the container's floor, centred).
+  std::string container_body;
+  std::vector<double> container_inside_m;
+
+  // Filled by the loader: the two files resolved against the scenario's directory.
+  std::string taught_path;
+  std::string model_path;
+};
+
 struct StabilitySettings {
   double max_kinetic_energy_J = 2000.0;
   double max_penetration_m = 0.05;
@@ -337,6 +415,8 @@ struct Scenario {
   std::vector<Event> events;
   GraspSettings grasp;
   HandoverSettings handover;
+  TeachSettings teach;
+  ReplaySettings replay;
   CalibrationSettings calibration;
   OperatorSettings operator_;
   LoggingSettings logging;

@@ -125,6 +125,15 @@ struct EnumNames<CompareOp> {
 };
 
 template <class V>
+void VisitFields(V& v, ObjectPlacement& s) {
+  v.Field("body", s.body, "", "MJCF body with a free joint");
+  v.Field("x_m", s.x_m, "m", "its origin's x in W", Range(-100, 100));
+  v.Field("y_m", s.y_m, "m", "its origin's y in W", Range(-100, 100));
+  v.Field("yaw_deg", s.yaw_deg, "deg", "its heading in W (the keyframe's tilt and height kept)",
+          Range(-360, 360));
+}
+
+template <class V>
 void VisitFields(V& v, InitialState& s) {
   v.Field("base_x_m", s.base_x_m, "m", "platform reference point x in W");
   v.Field("base_y_m", s.base_y_m, "m", "platform reference point y in W");
@@ -133,6 +142,7 @@ void VisitFields(V& v, InitialState& s) {
           Range(-7, 7));
   v.Field("gripper_opening_m", s.gripper_opening_m, "m", "opening per finger at the start",
           Range(0, 0.1));
+  v.Field("objects", s.objects, "", "free bodies placed elsewhere than the keyframe has them");
 }
 
 template <class V>
@@ -597,6 +607,77 @@ void VisitFields(V& v, CalibrationSettings& s) {
 }
 
 template <class V>
+void VisitFields(V& v, HeadScanSettings& s) {
+  v.Field("tilt_start_deg", s.tilt_start_deg, "deg", "tilt of the first line (+ down)",
+          Range(-45, 45));
+  v.Field("tilt_end_deg", s.tilt_end_deg, "deg", "tilt of the last line", Range(-45, 45));
+  v.Field("tilt_step_deg", s.tilt_step_deg, "deg", "tilt between lines", Range(0.01, 5));
+  v.Field("resolution_deg", s.resolution_deg, "deg", "angular resolution of the laser's fan",
+          Range(0.05, 5));
+  v.Field("field_of_view_deg", s.field_of_view_deg, "deg", "the laser's fan", Range(1, 359));
+  v.Field("arm_offset_rad", s.arm_offset_rad, "rad",
+          "the arm's posture while scanning: 7 joint offsets from the posture at the start",
+          Range(-3, 3));
+  v.Field("joint_speed_radps", s.joint_speed_radps, "rad/s",
+          "speed of the moves to and from that posture", Range(0.01, 1));
+}
+
+template <class V>
+void VisitFields(V& v, PhaseMark& s) {
+  v.Field("at_s", s.at_s, "s", "when the phase begins", NonNegative());
+  v.Field("phase", s.phase, "", "its name (approach, grasp, lift, transfer, place, retract ...)");
+}
+
+template <class V>
+void VisitFields(V& v, TeachSettings& s) {
+  v.Field("enabled", s.enabled, "", "teach a motion by compliant guidance (skills/teaching.h)");
+  v.Field("start_s", s.start_s, "s", "the scan starts at the first control tick at or after this",
+          NonNegative());
+  v.Field("object_frame", s.object_frame, "", "the name of the object's frame in the motion");
+  v.Field("crop_m", s.crop_m, "m",
+          "crop box of the object in W: [xmin, ymin, zmin, xmax, ymax, zmax]", Range(-100, 100));
+  v.Field("scan", s.scan, "", "the head scan the model is cut from");
+  v.Field("phases", s.phases, "", "phase marks; recording starts at the first");
+  v.Field("object_phases", s.object_phases, "",
+          "phases stored relative to the object (the others in W)");
+  v.Field("end_s", s.end_s, "s", "recording stops here; 0: at the end of the run", NonNegative());
+  v.Field("truth_body", s.truth_body, "",
+          "the object's MJCF body: the model frame's true pose in it is kept beside the model");
+}
+
+template <class V>
+void VisitFields(V& v, ReplaySettings& s) {
+  v.Field("enabled", s.enabled, "", "replay a taught motion where the object is now");
+  v.Field("start_s", s.start_s, "s", "the scan starts at the first control tick at or after this",
+          NonNegative());
+  v.Field("taught_file", s.taught_file, "", "taught-motion file, relative to the scenario");
+  v.Field("model_file", s.model_file, "", "object model cloud (.ply, .pcd), relative to the scenario");
+  v.Field("guess", s.guess, "", "expected model frame in W: [x_m, y_m, z_m, yaw_deg]",
+          Range(-1000, 1000));
+  v.Field("scan", s.scan, "", "the head scan the object is found in");
+  v.Field("roi_half_size_m", s.roi_half_size_m, "m", "half side of the scan cube kept about the guess",
+          Range(0.02, 5));
+  v.Field("max_mse_m2", s.max_mse_m2, "m^2", "recognised at most this point-to-point MSE",
+          Range(1e-9, 1));
+  v.Field("max_surface_mse_m2", s.max_surface_mse_m2, "m^2", "... and this surface MSE",
+          Range(1e-9, 1));
+  v.Field("min_inlier_fraction", s.min_inlier_fraction, "", "... and this inlier fraction",
+          Range(0, 1));
+  v.Field("joint_speed_radps", s.joint_speed_radps, "rad/s",
+          "speed of the move to the motion's first waypoint", Range(0.01, 1));
+  v.Field("max_tracking_error_m", s.max_tracking_error_m, "m",
+          "the motion's clock advances only when the IK comes within this of the path",
+          Range(0.0001, 0.1));
+  v.Field("max_wait_s", s.max_wait_s, "s",
+          "the clock waiting longer than this at a time: failed, unreachable", Range(0.25, 600));
+  v.Field("truth_body", s.truth_body, "", "the object's MJCF body (localisation error metrics)");
+  v.Field("container_body", s.container_body, "", "the container's MJCF body (metrics)");
+  v.Field("container_inside_m", s.container_inside_m, "m",
+          "the container's inside in its frame: [half x, half y, wall height] (its origin on the floor)",
+          Range(0.001, 10));
+}
+
+template <class V>
 void VisitFields(V& v, StabilitySettings& s) {
   v.Field("max_kinetic_energy_J", s.max_kinetic_energy_J, "J",
           "fail the run above this kinetic energy", Positive());
@@ -632,6 +713,8 @@ void VisitFields(V& v, Scenario& s) {
   v.Field("events", s.events, "", "timed events");
   v.Field("grasp", s.grasp, "", "the grasped object the run reports on");
   v.Field("handover", s.handover, "", "the safe hand-over with acoustic feedback (section 6)");
+  v.Field("teach", s.teach, "", "teaching a motion relative to an object (section 5)");
+  v.Field("replay", s.replay, "", "replaying a taught motion where the object is now (section 5)");
   v.Field("calibration", s.calibration, "", "payload calibration of the F/T sensor (section 3)");
   v.Field("operator", s.operator_, "", "the virtual operator's hand");
   v.Field("logging", s.logging, "", "outputs");

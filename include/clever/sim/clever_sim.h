@@ -63,6 +63,18 @@ class CleverSim {
   /// latter puts the fingers at the opening). The platform keeps the keyframe's height and tilt.
   /// A model's keyframe should be its rest state (tests/sim/start_at_rest_test.cc checks this).
   void Reset(const Pose2& base_pose_W, const ArmVector* arm_q_rad);
+  /// A free body placed elsewhere than the keyframe has it (scenario `initial.objects`).
+  struct BodyPlacement {
+    std::string body;
+    double x_m = 0.0;
+    double y_m = 0.0;
+    double yaw_rad = 0.0;
+  };
+  /// Reset() with free bodies moved: each keeps the keyframe's height and tilt, its origin goes to
+  /// (x, y) and its heading to yaw (the keyframe's tilt turned about W's z). clever::InputError for
+  /// a body that is not there or has no free joint.
+  void Reset(const Pose2& base_pose_W, const ArmVector* arm_q_rad,
+             const std::vector<BodyPlacement>& placements);
   /// Arm posture of the `home` keyframe (qpos0 of the arm joints when there is none).
   [[nodiscard]] ArmVector HomeArmQ() const;
 
@@ -104,6 +116,8 @@ class CleverSim {
   /// Ground truth of a body's centre of mass: its inertial frame (position xipos, orientation
   /// ximat) in W, and the linear and angular velocity of that frame in W.
   [[nodiscard]] Transform BodyComPose_W(int body) const;
+  /// The body frame's pose in W (xpos, xmat) of the current instant.
+  [[nodiscard]] Transform BodyPose_W(int body) const;
   void BodyComVelocity_W(int body, Eigen::Vector3d* linear_W_mps,
                          Eigen::Vector3d* angular_W_radps) const;
   [[nodiscard]] DistalMassTruth DistalMass(const std::string& payload_body = "") const;

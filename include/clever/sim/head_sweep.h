@@ -20,6 +20,33 @@ struct HeadSweep {
   std::vector<double> tilt_radps;  ///< tilt joint rate at each line
 };
 
+/// A head sweep taken inside a run: the run loop steps the physics, the recorder commands the tilt
+/// servo before each step and takes the planned line after it, at the state of that tick. What the
+/// run does meanwhile (the arm held, the platform braked or not) is the run's.
+class HeadSweepRecorder {
+ public:
+  /// Resolves the head's names in `sim`'s model (clever::InputError when missing, or when the
+  /// plan's timestep differs from the model's). `sim` must outlive the recorder.
+  HeadSweepRecorder(const CleverSim& sim, sensors::HeadSweepPlan plan,
+                    const sensors::LaserRangeModel::Params& scanner, std::uint64_t seed);
+
+  /// Before the physics step: the tilt servo's goal of this tick of the sweep.
+  void BeforeStep(CleverSim* sim) const;
+  /// After it: the line due at this tick, if any, then on to the next tick.
+  void AfterStep(const CleverSim& sim);
+  [[nodiscard]] bool done() const { return tick_ >= plan_.duration_ticks(); }
+  [[nodiscard]] const HeadSweep& sweep() const { return sweep_; }
+  [[nodiscard]] const sensors::HeadSweepPlan& plan() const { return plan_; }
+
+ private:
+  sensors::HeadSweepPlan plan_;
+  LaserScanner head_;
+  int tilt_act_ = -1;
+  int tilt_jnt_ = -1;
+  int tick_ = 0;
+  HeadSweep sweep_;
+};
+
 /// Steps `sim` through `plan` (made with the model's timestep) and returns the lines, noise drawn
 /// from Rng(seed, "laser:scanner3d"). Throws clever::InputError when the model lacks the head's
 /// names or the plan's timestep differs from the model's.

@@ -1,0 +1,61 @@
+#pragma once
+/// Recognition and localisation of an object model in a scan (paper section 5): the scan cut to a
+/// cube about the initial guess, the table's level plane removed, normals facing the scanner, ICP
+/// of the model from the guess, then the two mean square errors decide whether the object there is
+/// the model's (recognition.h). The guess is where the robot expects the object: a taught pose, a
+/// world model's place, an operator's hint; which of several similar objects is found depends on
+/// it (the paper's Figure 11). MuJoCo-free: clouds in, a pose out.
+#include <cstddef>
+#include <cstdint>
+
+#include "clever/core/types.h"
+#include "clever/perception/icp.h"
+#include "clever/perception/point_cloud.h"
+#include "clever/perception/recognition.h"
+
+namespace clever::perception {
+
+/// The defaults are those of `clever localise`: point-to-plane, upright (x, y, z, yaw), at most
+/// 60 iterations, a 0.25 m cube.
+struct LocaliserParams {
+  LocaliserParams() {
+    icp.metric = IcpMetric::kPointToPlane;
+    icp.max_iterations = 60;
+    icp.upright = true;
+  }
+  double roi_half_size_m = 0.25;  ///< half side of the cube kept about the guess
+  IcpParams icp;
+  RecognitionParams recognition;
+  std::uint64_t seed = 1;  ///< RANSAC's (the table plane)
+  /// clever::InputError naming the field.
+  void Validate() const;
+};
+
+struct Localisation {
+  Recognition recognition;        ///< its icp.X_SM is the model frame's pose in the scan's frame
+  std::size_t points_near = 0;    ///< scan points in the cube
+  std::size_t points_scene = 0;   ///< ... after the table plane
+  bool table_removed = false;
+  [[nodiscard]] bool recognised() const { return recognition.recognised(); }
+  [[nodiscard]] const Transform& X_SO() const { return recognition.icp.X_SM; }
+};
+
+class Localiser {
+ public:
+  /// Validates `params` (clever::InputError).
+  explicit Localiser(const LocaliserParams& params);
+
+  /// The model (frame O) in `scan` (frame S) from the guess X_SO_guess; `viewpoint_S` is the
+  /// scanner's position. Too few points near the guess: not recognised (kAlignmentFailed), the
+  /// guess returned as the pose.
+  [[nodiscard]] Localisation Localise(const PointCloud& model_O, const PointCloud& scan,
+                                      const Eigen::Vector3d& viewpoint_S,
+                                      const Transform& X_SO_guess) const;
+
+  [[nodiscard]] const LocaliserParams& params() const { return params_; }
+
+ private:
+  LocaliserParams params_;
+};
+
+}  // namespace clever::perception

@@ -1,0 +1,138 @@
+#pragma once
+/// Replay of a taught motion where the object stands now (paper section 5). A tick-driven state
+/// machine, MuJoCo-free: readings (encoders, odometry) and a scan cloud in, joint goals for the
+/// 4 Hz arm bridge and jaw commands out.
+///
+///   to scan pose  the arm moves (joint space, joint_speed_radps) to the posture that keeps it out
+///                 of the head scanner's view
+///   scanning      the caller takes a head scan (Output::request_scan once) and hands it over
+///                 (OnScan): the object model is localised by ICP from the guess (Localiser);
+///                 recognised: X_WO = X_WP(odometry) X_PO; not: failed, not recognised
+///   to start      the arm goes to the first waypoint placed where the object is, through the IK
+///                 (each period at most joint_speed_radps per joint), until it is there
+///   following     every control period the next point of the motion (TaughtMotion::At, the object
+///                 frame at X_WO, W where it was) through the IK from the bridge's goal, each joint
+///                 at most joint_speed_radps; the motion's clock advances only when the IK came
+///                 within max_tracking_error_m of that point, else it waits (where the path jumps
+///                 between the object's frame and W); waiting longer than max_wait_s, or a point
+///                 out of reach: failed, unreachable. The jaw command whenever a waypoint changes it
+///   done          the motion's end held; failed: the arm held where it is, jaws as they were
+/// The platform stands (it is the caller's); the tool poses are taken in P through the odometry.
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+
+#include "clever/control/dls_ik.h"
+#include "clever/control/serial_chain.h"
+#include "clever/core/types.h"
+#include "clever/perception/localiser.h"
+#include "clever/perception/point_cloud.h"
+#include "clever/skills/taught_motion.h"
+
+namespace clever::skills {
+
+using ReplayArm = Eigen::Matrix<double, 7, 1>;
+
+enum class ReplayPhase { kIdle, kToScanPose, kScanning, kToStart, kFollowing, kDone, kFailed };
+enum class ReplayFailure { kNone, kNotRecognised, kUnreachable, kNoScan };
+
+const char* ToString(ReplayPhase phase);
+const char* ToString(ReplayFailure failure);
+
+struct ReplayParams {
+  double control_period_s = 0.25;
+  ReplayArm scan_offset_rad = ReplayArm::Zero();  ///< from the posture at the start
+  double joint_speed_radps = 0.4;
+  double reach_tolerance_rad = 0.005;  ///< a joint-space target counts as reached within this
+  /// The motion's clock advances a period only when the IK came within this of the path's next
+  /// point; else it waits while the arm catches up ...
+  double max_tracking_error_m = 0.002;
+  /// ... at most this long at a time: then failed, unreachable (so is a target out of reach).
+  double max_wait_s = 5.0;
+  /// The motion's object frame (the one it names besides W) and where the robot expects it.
+  std::string object_frame = "cup";
+  Transform X_WO_guess;
+  perception::LocaliserParams localiser;
+  /// clever::InputError naming the field.
+  void Validate() const;
+};
+
+class Replay {
+ public:
+  struct Input {
+    double t_s = 0.0;
+    ReplayArm q = ReplayArm::Zero();          ///< encoders
+    ReplayArm q_goal_prev = ReplayArm::Zero();  ///< the bridge's goal
+    Pose2 p_W;                                ///< odometry
+  };
+  struct Output {
+    ReplayArm q_goal = ReplayArm::Zero();
+    double gripper_command_m = -1.0;  ///< < 0: no new command
+    bool request_scan = false;        ///< take a head scan now and hand it to OnScan
+    double tracking_error_m = 0.0;    ///< the IK's position residual this period (following)
+  };
+
+  /// `chain` is the arm in P; `model_O` the object's model cloud. clever::InputError for bad
+  /// params, an empty motion or one that names a frame other than W and `object_frame`.
+  Replay(const ReplayParams& params, TaughtMotion motion, control::SerialChain chain,
+         perception::PointCloud model_O);
+
+  /// Begins with the arm at `q_start` (its goal too).
+  void Start(const ReplayArm& q_start);
+  [[nodiscard]] Output Step(const Input& in);
+  /// The scan asked for: points and the scanner's position in P of the scan, and the odometry
+  /// pose then.
+  void OnScan(const perception::PointCloud& cloud_P, const Eigen::Vector3d& viewpoint_P,
+              const Pose2& p_W);
+
+  [[nodiscard]] ReplayPhase phase() const { return phase_; }
+  [[nodiscard]] ReplayFailure failure() const { return failure_; }
+  [[nodiscard]] bool finished() const {
+    return phase_ == ReplayPhase::kDone || phase_ == ReplayPhase::kFailed;
+  }
+  [[nodiscard]] bool has_arm() const { return phase_ != ReplayPhase::kIdle; }
+  /// After the scan: the localisation (and X_WO when recognised).
+  [[nodiscard]] const std::optional<perception::Localisation>& localisation() const {
+    return localisation_;
+  }
+  [[nodiscard]] const Transform& X_WO() const { return X_WO_; }
+  /// The largest IK residual of a period the clock waited in, and the time waited in all.
+  [[nodiscard]] double max_tracking_error_m() const { return max_tracking_error_m_; }
+  [[nodiscard]] double waited_s() const { return waited_s_; }
+  [[nodiscard]] double follow_start_s() const { return follow_start_s_; }
+  [[nodiscard]] double done_s() const { return done_s_; }
+  [[nodiscard]] const TaughtMotion& motion() const { return motion_; }
+
+  /// X_WP of an odometry pose (the platform on the floor).
+  static Transform PlatformPose(const Pose2& p_W);
+
+ private:
+  [[nodiscard]] ReplayArm StepTowards(const ReplayArm& from, const ReplayArm& to) const;
+  void Fail(ReplayFailure why, double t_s);
+  /// The IK toward X_WT from q_from, each joint at most max_step_rad.
+  control::DlsIk::Result Solve(const Transform& X_WT, const Pose2& p_W, const ReplayArm& q_from,
+                               double max_step_rad) const;
+
+  ReplayParams params_;
+  TaughtMotion motion_;
+  control::SerialChain chain_;
+  perception::PointCloud model_O_;
+  perception::Localiser localiser_;
+  ReplayPhase phase_ = ReplayPhase::kIdle;
+  ReplayFailure failure_ = ReplayFailure::kNone;
+  ReplayArm q_start_ = ReplayArm::Zero();
+  ReplayArm q_scan_ = ReplayArm::Zero();
+  ReplayArm goal_ = ReplayArm::Zero();
+  bool scan_requested_ = false;
+  std::optional<perception::Localisation> localisation_;
+  Transform X_WO_;
+  double follow_start_s_ = -1.0;
+  double done_s_ = -1.0;
+  double follow_t_s_ = 0.0;
+  double last_opening_m_ = -1.0;
+  double max_tracking_error_m_ = 0.0;
+  double wait_s_ = 0.0;
+  double waited_s_ = 0.0;
+};
+
+}  // namespace clever::skills

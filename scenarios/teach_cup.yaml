@@ -1,0 +1,106 @@
+# Teaching by compliant motion (paper section 5, docs/teaching.md): the robot scans the table with its
+# head, cuts the model of the cup in front of it (cup_2) out of the scan, then a worker leads the gripper
+# by the hand (force guidance of the arm, platform braked): down over the cup, the gripper closes, up,
+# over to the container, down into it, the gripper opens, up again. The tool's path is recorded once per
+# control period, relative to the cup's model frame while approaching, grasping and lifting, in W while
+# transferring and placing; the run writes taught.yaml and model.ply (replayed by replay_cup.yaml).
+description: teach fetch-and-place of a cup by leading the gripper; scan and model the cup first
+model: ../models/scenes/teach_station.xml
+duration_s: 52
+seed: 41
+initial:
+  # parked to the left of the chassis, gripper pointing down at (0.12, 0.45, 0.80) m, below the head's
+  # rays to the table; jaws open (100 mm between the pads)
+  arm_q_rad: [1.15295, 0.355435, 0.570372, 1.46767, -0.192763, 1.37469, 0.161615]
+  gripper_opening_m: 0.05
+sensors:
+  ft: {bias_force_N: [3, -2, 4], bias_torque_Nm: [0.1, -0.05, 0.02], noise_force_N: 0.5, noise_torque_Nm: 0.02}
+control:
+  mode: guidance
+  guidance: {v_max_mps: 0.15, omega_max_radps: 0.4, F_max_N: 40, M_max_Nm: 8}
+  platform: {enabled: false}
+teach:
+  enabled: true
+  start_s: 0.5
+  object_frame: cup
+  crop_m: [0.52, 0.0, 0.755, 0.68, 0.16, 0.87]  # around cup_2, from 5 mm above the table top
+  truth_body: cup_2
+  scan:
+    tilt_start_deg: 28
+    tilt_end_deg: 45
+    tilt_step_deg: 0.1
+    resolution_deg: 0.25
+    field_of_view_deg: 100
+  object_phases: [grasp, lift]
+  phases:
+    - {at_s: 11, phase: approach}
+    - {at_s: 21, phase: grasp}
+    - {at_s: 28.5, phase: lift}
+    - {at_s: 30.5, phase: transfer}
+    - {at_s: 35.5, phase: place}
+    - {at_s: 45, phase: retract}
+  end_s: 50.5
+operator:
+  tremor: {force_std_N: 0.5, torque_std_Nm: 0.02}
+  segments:
+    - start_s: 11
+      duration_s: 9.5
+      frame: world
+      shape: lead
+      waypoints: [[0.12, 0.45, 0.95, 1.5708], [0.60, 0.08, 0.95, 0.0]]
+      stiffness_N_per_m: 1200
+      damping_Ns_per_m: 200
+      rot_stiffness_Nm_per_rad: 60
+      rot_damping_Nms_per_rad: 6
+      force_limit_N: 25
+      torque_limit_Nm: 6
+      reaction_delay_s: 0.15
+      position_tolerance_m: 0.02
+      yaw_tolerance_rad: 0.1
+    - start_s: 21
+      duration_s: 6
+      frame: world
+      shape: lead
+      waypoints: [[0.60, 0.08, 0.88, 0.0], [0.60, 0.08, 0.80, 0.0]]
+      stiffness_N_per_m: 1200
+      damping_Ns_per_m: 200
+      rot_stiffness_Nm_per_rad: 60
+      rot_damping_Nms_per_rad: 6
+      force_limit_N: 25
+      torque_limit_Nm: 6
+      reaction_delay_s: 0.15
+      position_tolerance_m: 0.008
+      yaw_tolerance_rad: 0.05
+    - start_s: 28.5
+      duration_s: 15.5
+      frame: world
+      shape: lead
+      waypoints: [[0.60, 0.08, 0.92, 0.0], [0.56, -0.30, 0.92, 0.0], [0.56, -0.30, 0.815, 0.0]]
+      stiffness_N_per_m: 1200
+      damping_Ns_per_m: 200
+      rot_stiffness_Nm_per_rad: 60
+      rot_damping_Nms_per_rad: 6
+      force_limit_N: 25
+      torque_limit_Nm: 6
+      reaction_delay_s: 0.15
+      position_tolerance_m: 0.015
+      yaw_tolerance_rad: 0.05
+    - start_s: 45.5
+      duration_s: 5
+      frame: world
+      shape: lead
+      waypoints: [[0.56, -0.30, 0.93, 0.0]]
+      stiffness_N_per_m: 1200
+      damping_Ns_per_m: 200
+      rot_stiffness_Nm_per_rad: 60
+      rot_damping_Nms_per_rad: 6
+      force_limit_N: 25
+      torque_limit_Nm: 6
+      reaction_delay_s: 0.15
+      position_tolerance_m: 0.01
+      yaw_tolerance_rad: 0.05
+events:
+  - {at_s: 27.5, action: close_gripper}
+  - {at_s: 44.5, action: open_gripper}
+grasp: {object_body: cup_2}
+logging: {state_rate_hz: 30}

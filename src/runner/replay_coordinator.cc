@@ -1,0 +1,186 @@
+#include "clever/runner/replay_coordinator.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "clever/core/error.h"
+#include "clever/perception/cloud_file.h"
+#include "clever/runner/taught_motion_file.h"
+#include "clever/scenario/yaml_reader.h"
+#include "clever/sim/arm_chain.h"
+
+namespace fs = std::filesystem;
+
+namespace clever::runner {
+namespace {
+
+constexpr double kDeg = kPi / 180.0;
+
+skills::ReplayParams ParamsOf(const scenario::Scenario& s, const skills::TaughtMotion& motion) {
+  const auto& r = s.replay;
+  skills::ReplayParams p;
+  p.control_period_s =
+      static_cast<double>(std::max<std::int64_t>(1, TicksOf(1.0 / s.control.f_c_hz, s.timestep_s))) *
+      s.timestep_s;
+  for (std::size_t i = 0; i < r.scan.arm_offset_rad.size() && i < 7; ++i)
+    p.scan_offset_rad[static_cast<int>(i)] = r.scan.arm_offset_rad[i];
+  p.joint_speed_radps = r.joint_speed_radps;
+  p.max_tracking_error_m = r.max_tracking_error_m;
+  p.max_wait_s = r.max_wait_s;
+  for (const std::string& f : motion.frames()) {
+    if (f != skills::kWorldFrame) p.object_frame = f;
+  }
+  p.X_WO_guess.p = Eigen::Vector3d(r.guess[0], r.guess[1], r.guess[2]);
+  p.X_WO_guess.R = Eigen::AngleAxisd(r.guess[3] * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  p.localiser.roi_half_size_m = r.roi_half_size_m;
+  p.localiser.recognition.max_mse_m2 = r.max_mse_m2;
+  p.localiser.recognition.max_surface_mse_m2 = r.max_surface_mse_m2;
+  p.localiser.recognition.min_inlier_fraction = r.min_inlier_fraction;
+  p.localiser.seed = s.seed;
+  return p;
+}
+
+skills::TaughtMotion ReadMotion(const scenario::Scenario& s) {
+  skills::TaughtMotion m = ReadTaughtMotionFile(s.replay.taught_path);
+  if (m.empty())
+    throw InputError(s.replay.taught_path, 0, "waypoints", "the taught motion has no waypoints");
+  return m;
+}
+
+perception::PointCloud ReadModel(const scenario::Scenario& s) {
+  perception::PointCloud model = perception::ReadCloudFile(s.replay.model_path);
+  if (model.size() < 10)
+    throw InputError(s.replay.model_path, 0, "",
+                     std::to_string(model.size()) + " points (expected at least 10 for a model)");
+  return model;
+}
+
+Transform ReadTruth(const std::string& path, const std::string& body) {
+  const YAML::Node root = scenario::LoadYamlFile(path);
+  auto vec = [&](const char* key, std::size_t n) {
+    const YAML::Node v = root[key];
+    if (!v || !v.IsSequence() || v.size() != n)
+      throw InputError(path, root.Mark().line + 1, key,
+                       "expected a list of " + std::to_string(n) + " numbers");
+    std::vector<double> out;
+    for (const auto& x : v) out.push_back(x.as<double>());
+    return out;
+  };
+  if (!root["body"] || root["body"].as<std::string>() != body)
+    throw InputError(path, 0, "body", "expected the truth body '" + body + "'");
+  const auto p = vec("p_BO_m", 3);
+  const auto q = vec("quat_BO_wxyz", 4);
+  Transform X;
+  X.p = Eigen::Vector3d(p[0], p[1], p[2]);
+  X.R = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+  return X;
+}
+
+int BodyOf(const sim::CleverSim& sim, const scenario::Scenario& s, const std::string& body,
+           const std::string& key) {
+  if (body.empty()) return -1;
+  try {
+    return sim.BodyId(body);
+  } catch (const InputError&) {
+    throw InputError(s.source_file, 0, key,
+                     "the model '" + sim.model_path() + "' has no body '" + body + "'");
+  }
+}
+
+}  // namespace
+
+ReplayCoordinator::ReplayCoordinator(const scenario::Scenario& s, const sim::CleverSim& sim)
+    : rs_(s.replay),
+      replay_([&] {
+        skills::TaughtMotion motion = ReadMotion(s);
+        skills::ReplayParams p = ParamsOf(s, motion);
+        return skills::Replay(p, std::move(motion), sim::BuildArmChain(sim), ReadModel(s));
+      }()) {
+  truth_body_ = BodyOf(sim, s, rs_.truth_body, "replay.truth_body");
+  container_body_ = BodyOf(sim, s, rs_.container_body, "replay.container_body");
+  if (truth_body_ >= 0) {
+    const std::string sidecar =
+        fs::path(rs_.model_path).replace_extension(".truth.yaml").string();
+    if (!fs::is_regular_file(sidecar))
+      throw InputError(s.source_file, 0, "replay.truth_body",
+                       "the model's truth sidecar '" + sidecar + "' does not exist");
+    X_BO_ = ReadTruth(sidecar, rs_.truth_body);
+  }
+  const std::int64_t ct =
+      std::max<std::int64_t>(1, TicksOf(1.0 / s.control.f_c_hz, s.timestep_s));
+  const std::int64_t k = TicksOf(rs_.start_s, s.timestep_s);
+  start_at_tick_ = (k + ct - 1) / ct * ct;
+}
+
+SkillStatus ReplayCoordinator::BeginPeriod(const ControlInput& in, SkillHost& /*host*/,
+                                           PeriodClaim& claim) {
+  if (!started_ && in.tick >= start_at_tick_ && claim.arm_taken_by == nullptr) {
+    replay_.Start(in.q_goal_prev);
+    started_ = true;
+  }
+  claim.has_arm = started_;
+  return SkillStatus::Ok();
+}
+
+SkillStatus ReplayCoordinator::EndPeriod(const ControlInput& in, bool has_arm, SkillHost& host,
+                                         ControlOutput& out) {
+  if (!has_arm) return SkillStatus::Ok();
+  skills::Replay::Input ri;
+  ri.t_s = in.t_s;
+  ri.q = in.q;
+  ri.q_goal_prev = in.q_goal_prev;
+  ri.p_W = in.p_W;
+  const skills::Replay::Output ro = replay_.Step(ri);
+  if (ro.request_scan) host.RequestHeadScan(name(), rs_.scan);
+  out.q_goal = ro.q_goal;
+  out.mode = kMode;
+  if (ro.gripper_command_m >= 0.0) out.gripper_command_m = ro.gripper_command_m;
+  return SkillStatus::Ok();
+}
+
+void ReplayCoordinator::OnHeadScan(const HeadScan& scan, const Pose2& p_W) {
+  scan_taken_ = true;
+  replay_.OnScan(scan.cloud_P, scan.viewpoint_P, p_W);
+}
+
+void ReplayCoordinator::AddMetrics(std::map<std::string, double>& m) {
+  m["replay_phase"] = static_cast<double>(static_cast<int>(replay_.phase()));
+  m["replay_failure"] = static_cast<double>(static_cast<int>(replay_.failure()));
+  m["replay_done"] = replay_.phase() == skills::ReplayPhase::kDone ? 1.0 : 0.0;
+  m["replay_max_tracking_error_m"] = replay_.max_tracking_error_m();
+  m["replay_waited_s"] = replay_.waited_s();
+  m["replay_done_s"] = replay_.done_s();
+  const auto& loc = replay_.localisation();
+  m["replay_recognised"] = loc && loc->recognised() ? 1.0 : 0.0;
+  m["replay_icp_mse_m2"] = loc ? loc->recognition.icp.mse_m2 : -1.0;
+  m["replay_icp_surface_mse_m2"] = loc ? loc->recognition.icp.surface_mse_m2 : -1.0;
+  m["replay_icp_inlier_fraction"] = loc ? loc->recognition.icp.inlier_fraction : 0.0;
+  if (loc && X_BO_ && X_WB_at_scan_) {
+    const Transform X_WO_true = *X_WB_at_scan_ * *X_BO_;
+    const Transform& X_WO = loc->X_SO();
+    m["localisation_position_error_m"] = (X_WO.p - X_WO_true.p).norm();
+    const Eigen::AngleAxisd d(X_WO_true.R.transpose() * X_WO.R);
+    m["localisation_angle_error_deg"] = std::abs(d.angle()) / kDeg;
+  } else {
+    m["localisation_position_error_m"] = -1.0;
+    m["localisation_angle_error_deg"] = -1.0;
+  }
+  if (X_WB_end_ && X_WC_end_ && rs_.container_inside_m.size() == 3) {
+    const Eigen::Vector3d p_C = X_WC_end_->inverse() * X_WB_end_->p;
+    const bool inside = std::abs(p_C.x()) <= rs_.container_inside_m[0] &&
+                        std::abs(p_C.y()) <= rs_.container_inside_m[1] && p_C.z() >= -0.01 &&
+                        p_C.z() <= rs_.container_inside_m[2];
+    // Upright: the object's z axis within 10 degrees of W's.
+    const double tilt_deg =
+        std::acos(std::clamp(X_WB_end_->R(2, 2), -1.0, 1.0)) / kDeg;
+    m["object_in_container"] = inside ? 1.0 : 0.0;
+    m["object_tilt_deg"] = tilt_deg;
+    m["object_upright"] = tilt_deg <= 10.0 ? 1.0 : 0.0;
+  }
+}
+
+}  // namespace clever::runner

@@ -1,0 +1,214 @@
+#include "clever/skills/replay.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "clever/core/error.h"
+
+namespace clever::skills {
+
+const char* ToString(ReplayPhase phase) {
+  switch (phase) {
+    case ReplayPhase::kIdle:
+      return "idle";
+    case ReplayPhase::kToScanPose:
+      return "to_scan_pose";
+    case ReplayPhase::kScanning:
+      return "scanning";
+    case ReplayPhase::kToStart:
+      return "to_start";
+    case ReplayPhase::kFollowing:
+      return "following";
+    case ReplayPhase::kDone:
+      return "done";
+    case ReplayPhase::kFailed:
+      return "failed";
+  }
+  return "unknown";
+}
+
+const char* ToString(ReplayFailure failure) {
+  switch (failure) {
+    case ReplayFailure::kNone:
+      return "none";
+    case ReplayFailure::kNotRecognised:
+      return "not_recognised";
+    case ReplayFailure::kUnreachable:
+      return "unreachable";
+    case ReplayFailure::kNoScan:
+      return "no_scan";
+  }
+  return "unknown";
+}
+
+void ReplayParams::Validate() const {
+  auto require = [](bool ok, const char* field, const char* expected) {
+    if (!ok) throw InputError(std::string("replay: ") + field + " (expected " + expected + ")");
+  };
+  require(std::isfinite(control_period_s) && control_period_s > 0.0, "control_period_s", "> 0");
+  require(scan_offset_rad.allFinite(), "scan_offset_rad", "finite");
+  require(std::isfinite(joint_speed_radps) && joint_speed_radps > 0.0, "joint_speed_radps", "> 0");
+  require(std::isfinite(reach_tolerance_rad) && reach_tolerance_rad > 0.0, "reach_tolerance_rad",
+          "> 0");
+  require(std::isfinite(max_tracking_error_m) && max_tracking_error_m > 0.0,
+          "max_tracking_error_m", "> 0");
+  require(std::isfinite(max_wait_s) && max_wait_s > 0.0, "max_wait_s", "> 0");
+  require(!object_frame.empty() && object_frame != kWorldFrame, "object_frame",
+          "a name other than W");
+  require(X_WO_guess.p.allFinite() && X_WO_guess.R.allFinite(), "X_WO_guess", "finite");
+  localiser.Validate();
+}
+
+Replay::Replay(const ReplayParams& params, TaughtMotion motion, control::SerialChain chain,
+               perception::PointCloud model_O)
+    : params_(params),
+      motion_(std::move(motion)),
+      chain_(std::move(chain)),
+      model_O_(std::move(model_O)),
+      localiser_(params.localiser) {
+  params_.Validate();
+  if (motion_.empty()) throw InputError("replay: the taught motion has no waypoints");
+  for (const std::string& f : motion_.frames()) {
+    if (f != kWorldFrame && f != params_.object_frame) {
+      throw InputError("replay: the taught motion names the frame '" + f +
+                       "', which is neither W nor the object's '" + params_.object_frame + "'");
+    }
+  }
+  if (chain_.num_joints() != 7) throw InputError("replay: the arm chain must have 7 joints");
+}
+
+Transform Replay::PlatformPose(const Pose2& p_W) {
+  Transform X;
+  X.p = Eigen::Vector3d(p_W.x_m, p_W.y_m, 0.0);
+  X.R = Eigen::AngleAxisd(p_W.phi_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return X;
+}
+
+void Replay::Start(const ReplayArm& q_start) {
+  q_start_ = q_start;
+  q_scan_ = q_start + params_.scan_offset_rad;
+  goal_ = q_start;
+  phase_ = ReplayPhase::kToScanPose;
+}
+
+ReplayArm Replay::StepTowards(const ReplayArm& from, const ReplayArm& to) const {
+  // A straight line in joint space, the joint with the farthest to go at joint_speed_radps.
+  const double max_step = params_.joint_speed_radps * params_.control_period_s;
+  const ReplayArm d = to - from;
+  const double largest = d.cwiseAbs().maxCoeff();
+  if (largest <= max_step) return to;
+  return from + d * (max_step / largest);
+}
+
+void Replay::Fail(ReplayFailure why, double t_s) {
+  failure_ = why;
+  phase_ = ReplayPhase::kFailed;
+  done_s_ = t_s;
+}
+
+control::DlsIk::Result Replay::Solve(const Transform& X_WT, const Pose2& p_W,
+                                     const ReplayArm& q_from, double max_step_rad) const {
+  control::DlsIk::Params ikp;
+  ikp.max_joint_step_rad = max_step_rad;
+  ikp.q_pref_rad = Eigen::VectorXd(q_start_);
+  ikp.elbow_joint = 3;
+  const control::DlsIk ik(chain_, ikp);
+  const Transform X_PT = PlatformPose(p_W).inverse() * X_WT;
+  return ik.Solve(X_PT, Eigen::VectorXd(q_from));
+}
+
+void Replay::OnScan(const perception::PointCloud& cloud_P, const Eigen::Vector3d& viewpoint_P,
+                    const Pose2& p_W) {
+  if (phase_ != ReplayPhase::kScanning) return;
+  const Transform X_WP = PlatformPose(p_W);
+  const perception::PointCloud cloud_W = cloud_P.Transformed(X_WP, kWorldFrame);
+  localisation_ = localiser_.Localise(model_O_, cloud_W, X_WP * viewpoint_P, params_.X_WO_guess);
+  if (!localisation_->recognised()) {
+    Fail(ReplayFailure::kNotRecognised, -1.0);
+    return;
+  }
+  X_WO_ = localisation_->X_SO();
+  phase_ = ReplayPhase::kToStart;
+}
+
+Replay::Output Replay::Step(const Input& in) {
+  Output out;
+  if (done_s_ < 0.0 && finished()) done_s_ = in.t_s;  // a failure decided outside Step
+  switch (phase_) {
+    case ReplayPhase::kIdle:
+    case ReplayPhase::kDone:
+    case ReplayPhase::kFailed:
+      break;
+    case ReplayPhase::kToScanPose:
+      goal_ = StepTowards(goal_, q_scan_);
+      if ((in.q - q_scan_).cwiseAbs().maxCoeff() <= params_.reach_tolerance_rad) {
+        phase_ = ReplayPhase::kScanning;
+        out.request_scan = !scan_requested_;
+        scan_requested_ = true;
+      }
+      break;
+    case ReplayPhase::kScanning:
+      break;  // OnScan moves on
+    case ReplayPhase::kToStart: {
+      const FramePoses frames{{params_.object_frame, X_WO_}};
+      const WorldWaypoint first = motion_.At(0.0, frames);
+      const double max_step = params_.joint_speed_radps * params_.control_period_s;
+      const auto r = Solve(first.X_WT, in.p_W, goal_, max_step);
+      goal_ = ReplayArm(r.q);
+      const bool there = r.position_error_m <= params_.max_tracking_error_m &&
+                         (in.q - goal_).cwiseAbs().maxCoeff() <= params_.reach_tolerance_rad;
+      if (r.clamped_to_reach) {
+        out.tracking_error_m = r.position_error_m;
+        Fail(ReplayFailure::kUnreachable, in.t_s);
+        break;
+      }
+      if (there) {
+        phase_ = ReplayPhase::kFollowing;
+        follow_start_s_ = in.t_s;
+        follow_t_s_ = 0.0;
+        last_opening_m_ = first.gripper_opening_m;
+        out.gripper_command_m = first.gripper_opening_m;
+      }
+      break;
+    }
+    case ReplayPhase::kFollowing: {
+      // The motion's clock advances one period when the arm's goal reached the next point of the
+      // path; where it could not (a jump between frames: the object-relative part placed where
+      // the object is now, the W part where it was), the clock waits while the IK catches up.
+      const FramePoses frames{{params_.object_frame, X_WO_}};
+      const double t_next = std::min(follow_t_s_ + params_.control_period_s, motion_.duration_s());
+      const WorldWaypoint w = motion_.At(t_next, frames);
+      const auto r = Solve(w.X_WT, in.p_W, in.q_goal_prev,
+                           params_.joint_speed_radps * params_.control_period_s);
+      goal_ = ReplayArm(r.q);
+      out.tracking_error_m = r.position_error_m;
+      if (r.position_error_m <= params_.max_tracking_error_m) {
+        follow_t_s_ = t_next;
+        wait_s_ = 0.0;
+        if (w.gripper_opening_m != last_opening_m_) {
+          out.gripper_command_m = w.gripper_opening_m;
+          last_opening_m_ = w.gripper_opening_m;
+        }
+      } else {
+        wait_s_ += params_.control_period_s;
+        waited_s_ += params_.control_period_s;
+        max_tracking_error_m_ = std::max(max_tracking_error_m_, r.position_error_m);
+        if (r.clamped_to_reach || wait_s_ > params_.max_wait_s) {
+          Fail(ReplayFailure::kUnreachable, in.t_s);
+          break;
+        }
+      }
+      if (follow_t_s_ >= motion_.duration_s()) {
+        phase_ = ReplayPhase::kDone;
+        done_s_ = in.t_s;
+      }
+      break;
+    }
+  }
+  out.q_goal = goal_;
+  return out;
+}
+
+}  // namespace clever::skills
