@@ -13,7 +13,7 @@
   qpos: robot (20) + cup_1, cup_2, cup_3 free joints (7 each) = 41.
 -->
 <mujoco model="teach_station">
-  <option timestep="0.001"/>
+  <option timestep="0.001" noslip_iterations="4"/>
   <visual>
     <global offwidth="1920" offheight="1080"/>
   </visual>

@@ -68,6 +68,7 @@ void IcpParams::Validate() const {
   Require(coarse_iterations >= 0 && coarse_iterations < max_iterations, "coarse_iterations",
           coarse_iterations, ">= 0 and < max_iterations");
   Require(coarse_stride >= 1, "coarse_stride", coarse_stride, ">= 1");
+  Require(upright || !keep_height, "keep_height", 1.0, "only with upright");
 }
 
 Icp::Icp(const IcpParams& params) : params_(params) { params_.Validate(); }
@@ -152,6 +153,7 @@ bool Icp::SolvePointToPoint(const KdTree& scene, const PointCloud& model, std::s
     }
     c_q /= static_cast<double>(kept);
     c_s /= static_cast<double>(kept);
+    if (params_.keep_height) c_s.z() = c_q.z();
     double sxx_syy = 0.0;
     double sxy_syx = 0.0;
     for (std::size_t k = 0; k < kept; ++k) {
@@ -214,7 +216,13 @@ bool Icp::SolvePointToPlane(const KdTree& scene, const PointCloud& model, std::s
   }
   AtA = AtA.selfadjointView<Eigen::Lower>();
   Eigen::Matrix<double, 6, 1> delta = Eigen::Matrix<double, 6, 1>::Zero();
-  if (params_.upright) {
+  if (params_.upright && params_.keep_height) {
+    // Only w_z, v_x and v_y: rows and columns 2..4.
+    const Eigen::Matrix3d A3 = AtA.block<3, 3>(2, 2);
+    const Eigen::LDLT<Eigen::Matrix3d> ldlt(A3);
+    if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-12)) return false;
+    delta.segment<3>(2) = ldlt.solve(Eigen::Vector3d(Atb.segment<3>(2)));
+  } else if (params_.upright) {
     // Only w_z and v: rows and columns 2..5.
     const Eigen::Matrix4d A4 = AtA.bottomRightCorner<4, 4>();
     const Eigen::LDLT<Eigen::Matrix4d> ldlt(A4);

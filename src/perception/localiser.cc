@@ -1,6 +1,11 @@
 #include "clever/perception/localiser.h"
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <optional>
+#include <utility>
+#include <vector>
 #include <string>
 
 #include "clever/core/error.h"
@@ -16,9 +21,33 @@ void LocaliserParams::Validate() const {
   if (!(std::isfinite(roi_half_size_m) && roi_half_size_m > 0.0))
     throw InputError("localiser: roi_half_size_m = " + std::to_string(roi_half_size_m) +
                      " (expected > 0)");
+  if (!(std::isfinite(search_radius_m) && search_radius_m >= 0.0))
+    throw InputError("localiser: search_radius_m = " + std::to_string(search_radius_m) +
+                     " (expected >= 0)");
+  if (yaw_hypotheses < 1 || yaw_hypotheses > 360)
+    throw InputError("localiser: yaw_hypotheses = " + std::to_string(yaw_hypotheses) +
+                     " (expected 1 to 360)");
+  clusters.Validate();
   icp.Validate();
   recognition.Validate();
 }
+
+namespace {
+
+// The model points (frame O) whose normals face `viewpoint_S` with the model at X_SO.
+PointCloud FacingViewpoint(const PointCloud& model_O, const Transform& X_SO,
+                           const Eigen::Vector3d& viewpoint_S) {
+  if (!model_O.has_normals()) return model_O;
+  std::vector<std::size_t> keep;
+  for (std::size_t i = 0; i < model_O.size(); ++i) {
+    const Eigen::Vector3d p_S = X_SO * model_O.points()[i];
+    const Eigen::Vector3d n_S = X_SO.R * model_O.normals()[i];
+    if (n_S.dot(viewpoint_S - p_S) > 0.0) keep.push_back(i);
+  }
+  return model_O.Select(keep);
+}
+
+}  // namespace
 
 Localiser::Localiser(const LocaliserParams& params) : params_(params) { params_.Validate(); }
 
@@ -53,7 +82,70 @@ Localisation Localiser::Localise(const PointCloud& model_O, const PointCloud& sc
   }
   const KdTree tree(scene);
   Icp icp(params_.icp);
-  out.recognition = Recognise(icp.Align(tree, model_O, X_SO_guess), params_.recognition);
+
+  // Starting positions: the guess's, or the clusters' centroids near it, nearest first.
+  std::vector<Eigen::Vector3d> positions;
+  if (params_.search_radius_m <= 0.0) {
+    positions.push_back(X_SO_guess.p);
+  } else {
+    std::vector<std::pair<double, Eigen::Vector3d>> near_guess;
+    for (const auto& cluster : GridClusters(scene, params_.clusters)) {
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (std::size_t i : cluster) c += scene.points()[i];
+      c /= static_cast<double>(cluster.size());
+      const double d = (c - X_SO_guess.p).head<2>().norm();
+      if (d <= params_.search_radius_m) near_guess.emplace_back(d, c);
+    }
+    std::stable_sort(near_guess.begin(), near_guess.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [d, c] : near_guess) positions.push_back(c);
+  }
+  out.positions = positions.size();
+  Eigen::Vector3d centroid_O = Eigen::Vector3d::Zero();
+  for (const auto& p : model_O.points()) centroid_O += p;
+  centroid_O /= static_cast<double>(model_O.size());
+
+  auto better = [](const Recognition& a, const Recognition& b) {  // a better than b
+    if (a.recognised() != b.recognised()) return a.recognised();
+    if (a.icp.usable() != b.icp.usable()) return a.icp.usable();
+    return a.icp.mse_m2 < b.icp.mse_m2;
+  };
+  std::optional<Recognition> best_overall;
+  for (const Eigen::Vector3d& c : positions) {
+    std::optional<Recognition> best_here;
+    for (int k = 0; k < params_.yaw_hypotheses; ++k) {
+      Transform X = X_SO_guess;
+      const double turn = 2.0 * kPi * k / params_.yaw_hypotheses;
+      X.R = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()).toRotationMatrix() * X_SO_guess.R;
+      if (params_.search_radius_m > 0.0) {
+        // The model's centroid over the cluster's, at the guess's height.
+        const Eigen::Vector3d offset = X.R * centroid_O;
+        X.p.head<2>() = c.head<2>() - offset.head<2>();
+      }
+      Recognition r;
+      if (params_.visible_only) {
+        const PointCloud seen = FacingViewpoint(model_O, X, viewpoint_S);
+        if (seen.size() < 10) continue;
+        const IcpResult first = icp.Align(tree, seen, X);
+        const PointCloud seen_there =
+            FacingViewpoint(model_O, first.usable() ? first.X_SM : X, viewpoint_S);
+        r = seen_there.size() < 10
+                ? Recognise(first, params_.recognition)
+                : Recognise(icp.Align(tree, seen_there, first.usable() ? first.X_SM : X),
+                            params_.recognition);
+      } else {
+        r = Recognise(icp.Align(tree, model_O, X), params_.recognition);
+      }
+      ++out.hypotheses;
+      if (!best_here || better(r, *best_here)) best_here = r;
+    }
+    if (!best_overall || better(*best_here, *best_overall)) best_overall = *best_here;
+    if (best_here->recognised()) {
+      best_overall = *best_here;
+      break;  // the nearest position with a recognised hypothesis
+    }
+  }
+  if (best_overall) out.recognition = *best_overall;
   return out;
 }
 

@@ -352,6 +352,42 @@ const Entry kAfter[] = {
     {"handover_worker_phase", "1",
      "the worker's hand at the end: 0 away, 1 lifting, 2 carrying, 3 let go, 4 slipped; -1 no hand",
      P::kHandover},
+    {"head_scans", "count", "head scans (3D, tilt sweeps) the skills took", P::kAlways},
+    {"teach_scanned", "0/1", "1 when the teaching run's scan gave the object's model", P::kTeach},
+    {"teach_model_points", "count", "points of the object's model cut out of the scan", P::kTeach},
+    {"teach_waypoints", "count", "waypoints recorded (one per control period of the recording)",
+     P::kTeach},
+    {"teach_duration_s", "s", "span of the recorded motion", P::kTeach},
+    {"replay_phase", "1",
+     "the replay at the end: 0 idle, 1 to scan pose, 2 scanning, 3 to start, 4 following, 5 done, "
+     "6 failed (skills::ReplayPhase)",
+     P::kReplay},
+    {"replay_failure", "1", "0 none, 1 not recognised, 2 unreachable, 3 no scan", P::kReplay},
+    {"replay_done", "0/1", "1 when the whole taught motion was performed", P::kReplay},
+    {"replay_done_s", "s", "when the replay finished (done or failed; -1: not)", P::kReplay},
+    {"replay_waited_s", "s",
+     "time the motion's clock waited for the arm to catch up (jumps between the object's frame "
+     "and W)",
+     P::kReplay},
+    {"replay_max_tracking_error_m", "m",
+     "largest IK residual of a period the motion's clock waited in", P::kReplay},
+    {"replay_recognised", "0/1", "1 when ICP recognised the model in the scan", P::kReplay},
+    {"replay_icp_mse_m2", "m^2", "point-to-point MSE of the kept matches (-1: no scan)",
+     P::kReplay},
+    {"replay_icp_surface_mse_m2", "m^2", "point-to-plane MSE of the kept matches (-1: none)",
+     P::kReplay},
+    {"replay_icp_inlier_fraction", "1", "model points with a kept match", P::kReplay},
+    {"replay_icp_hypotheses", "count", "ICP alignments tried (positions x headings)", P::kReplay},
+    {"localisation_position_error_m", "m",
+     "distance of the localised model frame from its true pose at the scan (-1: none)",
+     P::kReplayTruth},
+    {"localisation_angle_error_deg", "deg",
+     "rotation angle between the localised and the true model frame (-1: none)", P::kReplayTruth},
+    {"object_in_container", "0/1",
+     "1 when the truth body ends inside `replay.container_inside_m` of the container",
+     P::kReplayContainer},
+    {"object_tilt_deg", "deg", "the truth body's z axis from W's at the end", P::kReplayContainer},
+    {"object_upright", "0/1", "1 when object_tilt_deg is at most 10", P::kReplayContainer},
 };
 
 constexpr const char* kFamilyPrefixes[] = {"calibration_", "recalibration_"};
@@ -420,6 +456,14 @@ bool CanBePresent(MetricPresence p, const scenario::Scenario& s) {
       return !s.grasp.object_body.empty();
     case P::kHandover:
       return s.handover.enabled;
+    case P::kTeach:
+      return s.teach.enabled;
+    case P::kReplay:
+      return s.replay.enabled;
+    case P::kReplayTruth:
+      return s.replay.enabled && !s.replay.truth_body.empty();
+    case P::kReplayContainer:
+      return s.replay.enabled && !s.replay.container_body.empty() && !s.replay.truth_body.empty();
   }
   return true;
 }
@@ -443,6 +487,14 @@ std::string PresenceRequirement(MetricPresence p) {
       return "`grasp.object_body`";
     case P::kHandover:
       return "`handover.enabled: true`";
+    case P::kTeach:
+      return "`teach.enabled: true`";
+    case P::kReplay:
+      return "`replay.enabled: true`";
+    case P::kReplayTruth:
+      return "`replay.truth_body`";
+    case P::kReplayContainer:
+      return "`replay.truth_body` and `replay.container_body`";
   }
   return "";
 }

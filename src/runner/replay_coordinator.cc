@@ -6,8 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "clever/core/error.h"
+#include "clever/core/file_io.h"
+#include "clever/perception/ply_io.h"
 #include "clever/perception/cloud_file.h"
 #include "clever/runner/taught_motion_file.h"
 #include "clever/scenario/yaml_reader.h"
@@ -37,6 +40,10 @@ skills::ReplayParams ParamsOf(const scenario::Scenario& s, const skills::TaughtM
   p.X_WO_guess.p = Eigen::Vector3d(r.guess[0], r.guess[1], r.guess[2]);
   p.X_WO_guess.R = Eigen::AngleAxisd(r.guess[3] * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   p.localiser.roi_half_size_m = r.roi_half_size_m;
+  p.localiser.search_radius_m = r.search_radius_m;
+  p.localiser.yaw_hypotheses = r.yaw_hypotheses;
+  p.localiser.visible_only = r.visible_only;
+  p.localiser.icp.keep_height = r.keep_height;
   p.localiser.recognition.max_mse_m2 = r.max_mse_m2;
   p.localiser.recognition.max_surface_mse_m2 = r.max_surface_mse_m2;
   p.localiser.recognition.min_inlier_fraction = r.min_inlier_fraction;
@@ -144,7 +151,29 @@ SkillStatus ReplayCoordinator::EndPeriod(const ControlInput& in, bool has_arm, S
 
 void ReplayCoordinator::OnHeadScan(const HeadScan& scan, const Pose2& p_W) {
   scan_taken_ = true;
+  scan_W_ = scan.cloud_P.Transformed(skills::Replay::PlatformPose(p_W), "W");
   replay_.OnScan(scan.cloud_P, scan.viewpoint_P, p_W);
+}
+
+void ReplayCoordinator::WriteOutputs(const std::string& dir) const {
+  if (!scan_taken_) return;
+  perception::WritePly((fs::path(dir) / "scan.ply").string(), scan_W_);
+  const auto& loc = replay_.localisation();
+  if (!loc) return;
+  const Transform& X = loc->X_SO();
+  const Eigen::Quaterniond q(X.R);
+  std::ostringstream o;
+  o.precision(17);
+  o << "# The object's model frame as the replay found it in scan.ply (frame W).\n"
+    << "recognised: " << (loc->recognised() ? "true" : "false") << "\n"
+    << "status: " << perception::ToString(loc->recognition.status) << "\n"
+    << "p_WO_m: [" << X.p.x() << ", " << X.p.y() << ", " << X.p.z() << "]\n"
+    << "quat_WO_wxyz: [" << q.w() << ", " << q.x() << ", " << q.y() << ", " << q.z() << "]\n"
+    << "mse_m2: " << loc->recognition.icp.mse_m2 << "\n"
+    << "surface_mse_m2: " << loc->recognition.icp.surface_mse_m2 << "\n"
+    << "inlier_fraction: " << loc->recognition.icp.inlier_fraction << "\n"
+    << "hypotheses: " << loc->hypotheses << "\n";
+  WriteFileAtomically((fs::path(dir) / "localisation.yaml").string(), o.str());
 }
 
 void ReplayCoordinator::AddMetrics(std::map<std::string, double>& m) {
@@ -159,6 +188,7 @@ void ReplayCoordinator::AddMetrics(std::map<std::string, double>& m) {
   m["replay_icp_mse_m2"] = loc ? loc->recognition.icp.mse_m2 : -1.0;
   m["replay_icp_surface_mse_m2"] = loc ? loc->recognition.icp.surface_mse_m2 : -1.0;
   m["replay_icp_inlier_fraction"] = loc ? loc->recognition.icp.inlier_fraction : 0.0;
+  m["replay_icp_hypotheses"] = loc ? loc->hypotheses : 0.0;
   if (loc && X_BO_ && X_WB_at_scan_) {
     const Transform X_WO_true = *X_WB_at_scan_ * *X_BO_;
     const Transform& X_WO = loc->X_SO();

@@ -378,6 +378,7 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
   // The taught motion and the object's model beside the trajectory (the teaching run's product).
   if (options.write_outputs && c.teach && result.complete)
     c.teach->WriteOutputs(options.out_dir, s.source_file);
+  if (options.write_outputs && c.replay) c.replay->WriteOutputs(options.out_dir);
   if (options.write_outputs && c.handover)
     c.handover->audio_track().WriteWav((fs::path(options.out_dir) / "audio.wav").string(),
                                        std::max(result.sim_time_s, c.clock.dt_s));

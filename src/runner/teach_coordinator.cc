@@ -154,7 +154,8 @@ SkillStatus TeachCoordinator::EndPeriod(const ControlInput& in, bool has_arm, Sk
 void TeachCoordinator::OnHeadScan(const HeadScan& scan, const Pose2& p_W) {
   if (stage_ != Stage::kScanning) return;
   const Transform X_WP = skills::Replay::PlatformPose(p_W);
-  const perception::PointCloud cloud_W = scan.cloud_P.Transformed(X_WP, "W");
+  scan_W_ = scan.cloud_P.Transformed(X_WP, "W");
+  const perception::PointCloud& cloud_W = scan_W_;
   perception::ObjectModelParams mp;
   mp.box.min_B_m = Eigen::Vector3d(ts_.crop_m[0], ts_.crop_m[1], ts_.crop_m[2]);
   mp.box.max_B_m = Eigen::Vector3d(ts_.crop_m[3], ts_.crop_m[4], ts_.crop_m[5]);
@@ -189,6 +190,7 @@ void TeachCoordinator::WriteOutputs(const std::string& dir, const std::string& s
   WriteTaughtMotionFile((fs::path(dir) / "taught.yaml").string(), teaching_.motion(),
                         comment.str());
   perception::WritePly((fs::path(dir) / "model.ply").string(), model_->model_O);
+  perception::WritePly((fs::path(dir) / "scan.ply").string(), scan_W_);
   if (truth_body_ >= 0 && X_WB_at_scan_) {
     // Ground truth for evaluation only: where O sits in the object's body frame.
     const Transform X_BO = X_WB_at_scan_->inverse() * model_->X_FO;

@@ -74,6 +74,9 @@ struct IcpParams {
   /// scene frame's z axis only (four degrees of freedom: x, y, z, yaw), so the tilt of the initial
   /// guess is kept. For a scene frame with z up (W, P) and a model cut the same way up.
   bool upright = false;
+  /// With `upright`: the height is kept too (x, y, yaw only), for an object on a support of known
+  /// height (the guess's), where the visible part alone would let it slide up or down its walls.
+  bool keep_height = false;
 
   /// clever::InputError naming the field and its bounds.
   void Validate() const;

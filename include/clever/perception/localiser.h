@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "clever/core/types.h"
+#include "clever/perception/grid_clusters.h"
 #include "clever/perception/icp.h"
 #include "clever/perception/point_cloud.h"
 #include "clever/perception/recognition.h"
@@ -24,6 +25,21 @@ struct LocaliserParams {
     icp.upright = true;
   }
   double roi_half_size_m = 0.25;  ///< half side of the cube kept about the guess
+  /// Starting poses for ICP (ICP alone finds the object only from within a few centimetres and
+  /// tens of degrees): without a search (0) the guess's position; with one, the centroids of the
+  /// foreground's clusters (objects apart from each other) within this distance of the guess in
+  /// x and y, nearest first, the model's centroid put on each ...
+  double search_radius_m = 0.0;
+  GridClusterParams clusters;
+  /// ... and at each position this many headings spread evenly over a turn from the guess's
+  /// (1: the guess's only). The nearest position with a hypothesis that is recognised wins (the
+  /// best of its hypotheses by MSE); none recognised: the lowest MSE of all.
+  int yaw_hypotheses = 1;
+  /// A model cut from one scan holds the object's side that faced that scanner. Turned, part of
+  /// it faces away from this scan's scanner and cannot be matched. With this set, each hypothesis
+  /// aligns only the model points whose normals face the scanner at its starting pose, then once
+  /// more those facing it at the pose found (the recognition's errors are of that second set).
+  bool visible_only = false;
   IcpParams icp;
   RecognitionParams recognition;
   std::uint64_t seed = 1;  ///< RANSAC's (the table plane)
@@ -36,6 +52,8 @@ struct Localisation {
   std::size_t points_near = 0;    ///< scan points in the cube
   std::size_t points_scene = 0;   ///< ... after the table plane
   bool table_removed = false;
+  int hypotheses = 0;             ///< ICP runs made
+  std::size_t positions = 0;      ///< starting positions tried (clusters, or the guess's)
   [[nodiscard]] bool recognised() const { return recognition.recognised(); }
   [[nodiscard]] const Transform& X_SO() const { return recognition.icp.X_SM; }
 };

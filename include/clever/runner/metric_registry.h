@@ -25,6 +25,10 @@ enum class MetricPresence {
   kSideways,       ///< the scenario has a `sideways` operator segment
   kGrasp,          ///< the scenario names a `grasp.object_body`
   kHandover,       ///< `handover.enabled: true`
+  kTeach,          ///< `teach.enabled: true`
+  kReplay,         ///< `replay.enabled: true`
+  kReplayTruth,    ///< `replay.truth_body` named
+  kReplayContainer,  ///< `replay.container_body` named
 };
 
 struct MetricInfo {

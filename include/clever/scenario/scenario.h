@@ -360,6 +360,10 @@ struct ReplaySettings {
   std::vector<double> guess;
   HeadScanSettings scan;
   double roi_half_size_m = 0.25;
+  double search_radius_m = 0.15;  ///< ICP started at the objects within this of the guess
+  int yaw_hypotheses = 12;        ///< ... each with this many headings (perception/localiser.h)
+  bool visible_only = true;       ///< align the model's side that faces the scanner only
+  bool keep_height = true;        ///< the model frame's height is the guess's (x, y, yaw fitted)
   double max_mse_m2 = 3e-5;           ///< recognition (perception/recognition.h)
   double max_surface_mse_m2 = 9e-6;
   double min_inlier_fraction = 0.5;

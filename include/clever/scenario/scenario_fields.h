@@ -657,6 +657,16 @@ void VisitFields(V& v, ReplaySettings& s) {
   v.Field("scan", s.scan, "", "the head scan the object is found in");
   v.Field("roi_half_size_m", s.roi_half_size_m, "m", "half side of the scan cube kept about the guess",
           Range(0.02, 5));
+  v.Field("search_radius_m", s.search_radius_m, "m",
+          "ICP starts at each object (foreground cluster) within this of the guess in x, y; 0: at "
+          "the guess only",
+          Range(0, 5));
+  v.Field("yaw_hypotheses", s.yaw_hypotheses, "", "... with this many headings each",
+          Range(1, 72));
+  v.Field("visible_only", s.visible_only, "",
+          "align only the model points facing the scanner (perception/localiser.h)");
+  v.Field("keep_height", s.keep_height, "",
+          "keep the guess's height (the object on a support of known height): fit x, y, yaw");
   v.Field("max_mse_m2", s.max_mse_m2, "m^2", "recognised at most this point-to-point MSE",
           Range(1e-9, 1));
   v.Field("max_surface_mse_m2", s.max_surface_mse_m2, "m^2", "... and this surface MSE",
