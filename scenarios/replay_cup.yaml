@@ -1,19 +1,19 @@
 # Replay of the taught fetch-and-place (paper section 5, docs/teaching.md) with the cup moved and turned:
-# cup_2 stands 6 cm further and 5 cm to the left of where it was taught, turned 30 degrees. The robot scans
+# cup_2 stands 4 cm further and 5 cm to the left of where it was taught, turned 30 degrees. The robot scans
 # the table, finds the cup by ICP of the taught model (scenarios/taught/cup.ply, cut out of the teaching
 # run's scan) from where it was taught, places the taught motion's grasp and lift where the cup is now and
 # its transfer and placement where the container stands (W), and performs it through the 4 Hz arm bridge.
 # The taught files come from `clever run scenarios/teach_cup.yaml` (taught.yaml, model.ply,
 # model.truth.yaml copied to scenarios/taught/).
-description: replay the taught fetch-and-place with the cup moved 8 cm and turned 30 degrees
+description: replay the taught fetch-and-place with the cup moved 6.4 cm and turned 30 degrees
 model: ../models/scenes/teach_station.xml
-duration_s: 60
+duration_s: 90
 seed: 43
 initial:
   arm_q_rad: [1.15295, 0.355435, 0.570372, 1.46767, -0.192763, 1.37469, 0.161615]
   gripper_opening_m: 0.05
   objects:
-    - {body: cup_2, x_m: 0.66, y_m: 0.13, yaw_deg: 210}
+    - {body: cup_2, x_m: 0.64, y_m: 0.13, yaw_deg: 210}
 sensors:
   ft: {bias_force_N: [3, -2, 4], bias_torque_Nm: [0.1, -0.05, 0.02], noise_force_N: 0.5, noise_torque_Nm: 0.02}
 control:
@@ -27,6 +27,11 @@ replay:
   guess: [0.60, 0.08, 0.755, 0]  # where the cup was taught
   scan: {tilt_start_deg: 28, tilt_end_deg: 45, tilt_step_deg: 0.1, resolution_deg: 0.25, field_of_view_deg: 100}
   joint_speed_radps: 0.4
+  # Recognition thresholds of this station (docs/teaching.md): above the same cup's largest errors over
+  # the 16 placements of the calibration sweep (point-to-point 4.2e-5, surface 1.27e-5 m^2), below the
+  # workpiece's smallest surface error (2.5e-5 m^2).
+  max_mse_m2: 6.0e-5
+  max_surface_mse_m2: 1.5e-5
   truth_body: cup_2
   container_body: container
   container_inside_m: [0.145, 0.115, 0.12]

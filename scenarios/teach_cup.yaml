@@ -104,3 +104,13 @@ events:
   - {at_s: 44.5, action: open_gripper}
 grasp: {object_body: cup_2}
 logging: {state_rate_hz: 30}
+expect:
+  - {metric: teach_scanned, op: near, value: 1, tolerance: 0}
+  - {metric: teach_model_points, op: gt, value: 300}       # measured 557
+  - {metric: teach_waypoints, op: gt, value: 100}          # one per control period: 159
+  - {metric: object_holds, op: near, value: 1, tolerance: 0}
+  - {metric: object_dropped, op: near, value: 0, tolerance: 0}
+  # the cup put down inside the container (its inside: x 0.415-0.705 m, y -0.415..-0.185 m, floor 0.76 m)
+  - {metric: object_final_x_m, op: near, value: 0.56, tolerance: 0.145}
+  - {metric: object_final_y_m, op: near, value: -0.30, tolerance: 0.115}
+  - {metric: object_final_height_m, op: near, value: 0.76, tolerance: 0.003}

@@ -10,7 +10,7 @@
   Cups as parts/table_with_cups.xml (80 mm diameter, 100 mm high, 0.3 kg, body origin at the centre of the
   bottom, handle along the body's +x); here each has the gripper's switched hold (three connects, as
   grasp_workpiece.xml). Container: open tote 300 x 240 x 120 mm outside, static.
-  qpos: robot (20) + cup_1, cup_2, cup_3 free joints (7 each) = 41.
+  qpos: robot (20) + cup_1, cup_2, cup_3, cup_large, workpiece free joints (7 each) = 55.
 -->
 <mujoco model="teach_station">
   <option timestep="0.001" noslip_iterations="4"/>
@@ -44,6 +44,7 @@
     <material name="ts_leg" rgba="0.3 0.3 0.32 1"/>
     <material name="ts_cup" rgba="0.92 0.92 0.95 1"/>
     <material name="ts_container" rgba="0.15 0.35 0.70 1"/>
+    <material name="ts_workpiece" rgba="0.70 0.72 0.76 1"/>
   </asset>
 
   <worldbody>
@@ -101,6 +102,23 @@
       <geom name="cup_3_handle" class="ts_cup_handle"/>
       <geom name="cup_3_foot" class="ts_cup_foot"/>
     </body>
+    <!-- Objects of other shapes, for recognition to reject (docs/teaching.md): a cup 1.5 times the size
+         (120 mm diameter, 150 mm high, 0.6 kg) and the workpiece block of parts/table_with_cups.xml
+         (160 x 100 x 60 mm, 2.0 kg), both beyond the arm's reach at the far edge of the table. -->
+    <body name="cup_large" pos="0.92 -0.35 0.75" quat="0 0 0 1">
+      <freejoint name="cup_large_free"/>
+      <geom name="cup_large_wall" class="ts_object" type="cylinder" size="0.06 0.075" pos="0 0 0.075"
+            conaffinity="6" mass="0.55" material="ts_cup"/>
+      <geom name="cup_large_handle" class="ts_object" type="box" size="0.018 0.0075 0.045" pos="0.078 0 0.0825"
+            conaffinity="6" mass="0.05" material="ts_cup"/>
+      <geom name="cup_large_foot" class="ts_object" type="box" size="0.042 0.042 0.0045" pos="0 0 0.0045"
+            mass="0" material="ts_cup"/>
+    </body>
+    <body name="workpiece" pos="0.92 0.43 0.78">
+      <freejoint name="workpiece_free"/>
+      <geom name="workpiece_geom" class="ts_object" type="box" size="0.08 0.05 0.03" mass="2.0"
+            material="ts_workpiece"/>
+    </body>
   </worldbody>
 
   <equality>
@@ -128,7 +146,9 @@
                0 0.38
                0.6200000901 0.3399999480 0.7497847950 0.2588189455 -0.0006800360 0.0001822151 0.9659255964
                0.6000001052 0.0799999960 0.7497847950 -0.0000000981 -0.0007040251 -0.0000000001 0.9999997522
-               0.7200000912 -0.0599999504 0.7497847950 0.2588189985 0.0006800360 0.0001822151 -0.9659255822"
+               0.7200000912 -0.0599999504 0.7497847950 0.2588189985 0.0006800360 0.0001822151 -0.9659255822
+               0.92 -0.35 0.7497846997 0.0000000016 -0.0003893923 0.0000000000 0.9999999242
+               0.92 0.43 0.7797844892 1 0 0 0"
          ctrl="0 0  0 0.45 0 1.65 0 -0.5292037 0  0.025  0 0.38"/>
   </keyframe>
 </mujoco>

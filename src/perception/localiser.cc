@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
-#include <string>
 
 #include "clever/core/error.h"
 #include "clever/core/rng.h"
@@ -105,10 +105,17 @@ Localisation Localiser::Localise(const PointCloud& model_O, const PointCloud& sc
   for (const auto& p : model_O.points()) centroid_O += p;
   centroid_O /= static_cast<double>(model_O.size());
 
-  auto better = [](const Recognition& a, const Recognition& b) {  // a better than b
+  // Recognised first, then the lower surface MSE (the point-to-point MSE without normals). The
+  // surface MSE does not count where the two scans' samples fall along the surface, which differs
+  // from one heading to the next; measured on the teaching station's scans (docs/teaching.md) it
+  // picked the heading nearest the truth where the point-to-point MSE picked a wrong one.
+  auto cost = [](const Recognition& r) {
+    return r.icp.surface_mse_m2 >= 0.0 ? r.icp.surface_mse_m2 : r.icp.mse_m2;
+  };
+  auto better = [&cost](const Recognition& a, const Recognition& b) {  // a better than b
     if (a.recognised() != b.recognised()) return a.recognised();
     if (a.icp.usable() != b.icp.usable()) return a.icp.usable();
-    return a.icp.mse_m2 < b.icp.mse_m2;
+    return cost(a) < cost(b);
   };
   std::optional<Recognition> best_overall;
   for (const Eigen::Vector3d& c : positions) {
@@ -139,6 +146,7 @@ Localisation Localiser::Localise(const PointCloud& model_O, const PointCloud& sc
       ++out.hypotheses;
       if (!best_here || better(r, *best_here)) best_here = r;
     }
+    if (!best_here) continue;
     if (!best_overall || better(*best_here, *best_overall)) best_overall = *best_here;
     if (best_here->recognised()) {
       best_overall = *best_here;

@@ -360,7 +360,7 @@ const Entry kAfter[] = {
     {"teach_duration_s", "s", "span of the recorded motion", P::kTeach},
     {"replay_phase", "1",
      "the replay at the end: 0 idle, 1 to scan pose, 2 scanning, 3 to start, 4 following, 5 done, "
-     "6 failed (skills::ReplayPhase)",
+     "6 failed, 7 driving (skills::ReplayPhase)",
      P::kReplay},
     {"replay_failure", "1", "0 none, 1 not recognised, 2 unreachable, 3 no scan", P::kReplay},
     {"replay_done", "0/1", "1 when the whole taught motion was performed", P::kReplay},
@@ -368,6 +368,9 @@ const Entry kAfter[] = {
     {"replay_waited_s", "s",
      "time the motion's clock waited for the arm to catch up (jumps between the object's frame "
      "and W)",
+     P::kReplay},
+    {"replay_drive_m", "m",
+     "the platform's drive along its heading for the object's part of the motion (0: none)",
      P::kReplay},
     {"replay_max_tracking_error_m", "m",
      "largest IK residual of a period the motion's clock waited in", P::kReplay},

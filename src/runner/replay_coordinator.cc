@@ -10,8 +10,8 @@
 
 #include "clever/core/error.h"
 #include "clever/core/file_io.h"
-#include "clever/perception/ply_io.h"
 #include "clever/perception/cloud_file.h"
+#include "clever/perception/ply_io.h"
 #include "clever/runner/taught_motion_file.h"
 #include "clever/scenario/yaml_reader.h"
 #include "clever/sim/arm_chain.h"
@@ -26,19 +26,22 @@ constexpr double kDeg = kPi / 180.0;
 skills::ReplayParams ParamsOf(const scenario::Scenario& s, const skills::TaughtMotion& motion) {
   const auto& r = s.replay;
   skills::ReplayParams p;
-  p.control_period_s =
-      static_cast<double>(std::max<std::int64_t>(1, TicksOf(1.0 / s.control.f_c_hz, s.timestep_s))) *
-      s.timestep_s;
+  p.control_period_s = static_cast<double>(std::max<std::int64_t>(
+                           1, TicksOf(1.0 / s.control.f_c_hz, s.timestep_s))) *
+                       s.timestep_s;
   for (std::size_t i = 0; i < r.scan.arm_offset_rad.size() && i < 7; ++i)
     p.scan_offset_rad[static_cast<int>(i)] = r.scan.arm_offset_rad[i];
   p.joint_speed_radps = r.joint_speed_radps;
   p.max_tracking_error_m = r.max_tracking_error_m;
   p.max_wait_s = r.max_wait_s;
+  p.move_platform = r.move_platform;
+  p.platform_speed_mps = r.platform_speed_mps;
   for (const std::string& f : motion.frames()) {
     if (f != skills::kWorldFrame) p.object_frame = f;
   }
   p.X_WO_guess.p = Eigen::Vector3d(r.guess[0], r.guess[1], r.guess[2]);
-  p.X_WO_guess.R = Eigen::AngleAxisd(r.guess[3] * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  p.X_WO_guess.R =
+      Eigen::AngleAxisd(r.guess[3] * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   p.localiser.roi_half_size_m = r.roi_half_size_m;
   p.localiser.search_radius_m = r.search_radius_m;
   p.localiser.yaw_hypotheses = r.yaw_hypotheses;
@@ -87,6 +90,9 @@ Transform ReadTruth(const std::string& path, const std::string& body) {
   return X;
 }
 
+// The heading of a frame's x axis in W's x-y plane.
+double ToolYawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+
 int BodyOf(const sim::CleverSim& sim, const scenario::Scenario& s, const std::string& body,
            const std::string& key) {
   if (body.empty()) return -1;
@@ -98,27 +104,43 @@ int BodyOf(const sim::CleverSim& sim, const scenario::Scenario& s, const std::st
   }
 }
 
+std::optional<Transform> ReadTruthOf(const scenario::Scenario& s) {
+  if (s.replay.truth_body.empty()) return std::nullopt;
+  const std::string sidecar =
+      fs::path(s.replay.model_path).replace_extension(".truth.yaml").string();
+  if (!fs::is_regular_file(sidecar))
+    throw InputError(s.source_file, 0, "replay.truth_body",
+                     "the model's truth sidecar '" + sidecar + "' does not exist");
+  return ReadTruth(sidecar, s.replay.truth_body);
+}
+
 }  // namespace
 
 ReplayCoordinator::ReplayCoordinator(const scenario::Scenario& s, const sim::CleverSim& sim)
     : rs_(s.replay),
+      truth_body_(BodyOf(sim, s, s.replay.truth_body, "replay.truth_body")),
+      container_body_(BodyOf(sim, s, s.replay.container_body, "replay.container_body")),
+      X_BO_(ReadTruthOf(s)),
       replay_([&] {
         skills::TaughtMotion motion = ReadMotion(s);
         skills::ReplayParams p = ParamsOf(s, motion);
+        if (!s.replay.guess_body.empty()) {
+          // The hint: the named body's true model frame now, moved by the offset (its height from
+          // `guess`). The truth sidecar gives the model frame in the body (the loader requires it).
+          const int b = BodyOf(sim, s, s.replay.guess_body, "replay.guess_body");
+          const Transform X_WO_true = sim.BodyPose_W(b) * *X_BO_;
+          const auto& o = s.replay.guess_offset;
+          const double dx = o.size() == 3 ? o[0] : 0.0;
+          const double dy = o.size() == 3 ? o[1] : 0.0;
+          const double dyaw = o.size() == 3 ? o[2] * kDeg : 0.0;
+          const double yaw = ToolYawOf(X_WO_true.R) + dyaw;
+          p.X_WO_guess.p =
+              Eigen::Vector3d(X_WO_true.p.x() + dx, X_WO_true.p.y() + dy, s.replay.guess[2]);
+          p.X_WO_guess.R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        }
         return skills::Replay(p, std::move(motion), sim::BuildArmChain(sim), ReadModel(s));
       }()) {
-  truth_body_ = BodyOf(sim, s, rs_.truth_body, "replay.truth_body");
-  container_body_ = BodyOf(sim, s, rs_.container_body, "replay.container_body");
-  if (truth_body_ >= 0) {
-    const std::string sidecar =
-        fs::path(rs_.model_path).replace_extension(".truth.yaml").string();
-    if (!fs::is_regular_file(sidecar))
-      throw InputError(s.source_file, 0, "replay.truth_body",
-                       "the model's truth sidecar '" + sidecar + "' does not exist");
-    X_BO_ = ReadTruth(sidecar, rs_.truth_body);
-  }
-  const std::int64_t ct =
-      std::max<std::int64_t>(1, TicksOf(1.0 / s.control.f_c_hz, s.timestep_s));
+  const std::int64_t ct = std::max<std::int64_t>(1, TicksOf(1.0 / s.control.f_c_hz, s.timestep_s));
   const std::int64_t k = TicksOf(rs_.start_s, s.timestep_s);
   start_at_tick_ = (k + ct - 1) / ct * ct;
 }
@@ -146,25 +168,24 @@ SkillStatus ReplayCoordinator::EndPeriod(const ControlInput& in, bool has_arm, S
   out.q_goal = ro.q_goal;
   out.mode = kMode;
   if (ro.gripper_command_m >= 0.0) out.gripper_command_m = ro.gripper_command_m;
+  out.v_lin_mps = ro.v_lin_mps;
+  out.v_rot_radps = 0.0;
   return SkillStatus::Ok();
 }
 
 void ReplayCoordinator::OnHeadScan(const HeadScan& scan, const Pose2& p_W) {
   scan_taken_ = true;
-  scan_W_ = scan.cloud_P.Transformed(skills::Replay::PlatformPose(p_W), "W");
   replay_.OnScan(scan.cloud_P, scan.viewpoint_P, p_W);
 }
 
 void ReplayCoordinator::WriteOutputs(const std::string& dir) const {
-  if (!scan_taken_) return;
-  perception::WritePly((fs::path(dir) / "scan.ply").string(), scan_W_);
   const auto& loc = replay_.localisation();
   if (!loc) return;
   const Transform& X = loc->X_SO();
   const Eigen::Quaterniond q(X.R);
   std::ostringstream o;
   o.precision(17);
-  o << "# The object's model frame as the replay found it in scan.ply (frame W).\n"
+  o << "# The object's model frame as the replay found it in its scan (scan.ply, frame W).\n"
     << "recognised: " << (loc->recognised() ? "true" : "false") << "\n"
     << "status: " << perception::ToString(loc->recognition.status) << "\n"
     << "p_WO_m: [" << X.p.x() << ", " << X.p.y() << ", " << X.p.z() << "]\n"
@@ -182,6 +203,7 @@ void ReplayCoordinator::AddMetrics(std::map<std::string, double>& m) {
   m["replay_done"] = replay_.phase() == skills::ReplayPhase::kDone ? 1.0 : 0.0;
   m["replay_max_tracking_error_m"] = replay_.max_tracking_error_m();
   m["replay_waited_s"] = replay_.waited_s();
+  m["replay_drive_m"] = replay_.object_drive_m();
   m["replay_done_s"] = replay_.done_s();
   const auto& loc = replay_.localisation();
   m["replay_recognised"] = loc && loc->recognised() ? 1.0 : 0.0;
@@ -205,8 +227,7 @@ void ReplayCoordinator::AddMetrics(std::map<std::string, double>& m) {
                         std::abs(p_C.y()) <= rs_.container_inside_m[1] && p_C.z() >= -0.01 &&
                         p_C.z() <= rs_.container_inside_m[2];
     // Upright: the object's z axis within 10 degrees of W's.
-    const double tilt_deg =
-        std::acos(std::clamp(X_WB_end_->R(2, 2), -1.0, 1.0)) / kDeg;
+    const double tilt_deg = std::acos(std::clamp(X_WB_end_->R(2, 2), -1.0, 1.0)) / kDeg;
     m["object_in_container"] = inside ? 1.0 : 0.0;
     m["object_tilt_deg"] = tilt_deg;
     m["object_upright"] = tilt_deg <= 10.0 ? 1.0 : 0.0;

@@ -1,5 +1,6 @@
 #include "run_components.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -150,8 +151,8 @@ RunComponents::RunComponents(const scenario::Scenario& scen)
 void RunComponents::RequestHeadScan(const std::string& skill,
                                     const scenario::HeadScanSettings& scan) {
   if (head_scan_) {
-    head_scan_failure = "skill " + skill + " asked for a head scan while " + head_scan_skill_ +
-                        "'s was running";
+    head_scan_failure =
+        "skill " + skill + " asked for a head scan while " + head_scan_skill_ + "'s was running";
     return;
   }
   constexpr double kDeg = kPi / 180.0;
@@ -165,6 +166,8 @@ void RunComponents::RequestHeadScan(const std::string& skill,
   sweep.line_period_s = scanner.LinePeriod_s();
   // Each scan of a run its own noise, all of them from the run's seed.
   const std::uint64_t seed = s.seed * 1000003ULL + static_cast<std::uint64_t>(head_scans);
+  head_scan_seed_ = seed;
+  head_scan_settings_ = scan;
   head_scan_ = std::make_unique<sim::HeadSweepRecorder>(
       sim, sensors::HeadSweepPlan::Create(sweep, clock.dt_s), scanner, seed);
   head_scan_skill_ = skill;
@@ -186,11 +189,46 @@ void RunComponents::HeadScanAfterStep() {
   scan.cloud_P = perception::PointCloud("P", std::move(points_P));
   if (!sweep.lines.empty()) {
     const sim::ScanLine& first = sweep.lines.front();
-    scan.viewpoint_P = first.X_WP.inverse() * first.X_WL.p;
+    const sim::ScanLine& last = sweep.lines.back();
+    scan.X_PL_first = first.X_WP.inverse() * first.X_WL;
+    scan.X_PL_last = last.X_WP.inverse() * last.X_WL;
+    scan.viewpoint_P = scan.X_PL_first.p;
     scan.t_first_s = first.t_s;
-    scan.t_last_s = sweep.lines.back().t_s;
+    scan.t_last_s = last.t_s;
   }
   scan.lines = sweep.lines.size();
+  // The record the run writes (scan.ply and its sidecar scan.json): the cloud in W as the robot
+  // places it by odometry, and, for evaluation only, the true poses of the free bodies.
+  {
+    ScanRecord rec;
+    rec.skill = head_scan_skill_;
+    const Pose2 p_W = odometry->pose();
+    Transform X_WP;
+    X_WP.p = Eigen::Vector3d(p_W.x_m, p_W.y_m, 0.0);
+    X_WP.R = Eigen::AngleAxisd(p_W.phi_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    rec.cloud_W = scan.cloud_P.Transformed(X_WP, "W");
+    perception::ScanInfo& info = rec.info;
+    info.cloud_file =
+        head_scans == 0 ? "scan.ply" : "scan_" + std::to_string(head_scans + 1) + ".ply";
+    info.frame = "W";
+    info.points = rec.cloud_W.size();
+    info.scene = sim.model_path();
+    info.seed = head_scan_seed_;
+    info.t_first_line_s = scan.t_first_s;
+    info.t_last_line_s = scan.t_last_s;
+    info.X_W_scanner_first = X_WP * scan.X_PL_first;
+    info.X_W_scanner_last = X_WP * scan.X_PL_last;
+    info.X_WP = X_WP;
+    info.platform_pose_W = p_W;
+    info.scanner = {{"field_of_view_deg", head_scan_settings_.field_of_view_deg},
+                    {"angular_resolution_deg", head_scan_settings_.resolution_deg},
+                    {"tilt_start_deg", head_scan_settings_.tilt_start_deg},
+                    {"tilt_end_deg", head_scan_settings_.tilt_end_deg},
+                    {"tilt_step_deg", head_scan_settings_.tilt_step_deg},
+                    {"lines", static_cast<double>(scan.lines)}};
+    info.X_W_objects = sim.FreeBodyPoses_W();
+    scan_records.push_back(std::move(rec));
+  }
   const std::string skill = head_scan_skill_;
   head_scan_.reset();
   head_scan_skill_.clear();

@@ -8,13 +8,14 @@
 
 #include "clever/operator/object_hand.h"
 #include "clever/operator/virtual_operator.h"
+#include "clever/perception/scan_info.h"
 #include "clever/runner/handover_coordinator.h"
 #include "clever/runner/handover_watch.h"
 #include "clever/runner/mobile_manipulator.h"
 #include "clever/runner/object_metrics.h"
 #include "clever/runner/replay_coordinator.h"
-#include "clever/runner/teach_coordinator.h"
 #include "clever/runner/skill_scheduler.h"
+#include "clever/runner/teach_coordinator.h"
 #include "clever/scenario/scenario.h"
 #include "clever/sensors/arm_bridge.h"
 #include "clever/sensors/ft_sensor_model.h"
@@ -68,6 +69,14 @@ class RunComponents final : public SkillHost {
   void HeadScanAfterStep();
   std::string head_scan_failure;
   int head_scans = 0;  ///< scans finished
+  /// Every scan a skill took, as the robot has it (the cloud in W by odometry) with its sidecar
+  /// (perception/scan_info.h: the true poses of the free bodies for evaluation).
+  struct ScanRecord {
+    std::string skill;
+    perception::PointCloud cloud_W;
+    perception::ScanInfo info;
+  };
+  std::vector<ScanRecord> scan_records;
 
   const scenario::Scenario& s;
   const RunClock clock;
@@ -100,6 +109,8 @@ class RunComponents final : public SkillHost {
   sim::DistalMassTruth arm_own_distal_;  ///< the arm's own bodies distal of the sensor
   std::unique_ptr<sim::HeadSweepRecorder> head_scan_;
   std::string head_scan_skill_;
+  std::uint64_t head_scan_seed_ = 0;
+  scenario::HeadScanSettings head_scan_settings_;
 };
 
 }  // namespace clever::runner

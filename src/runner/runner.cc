@@ -9,6 +9,8 @@
 #include "clever/core/directory_lock.h"
 #include "clever/core/error.h"
 #include "clever/core/file_io.h"
+#include "clever/perception/ply_io.h"
+#include "clever/perception/scan_info.h"
 #include "clever/runner/expectations.h"
 #include "clever/runner/metric_registry.h"
 #include "clever/runner/metrics.h"
@@ -361,6 +363,8 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
 
   result.steps = static_cast<long>(tick);
   result.sim_time_s = clock.t_s(tick);
+  // A teaching run that taught nothing has no result to write (and must not pass for one).
+  if (result.failure.empty() && c.teach) result.failure = c.teach->Problem();
   result.complete = result.failure.empty();
   result.metrics = metrics.Finish(c.sim, c.odometry->pose(), *c.controller);
   result.warnings = metrics.warnings();
@@ -379,6 +383,13 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
   if (options.write_outputs && c.teach && result.complete)
     c.teach->WriteOutputs(options.out_dir, s.source_file);
   if (options.write_outputs && c.replay) c.replay->WriteOutputs(options.out_dir);
+  if (options.write_outputs) {
+    for (const auto& rec : c.scan_records) {
+      const fs::path ply = fs::path(options.out_dir) / rec.info.cloud_file;
+      perception::WritePly(ply.string(), rec.cloud_W);
+      perception::WriteScanInfo(fs::path(ply).replace_extension(".json").string(), rec.info);
+    }
+  }
   if (options.write_outputs && c.handover)
     c.handover->audio_track().WriteWav((fs::path(options.out_dir) / "audio.wav").string(),
                                        std::max(result.sim_time_s, c.clock.dt_s));

@@ -29,11 +29,27 @@ struct WaypointEntry {
   std::string phase;
 };
 
+struct FramePoseEntry {
+  std::string frame;
+  Eigen::Vector3d p_WF_m = Eigen::Vector3d::Zero();
+  std::vector<double> quat_WF_wxyz = {1.0, 0.0, 0.0, 0.0};
+};
+
 struct FileEntry {
   std::string format;
   int version = 0;
+  std::vector<double> taught_platform_pose;  // [x_m, y_m, yaw_rad] in W; empty: not given
+  std::vector<FramePoseEntry> taught_frames;
   std::vector<WaypointEntry> waypoints;
 };
+
+template <class V>
+void VisitFields(V& v, FramePoseEntry& e) {
+  v.Field("frame", e.frame, "", "an object's frame the waypoints name");
+  v.Field("p_WF_m", e.p_WF_m, "m", "where it stood in W when taught", Range(-1000.0, 1000.0));
+  v.Field("quat_WF_wxyz", e.quat_WF_wxyz, "", "its orientation then (unit quaternion)",
+          Range(-1.0, 1.0));
+}
 
 template <class V>
 void VisitFields(V& v, WaypointEntry& w) {
@@ -51,6 +67,10 @@ template <class V>
 void VisitFields(V& v, FileEntry& f) {
   v.Field("format", f.format, "", "must be clever-taught-motion");
   v.Field("version", f.version, "", "file format version (1)", Range(1, 1));
+  v.Field("taught_platform_pose", f.taught_platform_pose, "",
+          "optional: the platform's pose in W when taught, [x_m, y_m, yaw_rad]",
+          Range(-1000, 1000));
+  v.Field("taught_frames", f.taught_frames, "", "optional: where the objects stood when taught");
   v.Field("waypoints", f.waypoints, "", "the waypoints in time order");
 }
 
@@ -60,6 +80,16 @@ std::string TaughtMotionYaml(const skills::TaughtMotion& motion, const std::stri
   FileEntry f;
   f.format = kTaughtMotionFormat;
   f.version = 1;
+  if (const auto& p = motion.taught_platform_pose(); p)
+    f.taught_platform_pose = {p->x_m, p->y_m, p->phi_rad};
+  for (const auto& [frame, X] : motion.taught_frame_poses()) {
+    FramePoseEntry e;
+    e.frame = frame;
+    e.p_WF_m = X.p;
+    const Eigen::Quaterniond q(X.R);
+    e.quat_WF_wxyz = {q.w(), q.x(), q.y(), q.z()};
+    f.taught_frames.push_back(e);
+  }
   for (const skills::TaughtWaypoint& w : motion.waypoints()) {
     WaypointEntry e;
     e.t_s = w.t_s;
@@ -102,6 +132,31 @@ skills::TaughtMotion ReadTaughtMotionFile(const std::string& path) {
                 "'" + f.format + "' (expected '" + kTaughtMotionFormat + "')");
   }
   skills::TaughtMotion motion;
+  if (!f.taught_platform_pose.empty()) {
+    if (f.taught_platform_pose.size() != 3)
+      reader.Fail(root["taught_platform_pose"], "taught_platform_pose",
+                  std::to_string(f.taught_platform_pose.size()) +
+                      " numbers (expected 3: x_m, y_m, yaw_rad)");
+    motion.SetTaughtPlatformPose(
+        {f.taught_platform_pose[0], f.taught_platform_pose[1], f.taught_platform_pose[2]});
+  }
+  for (std::size_t i = 0; i < f.taught_frames.size(); ++i) {
+    const FramePoseEntry& e = f.taught_frames[i];
+    const YAML::Node node = root["taught_frames"][i];
+    const std::string key = "taught_frames." + std::to_string(i);
+    if (e.quat_WF_wxyz.size() != 4) {
+      reader.Fail(node["quat_WF_wxyz"], key + ".quat_WF_wxyz",
+                  std::to_string(e.quat_WF_wxyz.size()) + " numbers (expected 4: w, x, y, z)");
+    }
+    const Eigen::Quaterniond q(e.quat_WF_wxyz[0], e.quat_WF_wxyz[1], e.quat_WF_wxyz[2],
+                               e.quat_WF_wxyz[3]);
+    if (std::abs(q.norm() - 1.0) > 1e-6)
+      reader.Fail(node["quat_WF_wxyz"], key + ".quat_WF_wxyz",
+                  "not a unit quaternion (expected w, x, y, z of norm 1)");
+    if (e.frame.empty() || e.frame == skills::kWorldFrame)
+      reader.Fail(node["frame"], key + ".frame", "an object's frame name (not empty, not W)");
+    motion.SetTaughtFramePose(e.frame, Transform{q.normalized().toRotationMatrix(), e.p_WF_m});
+  }
   for (std::size_t i = 0; i < f.waypoints.size(); ++i) {
     const WaypointEntry& e = f.waypoints[i];
     const YAML::Node node = root["waypoints"][i];

@@ -79,8 +79,7 @@ void TeachCoordinator::OnEvent(std::int64_t /*tick*/, const scenario::Event& eve
 }
 
 ArmVector TeachCoordinator::StepTowards(const ArmVector& goal, const ArmVector& target) const {
-  const double max_step =
-      ts_.scan.joint_speed_radps * static_cast<double>(control_ticks_) * dt_s_;
+  const double max_step = ts_.scan.joint_speed_radps * static_cast<double>(control_ticks_) * dt_s_;
   const ArmVector d = target - goal;
   const double largest = d.cwiseAbs().maxCoeff();
   if (largest <= max_step) return target;
@@ -99,8 +98,8 @@ SkillStatus TeachCoordinator::BeginPeriod(const ControlInput& in, SkillHost& /*h
     q_scan_ = q_start_ + OffsetsOf(ts_.scan.arm_offset_rad);
     stage_ = Stage::kToScanPose;
   }
-  claim.has_arm = stage_ == Stage::kToScanPose || stage_ == Stage::kScanning ||
-                  stage_ == Stage::kBack;
+  claim.has_arm =
+      stage_ == Stage::kToScanPose || stage_ == Stage::kScanning || stage_ == Stage::kBack;
   // Back at the start posture: the controllers take over from here.
   if (stage_ == Stage::kBack && goal_ == q_start_ &&
       (in.q - q_start_).cwiseAbs().maxCoeff() <= 0.005) {
@@ -135,7 +134,8 @@ SkillStatus TeachCoordinator::EndPeriod(const ControlInput& in, bool has_arm, Sk
   }
   // Recording: from the first phase mark to end_s, once per control period.
   const double t0 = ts_.phases.front().at_s;
-  if (in.t_s + 1e-9 < t0 || (ts_.end_s > 0.0 && in.t_s > ts_.end_s + 1e-9)) return SkillStatus::Ok();
+  if (in.t_s + 1e-9 < t0 || (ts_.end_s > 0.0 && in.t_s > ts_.end_s + 1e-9))
+    return SkillStatus::Ok();
   if (stage_ != Stage::kLeading) {
     std::ostringstream why;
     why << "teach: the recording begins at t = " << FormatNumber(t0)
@@ -154,19 +154,20 @@ SkillStatus TeachCoordinator::EndPeriod(const ControlInput& in, bool has_arm, Sk
 void TeachCoordinator::OnHeadScan(const HeadScan& scan, const Pose2& p_W) {
   if (stage_ != Stage::kScanning) return;
   const Transform X_WP = skills::Replay::PlatformPose(p_W);
-  scan_W_ = scan.cloud_P.Transformed(X_WP, "W");
-  const perception::PointCloud& cloud_W = scan_W_;
+  const perception::PointCloud cloud_W = scan.cloud_P.Transformed(X_WP, "W");
   perception::ObjectModelParams mp;
   mp.box.min_B_m = Eigen::Vector3d(ts_.crop_m[0], ts_.crop_m[1], ts_.crop_m[2]);
   mp.box.max_B_m = Eigen::Vector3d(ts_.crop_m[3], ts_.crop_m[4], ts_.crop_m[5]);
   try {
     model_ = perception::MakeObjectModel(cloud_W, X_WP * scan.viewpoint_P, mp);
   } catch (const InputError& e) {
-    failure_ = std::string("teach: the object's model could not be cut from the scan (teach.crop_m): ") +
-               e.what();
+    failure_ =
+        std::string("teach: the object's model could not be cut from the scan (teach.crop_m): ") +
+        e.what();
     return;
   }
   teaching_.SetObjectPose(model_->X_FO);
+  teaching_.SetPlatformPose(p_W);
   scan_done_s_ = scan.t_last_s;
   stage_ = Stage::kBack;
 }
@@ -178,9 +179,18 @@ void TeachCoordinator::AddMetrics(std::map<std::string, double>& metrics) {
   metrics["teach_duration_s"] = teaching_.motion().empty() ? 0.0 : teaching_.motion().duration_s();
 }
 
-void TeachCoordinator::WriteOutputs(const std::string& dir, const std::string& scenario_file) const {
-  if (!model_ || teaching_.motion().empty())
-    throw RunError("teach: nothing was taught (no model scanned or no waypoint recorded)");
+std::string TeachCoordinator::Problem() const {
+  if (!model_)
+    return "teach: nothing was taught: the object's model was not scanned by the end of the run";
+  if (teaching_.motion().empty())
+    return "teach: nothing was taught: no waypoint recorded (teach.phases begin after the run "
+           "ends)";
+  return "";
+}
+
+void TeachCoordinator::WriteOutputs(const std::string& dir,
+                                    const std::string& scenario_file) const {
+  if (const std::string why = Problem(); !why.empty()) throw RunError(why);
   const Eigen::Vector3d& p = model_->X_FO.p;
   std::ostringstream comment;
   comment << "Taught by compliant motion in " << fs::path(scenario_file).filename().string()
@@ -190,13 +200,13 @@ void TeachCoordinator::WriteOutputs(const std::string& dir, const std::string& s
   WriteTaughtMotionFile((fs::path(dir) / "taught.yaml").string(), teaching_.motion(),
                         comment.str());
   perception::WritePly((fs::path(dir) / "model.ply").string(), model_->model_O);
-  perception::WritePly((fs::path(dir) / "scan.ply").string(), scan_W_);
   if (truth_body_ >= 0 && X_WB_at_scan_) {
     // Ground truth for evaluation only: where O sits in the object's body frame.
     const Transform X_BO = X_WB_at_scan_->inverse() * model_->X_FO;
-    std::string text = "# Ground truth for evaluation only (never read by the robot): the model\n"
-                       "# frame O's pose in the object's MJCF body at the scan.\nbody: " +
-                       ts_.truth_body + "\n";
+    std::string text =
+        "# Ground truth for evaluation only (never read by the robot): the model\n"
+        "# frame O's pose in the object's MJCF body at the scan.\nbody: " +
+        ts_.truth_body + "\n";
     text += PoseYaml(X_BO, "p_BO_m", "quat_BO_wxyz");
     WriteFileAtomically((fs::path(dir) / "model.truth.yaml").string(), text);
   }

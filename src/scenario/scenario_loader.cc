@@ -127,12 +127,13 @@ void CheckScenario(const Scenario& s, const YAML::Node& root, const SourceInfo& 
         "expected 7 joint offsets or none, got " + std::to_string(h.retract_offset_rad.size()));
   }
   for (std::size_t i = 0; i < s.initial.objects.size(); ++i) {
-    c.Require(!s.initial.objects[i].body.empty(),
-              "initial.objects." + std::to_string(i) + ".body", "name the MJCF body to place");
+    c.Require(!s.initial.objects[i].body.empty(), "initial.objects." + std::to_string(i) + ".body",
+              "name the MJCF body to place");
   }
   auto check_scan = [&c](const HeadScanSettings& scan, const std::string& p) {
-    c.Require(scan.arm_offset_rad.empty() || scan.arm_offset_rad.size() == 7, p + ".arm_offset_rad",
-              "expected 7 joint offsets or none, got " + std::to_string(scan.arm_offset_rad.size()));
+    c.Require(
+        scan.arm_offset_rad.empty() || scan.arm_offset_rad.size() == 7, p + ".arm_offset_rad",
+        "expected 7 joint offsets or none, got " + std::to_string(scan.arm_offset_rad.size()));
     c.Require(scan.tilt_start_deg != scan.tilt_end_deg, p + ".tilt_end_deg",
               "a sweep needs a tilt range (start and end are equal)");
   };
@@ -161,15 +162,20 @@ void CheckScenario(const Scenario& s, const YAML::Node& root, const SourceInfo& 
     const auto& r = s.replay;
     c.Require(!r.taught_file.empty(), "replay.taught_file", "name the taught-motion file");
     c.Require(!r.model_file.empty(), "replay.model_file", "name the object model's cloud file");
-    c.Require(r.guess.size() == 4, "replay.guess",
-              "expected [x_m, y_m, z_m, yaw_deg], got " + std::to_string(r.guess.size()) +
-                  " values");
+    c.Require(
+        r.guess.size() == 4, "replay.guess",
+        "expected [x_m, y_m, z_m, yaw_deg], got " + std::to_string(r.guess.size()) + " values");
+    c.Require(
+        r.guess_offset.empty() || r.guess_offset.size() == 3, "replay.guess_offset",
+        "expected [dx_m, dy_m, dyaw_deg] or none, got " + std::to_string(r.guess_offset.size()));
+    c.Require(r.guess_body.empty() || !r.truth_body.empty(), "replay.guess_body",
+              "a hint from a body needs replay.truth_body (its model frame's truth sidecar)");
     c.Require(r.container_inside_m.empty() || r.container_inside_m.size() == 3,
               "replay.container_inside_m",
               "expected [half x, half y, wall height] or none, got " +
                   std::to_string(r.container_inside_m.size()));
-    c.Require(r.container_body.empty() == r.container_inside_m.empty(),
-              "replay.container_inside_m", "give both container_body and its inside or neither");
+    c.Require(r.container_body.empty() == r.container_inside_m.empty(), "replay.container_inside_m",
+              "give both container_body and its inside or neither");
     check_scan(r.scan, "replay.scan");
   }
   for (std::size_t i = 0; i < s.expect.size(); ++i) {

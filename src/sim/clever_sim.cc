@@ -401,6 +401,18 @@ Transform CleverSim::BodyPose_W(int body) const {
   return X;
 }
 
+std::map<std::string, Transform> CleverSim::FreeBodyPoses_W() const {
+  const mjModel* m = model_.get();
+  std::map<std::string, Transform> out;
+  for (int j = 0; j < m->njnt; ++j) {
+    if (m->jnt_type[j] != mjJNT_FREE) continue;
+    const int b = m->jnt_bodyid[j];
+    const char* name = mj_id2name(m, mjOBJ_BODY, b);
+    if (name != nullptr) out[name] = BodyPose_W(b);
+  }
+  return out;
+}
+
 void CleverSim::BodyComVelocity_W(int body, Eigen::Vector3d* linear_W_mps,
                                   Eigen::Vector3d* angular_W_radps) const {
   mjtNum v[6];

@@ -25,6 +25,8 @@ const char* ToString(ReplayPhase phase) {
       return "done";
     case ReplayPhase::kFailed:
       return "failed";
+    case ReplayPhase::kDriving:
+      return "driving";
   }
   return "unknown";
 }
@@ -52,12 +54,21 @@ void ReplayParams::Validate() const {
   require(std::isfinite(joint_speed_radps) && joint_speed_radps > 0.0, "joint_speed_radps", "> 0");
   require(std::isfinite(reach_tolerance_rad) && reach_tolerance_rad > 0.0, "reach_tolerance_rad",
           "> 0");
-  require(std::isfinite(max_tracking_error_m) && max_tracking_error_m > 0.0,
-          "max_tracking_error_m", "> 0");
+  require(std::isfinite(max_tracking_error_m) && max_tracking_error_m > 0.0, "max_tracking_error_m",
+          "> 0");
   require(std::isfinite(max_wait_s) && max_wait_s > 0.0, "max_wait_s", "> 0");
   require(!object_frame.empty() && object_frame != kWorldFrame, "object_frame",
           "a name other than W");
   require(X_WO_guess.p.allFinite() && X_WO_guess.R.allFinite(), "X_WO_guess", "finite");
+  require(std::isfinite(platform_speed_mps) && platform_speed_mps > 0.0, "platform_speed_mps",
+          "> 0");
+  require(std::isfinite(platform_gain_per_s) && platform_gain_per_s > 0.0, "platform_gain_per_s",
+          "> 0");
+  require(std::isfinite(platform_tolerance_m) && platform_tolerance_m > 0.0, "platform_tolerance_m",
+          "> 0");
+  require(std::isfinite(min_drive_m) && std::isfinite(max_drive_m) && min_drive_m <= 0.0 &&
+              max_drive_m >= 0.0,
+          "min_drive_m, max_drive_m", "min <= 0 <= max");
   localiser.Validate();
 }
 
@@ -77,6 +88,22 @@ Replay::Replay(const ReplayParams& params, TaughtMotion motion, control::SerialC
     }
   }
   if (chain_.num_joints() != 7) throw InputError("replay: the arm chain must have 7 joints");
+  if (params_.move_platform && (!motion_.taught_platform_pose() ||
+                                motion_.taught_frame_poses().count(params_.object_frame) == 0)) {
+    throw InputError(
+        "replay: move_platform needs the motion's taught platform pose and the pose of '" +
+        params_.object_frame + "' when taught");
+  }
+}
+
+double Replay::DriveFor(double t_s) const {
+  const auto& w = motion_.waypoints();
+  std::string frame = w.front().frame;
+  for (const auto& x : w) {
+    if (x.t_s > t_s + 1e-9) break;
+    frame = x.frame;
+  }
+  return frame == kWorldFrame ? 0.0 : object_drive_m_;
 }
 
 Transform Replay::PlatformPose(const Pose2& p_W) {
@@ -130,6 +157,25 @@ void Replay::OnScan(const perception::PointCloud& cloud_P, const Eigen::Vector3d
     return;
   }
   X_WO_ = localisation_->X_SO();
+  p_start_W_ = p_W;
+  p_start_known_ = true;
+  if (params_.move_platform) {
+    // The object at the distance from the first joint (in x, y of P) it was taught at: the drive
+    // along the heading that puts it there with its sideways offset as it is now.
+    const Eigen::Vector3d j1_P = chain_.FirstJointOrigin();
+    const Transform X_WP_taught = PlatformPose(*motion_.taught_platform_pose());
+    const Eigen::Vector3d p_PO_taught =
+        X_WP_taught.inverse() * motion_.taught_frame_poses().at(params_.object_frame).p;
+    const Eigen::Vector3d p_PO_now = X_WP.inverse() * X_WO_.p;
+    const double r_taught = (p_PO_taught - j1_P).head<2>().norm();
+    const double y_rel = p_PO_now.y() - j1_P.y();
+    if (std::abs(y_rel) < r_taught) {
+      const double x_rel = std::sqrt(r_taught * r_taught - y_rel * y_rel);
+      const double d = p_PO_now.x() - j1_P.x() - x_rel;
+      object_drive_m_ = std::clamp(d, params_.min_drive_m, params_.max_drive_m);
+      if (std::abs(object_drive_m_) < 0.01) object_drive_m_ = 0.0;  // within the arm's reach
+    }
+  }
   phase_ = ReplayPhase::kToStart;
 }
 
@@ -151,6 +197,19 @@ Replay::Output Replay::Step(const Input& in) {
       break;
     case ReplayPhase::kScanning:
       break;  // OnScan moves on
+    case ReplayPhase::kDriving: {
+      const double heading = p_start_W_.phi_rad;
+      const double along = (in.p_W.x_m - p_start_W_.x_m) * std::cos(heading) +
+                           (in.p_W.y_m - p_start_W_.y_m) * std::sin(heading);
+      const double to_go = DriveFor(follow_t_s_ + params_.control_period_s) - along;
+      if (std::abs(to_go) <= params_.platform_tolerance_m) {
+        phase_ = ReplayPhase::kFollowing;
+        break;
+      }
+      out.v_lin_mps = std::clamp(params_.platform_gain_per_s * to_go, -params_.platform_speed_mps,
+                                 params_.platform_speed_mps);
+      break;
+    }
     case ReplayPhase::kToStart: {
       const FramePoses frames{{params_.object_frame, X_WO_}};
       const WorldWaypoint first = motion_.At(0.0, frames);
@@ -179,6 +238,15 @@ Replay::Output Replay::Step(const Input& in) {
       // the object is now, the W part where it was), the clock waits while the IK catches up.
       const FramePoses frames{{params_.object_frame, X_WO_}};
       const double t_next = std::min(follow_t_s_ + params_.control_period_s, motion_.duration_s());
+      if (params_.move_platform && p_start_known_) {
+        const double heading = p_start_W_.phi_rad;
+        const double along = (in.p_W.x_m - p_start_W_.x_m) * std::cos(heading) +
+                             (in.p_W.y_m - p_start_W_.y_m) * std::sin(heading);
+        if (std::abs(DriveFor(t_next) - along) > 2.0 * params_.platform_tolerance_m) {
+          phase_ = ReplayPhase::kDriving;  // the arm held, the clock waiting
+          break;
+        }
+      }
       const WorldWaypoint w = motion_.At(t_next, frames);
       const auto r = Solve(w.X_WT, in.p_W, in.q_goal_prev,
                            params_.joint_speed_radps * params_.control_period_s);

@@ -110,4 +110,10 @@ WorldWaypoint TaughtMotion::At(double t_s, const FramePoses& X_WF_now) const {
   return out;
 }
 
+void TaughtMotion::SetTaughtFramePose(const std::string& frame, const Transform& X_WF) {
+  taught_frames_[frame] = X_WF;
+}
+
+void TaughtMotion::SetTaughtPlatformPose(const Pose2& p_W) { taught_platform_ = p_W; }
+
 }  // namespace clever::skills

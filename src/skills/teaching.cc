@@ -17,7 +17,10 @@ Teaching::Teaching(TeachingParams params) : params_(std::move(params)) { params_
 void Teaching::SetObjectPose(const Transform& X_WO) {
   X_WO_ = X_WO;
   has_object_ = true;
+  motion_.SetTaughtFramePose(params_.object_frame, X_WO);
 }
+
+void Teaching::SetPlatformPose(const Pose2& p_W) { motion_.SetTaughtPlatformPose(p_W); }
 
 bool Teaching::IsObjectPhase(const std::string& phase) const {
   return std::find(params_.object_phases.begin(), params_.object_phases.end(), phase) !=
@@ -31,8 +34,8 @@ void Teaching::Record(double t_s, const Transform& X_WT, double gripper_opening_
       throw InputError("teaching: phase '" + phase + "' is relative to '" + params_.object_frame +
                        "', whose pose is not known yet");
     }
-    motion_.Append(TaughtMotion::Relative(t_s, params_.object_frame, X_WO_, X_WT,
-                                          gripper_opening_m, phase));
+    motion_.Append(
+        TaughtMotion::Relative(t_s, params_.object_frame, X_WO_, X_WT, gripper_opening_m, phase));
   } else {
     motion_.Append(
         TaughtMotion::Relative(t_s, kWorldFrame, Transform{}, X_WT, gripper_opening_m, phase));

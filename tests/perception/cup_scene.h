@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "clever/core/rng.h"
+#include "clever/perception/icp.h"
 #include "clever/perception/kd_tree.h"
 #include "clever/perception/normal_estimation.h"
 #include "clever/perception/plane_segmentation.h"

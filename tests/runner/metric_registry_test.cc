@@ -52,8 +52,9 @@ TEST(MetricRegistry, NamesAreUniqueAndEachHasAUnitAndADoc) {
 TEST(MetricRegistry, UnitsAgreeWithTheNamesSuffixes) {
   // The project's unit suffixes (STYLE.md: units in names); counts, flags and ratios have none.
   const std::vector<std::pair<std::string, std::string>> suffixes = {
-      {"_mps", "m/s"}, {"_radps", "rad/s"}, {"_Nm", "N m"}, {"_N", "N"},       {"_kg", "kg"},
-      {"_rad", "rad"}, {"_m", "m"},         {"_s", "s"},    {"_mps2", "m/s^2"}};
+      {"_mps", "m/s"},    {"_radps", "rad/s"}, {"_Nm", "N m"}, {"_N", "N"},
+      {"_kg", "kg"},      {"_rad", "rad"},     {"_m", "m"},    {"_s", "s"},
+      {"_mps2", "m/s^2"}, {"_m2", "m^2"},      {"_deg", "deg"}};
   for (const MetricInfo& m : Metrics()) {
     std::string expected;
     std::size_t longest = 0;
@@ -219,7 +220,9 @@ std::map<std::string, double> RunMetrics(const scenario::Scenario& s) {
 // - the shunting zigzag cut to 4 s: a sideways operator, shunting (kappa, the virtual preferred
 //   point), the platform controller;
 // - the drop scenario cut to 1 s: the grasp metrics of `grasp.object_body` (the close and the
-// hold).
+// hold);
+// - the teaching and replay scenarios to their scans: the teach_*, replay_*, localisation and
+// container metrics.
 std::vector<ProbeRun> ProbeRuns() {
   return {
       {kSource + "/scenarios/calibration.yaml",
@@ -231,6 +234,11 @@ std::vector<ProbeRun> ProbeRuns() {
       {kSource + "/scenarios/zigzag_shunting.yaml", {"duration_s=4", "expect=[]"}},
       {kSource + "/scenarios/grasp_drop.yaml", {"duration_s=1", "expect=[]"}},
       {kSource + "/scenarios/handover_fast_ramp.yaml", {"duration_s=4", "expect=[]"}},
+      // The teaching run to its first recorded waypoint (the scan ends at 10.1 s), the replay to
+      // its localisation.
+      {kSource + "/scenarios/teach_cup.yaml",
+       {"duration_s=11.5", "teach.phases=[{at_s: 11, phase: approach}]", "expect=[]"}},
+      {kSource + "/scenarios/replay_cup.yaml", {"duration_s=11", "expect=[]"}},
   };
 }
 

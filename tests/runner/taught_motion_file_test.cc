@@ -115,3 +115,52 @@ TEST_F(TaughtMotionFile, MistakesAreErrorsNamingTheFileLineAndKey) {
 
 }  // namespace
 }  // namespace clever::runner
+
+namespace clever::runner {
+namespace {
+
+class TaughtPosesFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    path_ = (fs::temp_directory_path() /
+             ("clever_taught_poses_" + std::to_string(::getpid()) + "_" +
+              ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml"))
+                .string();
+  }
+  void TearDown() override { fs::remove(path_); }
+  std::string path_;
+};
+
+TEST_F(TaughtPosesFile, WhereTheObjectAndThePlatformStoodWhenTaughtReadsBack) {
+  skills::TaughtMotion m = Motion();
+  Transform X_WO;
+  X_WO.p = Eigen::Vector3d(0.6, 0.08, 0.755);
+  X_WO.R = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  m.SetTaughtFramePose("cup", X_WO);
+  m.SetTaughtPlatformPose({0.1, -0.2, 0.05});
+  WriteTaughtMotionFile(path_, m, "");
+  const skills::TaughtMotion back = ReadTaughtMotionFile(path_);
+  ASSERT_TRUE(back.taught_platform_pose().has_value());
+  EXPECT_DOUBLE_EQ(back.taught_platform_pose()->y_m, -0.2);
+  ASSERT_EQ(back.taught_frame_poses().count("cup"), 1u);
+  EXPECT_TRUE(back.taught_frame_poses().at("cup").p.isApprox(X_WO.p, 1e-15));
+  EXPECT_TRUE(back.taught_frame_poses().at("cup").R.isApprox(X_WO.R, 1e-14));
+}
+
+TEST_F(TaughtPosesFile, AFileWithoutTheTaughtPosesStillReads) {
+  WriteTaughtMotionFile(path_, Motion(), "");
+  const skills::TaughtMotion back = ReadTaughtMotionFile(path_);
+  EXPECT_FALSE(back.taught_platform_pose().has_value());
+  EXPECT_TRUE(back.taught_frame_poses().empty());
+}
+
+TEST_F(TaughtPosesFile, ATaughtPlatformPoseOfTwoNumbersNamesItsKey) {
+  std::string text = TaughtMotionYaml(Motion(), "");
+  text.replace(text.find("waypoints:"), 10, "taught_platform_pose: [1, 2]\nwaypoints:");
+  std::ofstream(path_) << text;
+  EXPECT_THAT([&] { (void)ReadTaughtMotionFile(path_); },
+              ThrowsMessage<InputError>(HasSubstr("taught_platform_pose")));
+}
+
+}  // namespace
+}  // namespace clever::runner

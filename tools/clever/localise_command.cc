@@ -64,6 +64,17 @@ Command AddLocaliseCommand(CLI::App* app) {
       "--six-dof", o->six_dof,
       "fit all six degrees of freedom (default: upright, x y z yaw, as an object standing "
       "on the table)");
+  cmd->add_option("--search-radius", o->search_radius_m,
+                  "start ICP at each object (foreground cluster) within this of the guess in x, y, "
+                  "m (default 0: at the guess only)")
+      ->check(CLI::Range(0.0, 5.0));
+  cmd->add_option("--yaw-hypotheses", o->yaw_hypotheses,
+                  "headings tried at each start, spread over a turn (default 1)")
+      ->check(CLI::Range(1, 72));
+  cmd->add_flag("--visible-only", o->visible_only,
+                "align only the model points whose normals face the scanner");
+  cmd->add_flag("--keep-height", o->keep_height,
+                "keep the guess's height (upright only): fit x, y and yaw");
   return {cmd, [o] { return RunLocalise(*o); }};
 }
 
@@ -90,6 +101,11 @@ int RunLocalise(const LocaliseOptions& o) {
   lp.icp.upright = !o.six_dof;
   lp.recognition = rp;
   lp.seed = o.seed;
+  lp.search_radius_m = o.search_radius_m;
+  lp.yaw_hypotheses = o.yaw_hypotheses;
+  lp.visible_only = o.visible_only;
+  lp.icp.keep_height = o.keep_height;
+  if (o.keep_height && o.six_dof) throw InputError("--keep-height: only without --six-dof");
   const perception::Localisation loc =
       perception::Localiser(lp).Localise(model_O, scan, viewpoint, X_SO_guess);
   if (loc.points_scene < static_cast<std::size_t>(perception::NormalEstimationParams{}.k)) {
@@ -115,6 +131,9 @@ int RunLocalise(const LocaliseOptions& o) {
   std::printf("mse: %.4g m^2 (threshold %.4g)\nsurface mse: %.4g m^2 (threshold %.4g)\n", r.mse_m2,
               rp.max_mse_m2, r.surface_mse_m2, rp.max_surface_mse_m2);
   std::printf("inlier fraction: %.3f (minimum %.3f)\n", r.inlier_fraction, rp.min_inlier_fraction);
+  if (lp.search_radius_m > 0.0 || lp.yaw_hypotheses > 1)
+    std::printf("hypotheses: %d alignments from %zu starting positions\n", loc.hypotheses,
+                loc.positions);
   std::printf("recognised: %s (%s)\n", rec.recognised() ? "yes" : "no",
               perception::ToString(rec.status));
   return rec.recognised() ? 0 : 1;

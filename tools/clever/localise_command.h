@@ -24,7 +24,11 @@ struct LocaliseOptions {
   std::uint64_t seed = 1;             // of RANSAC
   std::string metric = "point-to-plane";
   int max_iterations = 60;
-  bool six_dof = false;  // default: upright (x, y, z, yaw), the object stands on the table
+  bool six_dof = false;          // default: upright (x, y, z, yaw), the object stands on the table
+  double search_radius_m = 0.0;  // > 0: ICP from each object cluster within this of the guess
+  int yaw_hypotheses = 1;        // headings per starting position
+  bool visible_only = false;     // align the model's side facing the scanner only
+  bool keep_height = false;      // the guess's height kept (x, y, yaw fitted)
 };
 
 /// Adds the subcommand with options of its own.

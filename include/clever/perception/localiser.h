@@ -32,8 +32,9 @@ struct LocaliserParams {
   double search_radius_m = 0.0;
   GridClusterParams clusters;
   /// ... and at each position this many headings spread evenly over a turn from the guess's
-  /// (1: the guess's only). The nearest position with a hypothesis that is recognised wins (the
-  /// best of its hypotheses by MSE); none recognised: the lowest MSE of all.
+  /// (1: the guess's only). The nearest position with a hypothesis that is recognised wins, the
+  /// one of its hypotheses with the lowest surface MSE (point-to-point without normals); none
+  /// recognised: the lowest of all.
   int yaw_hypotheses = 1;
   /// A model cut from one scan holds the object's side that faced that scanner. Turned, part of
   /// it faces away from this scan's scanner and cannot be matched. With this set, each hypothesis
@@ -48,12 +49,12 @@ struct LocaliserParams {
 };
 
 struct Localisation {
-  Recognition recognition;        ///< its icp.X_SM is the model frame's pose in the scan's frame
-  std::size_t points_near = 0;    ///< scan points in the cube
-  std::size_t points_scene = 0;   ///< ... after the table plane
+  Recognition recognition;       ///< its icp.X_SM is the model frame's pose in the scan's frame
+  std::size_t points_near = 0;   ///< scan points in the cube
+  std::size_t points_scene = 0;  ///< ... after the table plane
   bool table_removed = false;
-  int hypotheses = 0;             ///< ICP runs made
-  std::size_t positions = 0;      ///< starting positions tried (clusters, or the guess's)
+  int hypotheses = 0;         ///< ICP runs made
+  std::size_t positions = 0;  ///< starting positions tried (clusters, or the guess's)
   [[nodiscard]] bool recognised() const { return recognition.recognised(); }
   [[nodiscard]] const Transform& X_SO() const { return recognition.icp.X_SM; }
 };

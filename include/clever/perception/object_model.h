@@ -15,18 +15,18 @@
 namespace clever::perception {
 
 struct ObjectModelParams {
-  CropBox box;                      ///< in the scan's frame (X_FB identity: axes of that frame)
-  bool remove_plane = true;         ///< remove the table's level plane inside the box
+  CropBox box;                       ///< in the scan's frame (X_FB identity: axes of that frame)
+  bool remove_plane = true;          ///< remove the table's level plane inside the box
   double plane_threshold_m = 0.012;  ///< RANSAC inlier distance of the table plane
-  double voxel_m = 0.0;             ///< > 0: thin the model on a grid of this cell
-  std::uint64_t seed = 1;           ///< RANSAC's
+  double voxel_m = 0.0;              ///< > 0: thin the model on a grid of this cell
+  std::uint64_t seed = 1;            ///< RANSAC's
   /// clever::InputError naming the field.
   void Validate() const;
 };
 
 struct ObjectModel {
-  PointCloud model_O;            ///< the cut, in O, with normals
-  Transform X_FO;                ///< O in the scan's frame
+  PointCloud model_O;  ///< the cut, in O, with normals
+  Transform X_FO;      ///< O in the scan's frame
   std::size_t points_in_box = 0;
   std::size_t table_points = 0;  ///< removed as the table's plane
   bool table_removed = false;

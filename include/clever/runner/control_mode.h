@@ -9,7 +9,7 @@ enum class Mode : int {
   kHold = 0,      ///< the arm holds its posture; the platform follows `platform_script`
   kGuidance = 1,  ///< force-guided motion (equations 1-8) and the platform controller (10-14)
   kShunting = 2,  ///< guidance with intention (15) and the virtual preferred point (16)
-  // 3..9: skills (3 payload calibration)
+  // 3..9: skills (3 payload calibration, 4 teaching's scan, 5 replay)
 };
 
 /// The value of the trajectory's `mode` column.

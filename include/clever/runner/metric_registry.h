@@ -16,18 +16,18 @@ namespace clever::runner {
 
 /// When a run has a metric.
 enum class MetricPresence {
-  kAlways,         ///< every run
-  kLead,           ///< the scenario has a `lead` operator segment
-  kCalibration,    ///< `calibration.source: skill`, once the calibration solved
-  kRecalibration,  ///< a `recalibrate` event, once a recalibration solved
-  kRecalibrate,    ///< the scenario has a `recalibrate` event
-  kOnline,         ///< `calibration.online: true`, once the estimator started
-  kSideways,       ///< the scenario has a `sideways` operator segment
-  kGrasp,          ///< the scenario names a `grasp.object_body`
-  kHandover,       ///< `handover.enabled: true`
-  kTeach,          ///< `teach.enabled: true`
-  kReplay,         ///< `replay.enabled: true`
-  kReplayTruth,    ///< `replay.truth_body` named
+  kAlways,           ///< every run
+  kLead,             ///< the scenario has a `lead` operator segment
+  kCalibration,      ///< `calibration.source: skill`, once the calibration solved
+  kRecalibration,    ///< a `recalibrate` event, once a recalibration solved
+  kRecalibrate,      ///< the scenario has a `recalibrate` event
+  kOnline,           ///< `calibration.online: true`, once the estimator started
+  kSideways,         ///< the scenario has a `sideways` operator segment
+  kGrasp,            ///< the scenario names a `grasp.object_body`
+  kHandover,         ///< `handover.enabled: true`
+  kTeach,            ///< `teach.enabled: true`
+  kReplay,           ///< `replay.enabled: true`
+  kReplayTruth,      ///< `replay.truth_body` named
   kReplayContainer,  ///< `replay.container_body` named
 };
 

@@ -36,9 +36,8 @@ class ReplayCoordinator final : public Skill {
   void AddMetrics(std::map<std::string, double>& metrics) override;
 
   [[nodiscard]] const skills::Replay& replay() const { return replay_; }
-  /// scan.ply (the head scan in W, as the robot placed it by odometry) and localisation.yaml (the
-  /// model frame's pose found, the errors, the recognition) in `dir`; nothing when no scan was
-  /// taken.
+  /// localisation.yaml (the model frame's pose found in the scan, the recognition's errors) in
+  /// `dir`; nothing before a scan was localised. (The runner writes the scan itself.)
   void WriteOutputs(const std::string& dir) const;
   /// The truth the runner reads from the simulation for the metrics (see the file comment).
   [[nodiscard]] int truth_body() const { return truth_body_; }
@@ -53,14 +52,13 @@ class ReplayCoordinator final : public Skill {
 
  private:
   scenario::ReplaySettings rs_;
+  int truth_body_ = -1;
+  int container_body_ = -1;
+  std::optional<Transform> X_BO_;  ///< from the model's truth sidecar
   std::int64_t start_at_tick_ = 0;
   skills::Replay replay_;
   bool started_ = false;
   bool scan_taken_ = false;
-  perception::PointCloud scan_W_;
-  int truth_body_ = -1;
-  int container_body_ = -1;
-  std::optional<Transform> X_BO_;  ///< from the model's truth sidecar
   std::optional<Transform> X_WB_at_scan_;
   std::optional<Transform> X_WB_end_;
   std::optional<Transform> X_WC_end_;

@@ -38,6 +38,8 @@ inline std::int64_t TicksOf(double t_s, double dt_s) {
 struct HeadScan {
   perception::PointCloud cloud_P;
   Eigen::Vector3d viewpoint_P = Eigen::Vector3d::Zero();
+  Transform X_PL_first;  ///< the scanner in P at the first and the last line
+  Transform X_PL_last;
   double t_first_s = 0.0;
   double t_last_s = 0.0;
   std::size_t lines = 0;
@@ -51,7 +53,8 @@ class SkillHost {
   /// the laser takes its lines as the run goes on; when the last is taken the cloud reaches the
   /// skill named `skill` through OnHeadScan (before a control tick). One scan at a time: a second
   /// request while one runs fails the run.
-  virtual void RequestHeadScan(const std::string& skill, const scenario::HeadScanSettings& scan) = 0;
+  virtual void RequestHeadScan(const std::string& skill,
+                               const scenario::HeadScanSettings& scan) = 0;
   /// The payload model the controllers compensate the user wrench with, and the servos' load data.
   virtual void SetPayloadModel(const calibration::PayloadParams& payload) = 0;
   [[nodiscard]] virtual const calibration::PayloadParams& payload_model() const = 0;

@@ -10,8 +10,8 @@
 ///   3. from the first phase mark (teach.phases) to teach.end_s it records the tool's pose once per
 ///      control period (encoders and odometry through the arm's kinematic model, as the robot
 ///      knows it) with the jaws' command of the scenario's gripper events and the phase.
-/// At the end of the run WriteOutputs puts the taught motion (taught.yaml), the model (model.ply),
-/// the scan it was cut from (scan.ply, W) and, with teach.truth_body, the model frame's true pose in that body (model.truth.yaml, for the
+/// At the end of the run WriteOutputs puts the taught motion (taught.yaml), the model (model.ply)
+/// and, with teach.truth_body, the model frame's true pose in that body (model.truth.yaml, for the
 /// replay's localisation error only) into the run's directory.
 #include <cstdint>
 #include <optional>
@@ -46,8 +46,10 @@ class TeachCoordinator final : public Skill {
   [[nodiscard]] int truth_body() const { return truth_body_; }
   void SetTruthAtScan(const Transform& X_WB) { X_WB_at_scan_ = X_WB; }
 
-  /// taught.yaml, model.ply and (with a truth body) model.truth.yaml in `dir`, each written to a
-  /// temporary name first; clever::RunError when the motion is empty (nothing was taught).
+  /// Why the run taught nothing (no model scanned, no waypoint recorded), or "".
+  [[nodiscard]] std::string Problem() const;
+  /// taught.yaml, model.ply and (with a truth body) model.truth.yaml in `dir`, each written
+  /// atomically; clever::RunError when Problem() is not empty.
   void WriteOutputs(const std::string& dir, const std::string& scenario_file) const;
   [[nodiscard]] const skills::Teaching& teaching() const { return teaching_; }
 
@@ -70,7 +72,6 @@ class TeachCoordinator final : public Skill {
   ArmVector goal_ = ArmVector::Zero();
   double opening_cmd_m_ = 0.0;
   std::optional<perception::ObjectModel> model_;
-  perception::PointCloud scan_W_;
   std::optional<Transform> X_WB_at_scan_;
   std::string failure_;
   double scan_done_s_ = -1.0;

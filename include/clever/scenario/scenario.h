@@ -44,10 +44,10 @@ enum class SidewaysStrategy { kClassic, kShunting };
 /// A free body placed elsewhere than the keyframe has it: on the same support (its height and
 /// tilt kept), moved in x and y and turned about the vertical.
 struct ObjectPlacement {
-  std::string body;        ///< MJCF body with a free joint
-  double x_m = 0.0;        ///< its origin's x in W
-  double y_m = 0.0;        ///< ... and y
-  double yaw_deg = 0.0;    ///< its heading in W (the keyframe's tilt kept)
+  std::string body;      ///< MJCF body with a free joint
+  double x_m = 0.0;      ///< its origin's x in W
+  double y_m = 0.0;      ///< ... and y
+  double yaw_deg = 0.0;  ///< its heading in W (the keyframe's tilt kept)
 };
 
 struct InitialState {
@@ -314,8 +314,8 @@ struct CalibrationSettings {
 /// A 3D scan by the head inside a run (sim/head_sweep.h): the arm first moves out of the
 /// scanner's view, the tilt servo sweeps while the laser takes lines, the platform stands.
 struct HeadScanSettings {
-  double tilt_start_deg = 30.0;  ///< tilt of the first line (+ down)
-  double tilt_end_deg = 52.0;    ///< ... of the last
+  double tilt_start_deg = 28.0;  ///< tilt of the first line (+ down)
+  double tilt_end_deg = 45.0;    ///< ... of the last
   double tilt_step_deg = 0.1;    ///< between lines
   double resolution_deg = 0.25;  ///< of the laser's fan
   double field_of_view_deg = 100.0;
@@ -334,7 +334,7 @@ struct PhaseMark {
 /// cuts its model out of the scan, then records the tool's path while the operator leads it.
 struct TeachSettings {
   bool enabled = false;
-  double start_s = 0.5;      ///< the scan starts at the first control tick at or after this
+  double start_s = 0.5;              ///< the scan starts at the first control tick at or after this
   std::string object_frame = "cup";  ///< the name the taught motion gives the object's frame
   /// The crop box around the object in W: [xmin, ymin, zmin, xmax, ymax, zmax]; zmin on the table
   /// top puts the model's frame on the table under the object.
@@ -356,18 +356,27 @@ struct ReplaySettings {
   double start_s = 0.5;
   std::string taught_file;  ///< relative to the scenario file
   std::string model_file;   ///< the object model (PLY or PCD, frame O), relative to the scenario
-  /// Where the robot expects the model frame in W: [x, y, z, yaw_deg].
+  /// Where the robot expects the model frame in W: [x, y, z, yaw_deg] ...
   std::vector<double> guess;
+  /// ... or, with a body named here, a hint of where that object stands (as a world model or a
+  /// worker pointing at it would give): its true model frame at the start (truth sidecar) moved by
+  /// guess_offset [dx_m, dy_m, dyaw_deg]; `guess` gives the height (its z) only.
+  std::string guess_body;
+  std::vector<double> guess_offset;
   HeadScanSettings scan;
   double roi_half_size_m = 0.25;
   double search_radius_m = 0.15;  ///< ICP started at the objects within this of the guess
   int yaw_hypotheses = 12;        ///< ... each with this many headings (perception/localiser.h)
   bool visible_only = true;       ///< align the model's side that faces the scanner only
   bool keep_height = true;        ///< the model frame's height is the guess's (x, y, yaw fitted)
-  double max_mse_m2 = 3e-5;           ///< recognition (perception/recognition.h)
+  double max_mse_m2 = 3e-5;       ///< recognition (perception/recognition.h)
   double max_surface_mse_m2 = 9e-6;
   double min_inlier_fraction = 0.5;
   double joint_speed_radps = 0.4;  ///< of the move to the motion's first waypoint
+  /// The platform drives along its heading to bring the object where it was taught relative to
+  /// the arm (skills/replay.h), at most platform_speed_mps.
+  bool move_platform = true;
+  double platform_speed_mps = 0.15;
   /// The motion's clock advances only when the IK came within this of the path (skills/replay.h),
   /// waiting at most max_wait_s at a time.
   double max_tracking_error_m = 0.002;

@@ -651,18 +651,22 @@ void VisitFields(V& v, ReplaySettings& s) {
   v.Field("start_s", s.start_s, "s", "the scan starts at the first control tick at or after this",
           NonNegative());
   v.Field("taught_file", s.taught_file, "", "taught-motion file, relative to the scenario");
-  v.Field("model_file", s.model_file, "", "object model cloud (.ply, .pcd), relative to the scenario");
+  v.Field("model_file", s.model_file, "",
+          "object model cloud (.ply, .pcd), relative to the scenario");
   v.Field("guess", s.guess, "", "expected model frame in W: [x_m, y_m, z_m, yaw_deg]",
           Range(-1000, 1000));
+  v.Field("guess_body", s.guess_body, "",
+          "a hint instead: this body's true model frame at the start moved by guess_offset");
+  v.Field("guess_offset", s.guess_offset, "", "the hint's error: [dx_m, dy_m, dyaw_deg]",
+          Range(-360, 360));
   v.Field("scan", s.scan, "", "the head scan the object is found in");
-  v.Field("roi_half_size_m", s.roi_half_size_m, "m", "half side of the scan cube kept about the guess",
-          Range(0.02, 5));
+  v.Field("roi_half_size_m", s.roi_half_size_m, "m",
+          "half side of the scan cube kept about the guess", Range(0.02, 5));
   v.Field("search_radius_m", s.search_radius_m, "m",
           "ICP starts at each object (foreground cluster) within this of the guess in x, y; 0: at "
           "the guess only",
           Range(0, 5));
-  v.Field("yaw_hypotheses", s.yaw_hypotheses, "", "... with this many headings each",
-          Range(1, 72));
+  v.Field("yaw_hypotheses", s.yaw_hypotheses, "", "... with this many headings each", Range(1, 72));
   v.Field("visible_only", s.visible_only, "",
           "align only the model points facing the scanner (perception/localiser.h)");
   v.Field("keep_height", s.keep_height, "",
@@ -675,6 +679,10 @@ void VisitFields(V& v, ReplaySettings& s) {
           Range(0, 1));
   v.Field("joint_speed_radps", s.joint_speed_radps, "rad/s",
           "speed of the move to the motion's first waypoint", Range(0.01, 1));
+  v.Field("move_platform", s.move_platform, "",
+          "drive along the heading to bring the object where it was taught relative to the arm");
+  v.Field("platform_speed_mps", s.platform_speed_mps, "m/s", "the platform's speed, at most",
+          Range(0.01, 1));
   v.Field("max_tracking_error_m", s.max_tracking_error_m, "m",
           "the motion's clock advances only when the IK comes within this of the path",
           Range(0.0001, 0.1));
@@ -683,7 +691,8 @@ void VisitFields(V& v, ReplaySettings& s) {
   v.Field("truth_body", s.truth_body, "", "the object's MJCF body (localisation error metrics)");
   v.Field("container_body", s.container_body, "", "the container's MJCF body (metrics)");
   v.Field("container_inside_m", s.container_inside_m, "m",
-          "the container's inside in its frame: [half x, half y, wall height] (its origin on the floor)",
+          "the container's inside in its frame: [half x, half y, wall height] (its origin on the "
+          "floor)",
           Range(0.001, 10));
 }
 

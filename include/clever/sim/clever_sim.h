@@ -7,6 +7,7 @@
 /// S the F/T sensor site `ft_site`; TCP the site `tcp`.
 #include <Eigen/Core>
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -118,6 +119,8 @@ class CleverSim {
   [[nodiscard]] Transform BodyComPose_W(int body) const;
   /// The body frame's pose in W (xpos, xmat) of the current instant.
   [[nodiscard]] Transform BodyPose_W(int body) const;
+  /// The poses of every named body with a free joint (the objects of the scene), by name.
+  [[nodiscard]] std::map<std::string, Transform> FreeBodyPoses_W() const;
   void BodyComVelocity_W(int body, Eigen::Vector3d* linear_W_mps,
                          Eigen::Vector3d* angular_W_radps) const;
   [[nodiscard]] DistalMassTruth DistalMass(const std::string& payload_body = "") const;

@@ -15,9 +15,14 @@
 ///                 at most joint_speed_radps; the motion's clock advances only when the IK came
 ///                 within max_tracking_error_m of that point, else it waits (where the path jumps
 ///                 between the object's frame and W); waiting longer than max_wait_s, or a point
-///                 out of reach: failed, unreachable. The jaw command whenever a waypoint changes it
+///                 out of reach: failed, unreachable. The jaw command whenever a waypoint changes
+///                 it
+///   driving       (move_platform) before a part of the motion in another frame, the platform
+///                 drives straight to where that part needs it (the object's part: the object at
+///                 its taught distance from the arm's first joint; W's: back to the start), the arm
+///                 held, the motion's clock waiting
 ///   done          the motion's end held; failed: the arm held where it is, jaws as they were
-/// The platform stands (it is the caller's); the tool poses are taken in P through the odometry.
+/// The tool poses are taken in P through the odometry.
 #include <Eigen/Core>
 #include <optional>
 #include <string>
@@ -33,7 +38,16 @@ namespace clever::skills {
 
 using ReplayArm = Eigen::Matrix<double, 7, 1>;
 
-enum class ReplayPhase { kIdle, kToScanPose, kScanning, kToStart, kFollowing, kDone, kFailed };
+enum class ReplayPhase {
+  kIdle,
+  kToScanPose,
+  kScanning,
+  kToStart,
+  kFollowing,
+  kDone,
+  kFailed,
+  kDriving,
+};
 enum class ReplayFailure { kNone, kNotRecognised, kUnreachable, kNoScan };
 
 const char* ToString(ReplayPhase phase);
@@ -53,6 +67,16 @@ struct ReplayParams {
   std::string object_frame = "cup";
   Transform X_WO_guess;
   perception::LocaliserParams localiser;
+  /// Out of the arm's reach from where it stands: the platform drives straight along its heading
+  /// (before the object's part of the motion) so that the object comes to the distance from the
+  /// arm's first joint at which it was taught, and back to where it stood for the W part. Needs
+  /// the motion's taught poses (TaughtMotion::taught_frame_poses, taught_platform_pose).
+  bool move_platform = false;
+  double platform_speed_mps = 0.15;     ///< at most
+  double platform_gain_per_s = 1.0;     ///< speed per metre to go
+  double platform_tolerance_m = 0.003;  ///< there when this close
+  double min_drive_m = -0.15;           ///< the drive's bounds along the heading
+  double max_drive_m = 0.5;
   /// clever::InputError naming the field.
   void Validate() const;
 };
@@ -61,15 +85,16 @@ class Replay {
  public:
   struct Input {
     double t_s = 0.0;
-    ReplayArm q = ReplayArm::Zero();          ///< encoders
+    ReplayArm q = ReplayArm::Zero();            ///< encoders
     ReplayArm q_goal_prev = ReplayArm::Zero();  ///< the bridge's goal
-    Pose2 p_W;                                ///< odometry
+    Pose2 p_W;                                  ///< odometry
   };
   struct Output {
     ReplayArm q_goal = ReplayArm::Zero();
     double gripper_command_m = -1.0;  ///< < 0: no new command
     bool request_scan = false;        ///< take a head scan now and hand it to OnScan
     double tracking_error_m = 0.0;    ///< the IK's position residual this period (following)
+    double v_lin_mps = 0.0;           ///< the platform's speed along its heading
   };
 
   /// `chain` is the arm in P; `model_O` the object's model cloud. clever::InputError for bad
@@ -102,6 +127,8 @@ class Replay {
   [[nodiscard]] double follow_start_s() const { return follow_start_s_; }
   [[nodiscard]] double done_s() const { return done_s_; }
   [[nodiscard]] const TaughtMotion& motion() const { return motion_; }
+  /// The drive along the heading for the object's part of the motion (0 without one).
+  [[nodiscard]] double object_drive_m() const { return object_drive_m_; }
 
   /// X_WP of an odometry pose (the platform on the floor).
   static Transform PlatformPose(const Pose2& p_W);
@@ -133,6 +160,11 @@ class Replay {
   double max_tracking_error_m_ = 0.0;
   double wait_s_ = 0.0;
   double waited_s_ = 0.0;
+  // The platform: where it stood at the start, the drive for the object's frames.
+  Pose2 p_start_W_;
+  bool p_start_known_ = false;
+  double object_drive_m_ = 0.0;
+  [[nodiscard]] double DriveFor(double t_s) const;  ///< along the heading, for the frame at t_s
 };
 
 }  // namespace clever::skills

@@ -8,6 +8,7 @@
 /// W stay where they were. MuJoCo-free; the teaching and replay skills record and read it.
 #include <Eigen/Core>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,15 @@ class TaughtMotion {
   /// uses that `X_WF_now` lacks.
   [[nodiscard]] std::vector<WorldWaypoint> InWorld(const FramePoses& X_WF_now) const;
 
+  /// Where the frames and the platform stood when the motion was taught (optional: a replay that
+  /// moves the platform brings each object to where it stood relative to the platform then).
+  void SetTaughtFramePose(const std::string& frame, const Transform& X_WF);
+  void SetTaughtPlatformPose(const Pose2& p_W);
+  [[nodiscard]] const FramePoses& taught_frame_poses() const { return taught_frames_; }
+  [[nodiscard]] const std::optional<Pose2>& taught_platform_pose() const {
+    return taught_platform_;
+  }
+
   /// The TCP pose at t_s (clamped to the motion's span) for the frames' poses now: between two
   /// waypoints, both placed in W, the position linearly and the orientation by slerp; the gripper
   /// opening is the earlier waypoint's (a command holds until the next).
@@ -68,6 +78,8 @@ class TaughtMotion {
   [[nodiscard]] Transform PlaceInWorld(const TaughtWaypoint& w, const FramePoses& X_WF_now) const;
 
   std::vector<TaughtWaypoint> waypoints_;
+  FramePoses taught_frames_;
+  std::optional<Pose2> taught_platform_;
 };
 
 }  // namespace clever::skills

@@ -27,12 +27,15 @@ class Teaching {
   /// before the first Record of an object phase.
   void SetObjectPose(const Transform& X_WO);
   [[nodiscard]] bool has_object_pose() const { return has_object_; }
+  /// The platform's pose (odometry) while teaching, kept in the motion.
+  void SetPlatformPose(const Pose2& p_W);
   [[nodiscard]] const Transform& X_WO() const { return X_WO_; }
 
   /// One waypoint: the tool at X_WT, `t_s` after the recording began, the jaws commanded to
   /// `gripper_opening_m`, in `phase`. clever::InputError for an object phase before
   /// SetObjectPose, or what TaughtMotion::Append refuses.
-  void Record(double t_s, const Transform& X_WT, double gripper_opening_m, const std::string& phase);
+  void Record(double t_s, const Transform& X_WT, double gripper_opening_m,
+              const std::string& phase);
 
   [[nodiscard]] bool IsObjectPhase(const std::string& phase) const;
   [[nodiscard]] const TaughtMotion& motion() const { return motion_; }
