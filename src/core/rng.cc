@@ -21,7 +21,7 @@ Rng::Rng(std::uint64_t seed, const std::string& stream) {
 }
 
 // Box-Muller on our own uniform draws: std::normal_distribution differs between standard libraries.
-double Rng::Normal(double mean, double stddev) {
+double Rng::NormalBoxMuller(double mean, double stddev) {
   if (stddev == 0.0) return mean;
   constexpr double kTwoPi = 6.283185307179586;
   double u1 = Uniform(0.0, 1.0);

@@ -126,7 +126,9 @@ PointCloud ScanView(const PointCloud& surface, const Eigen::Vector3d& p_scanner,
     const Eigen::Vector3d ray = surface.points()[i] - p_scanner;
     if (surface.normals()[i].dot(ray) >= 0.0) continue;  // facing away
     const double range = ray.norm();
-    out.push_back(p_scanner + (range + rng.Normal(0.0, range_sigma_m)) * (ray / range));
+    // Box-Muller's numbers, as the perception tests and figures were made with
+    // (Rng::NormalBoxMuller).
+    out.push_back(p_scanner + (range + rng.NormalBoxMuller(0.0, range_sigma_m)) * (ray / range));
   }
   return PointCloud(surface.frame(), std::move(out));
 }

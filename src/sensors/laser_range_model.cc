@@ -72,7 +72,8 @@ LaserRangeModel::LaserRangeModel(const Params& params, Rng rng) : params_(params
 RangeReading LaserRangeModel::Measure(double true_range_m) {
   // Drawn for every beam, in this order, whatever the beam hits.
   const double u_dropout = rng_.Uniform(0.0, 1.0);
-  const double noise_m = rng_.Normal(0.0, params_.range_sigma_m);
+  // Box-Muller's numbers, as the scan tests and figures were made with (Rng::NormalBoxMuller).
+  const double noise_m = rng_.NormalBoxMuller(0.0, params_.range_sigma_m);
 
   if (!(true_range_m >= 0.0) || true_range_m > params_.max_range_m)
     return {std::numeric_limits<double>::infinity(), RangeStatus::kNoReturn};

@@ -1,5 +1,6 @@
 #include "clever/sim/stability_monitor.h"
 
+#include <Eigen/Core>
 #include <cmath>
 #include <sstream>
 
@@ -28,6 +29,16 @@ const char* WarningName(int i) {
       return "unknown warning";
   }
 }
+
+bool AllFinite(const mjtNum* v, int n) {
+  return Eigen::Map<const Eigen::Matrix<mjtNum, Eigen::Dynamic, 1>>(v, n).allFinite();
+}
+
+int FirstNonFinite(const mjtNum* v, int n) {
+  int i = 0;
+  while (i < n && std::isfinite(v[i])) ++i;
+  return i;
+}
 }  // namespace
 
 StabilityMonitor::StabilityMonitor(const mjModel* m, StabilityParams params)
@@ -52,17 +63,14 @@ const StabilityStatus& StabilityMonitor::Check(const mjData* d, double t_s) {
       return status_;
     }
   }
-  for (int i = 0; i < m_->nq; ++i) {
-    if (!std::isfinite(d->qpos[i])) {
-      Fail("NaN/Inf in qpos[" + std::to_string(i) + "]");
-      return status_;
-    }
+  // One vectorised pass over each vector; the element is looked for only when one is bad.
+  if (!AllFinite(d->qpos, m_->nq)) {
+    Fail("NaN/Inf in qpos[" + std::to_string(FirstNonFinite(d->qpos, m_->nq)) + "]");
+    return status_;
   }
-  for (int i = 0; i < m_->nv; ++i) {
-    if (!std::isfinite(d->qvel[i])) {
-      Fail("NaN/Inf in qvel[" + std::to_string(i) + "]");
-      return status_;
-    }
+  if (!AllFinite(d->qvel, m_->nv)) {
+    Fail("NaN/Inf in qvel[" + std::to_string(FirstNonFinite(d->qvel, m_->nv)) + "]");
+    return status_;
   }
   for (int c = 0; c < d->ncon; ++c) {
     if (d->contact[c].dist < -params_.max_penetration_m) {

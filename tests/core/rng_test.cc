@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "clever/core/types.h"
 
 namespace clever {
@@ -29,6 +31,28 @@ TEST(Rng, NormalHasTheRequestedMomentsOverManyDraws) {
   const double mean = sum / n, var = sum2 / n - mean * mean;
   // Standard error of the mean is 2/sqrt(n) = 0.0045; allow about 5 of them.
   EXPECT_NEAR(mean, 1.0, 0.025);
+  EXPECT_NEAR(std::sqrt(var), 2.0, 0.02);
+}
+
+TEST(Rng, BoxMullerGivesTheNumbersNormalGaveBeforeTheZiggurat) {
+  // Pinned from the Box-Muller Normal() of main 1f0e0d1: the scan simulations keep these numbers.
+  Rng r(42, "ft_noise");
+  EXPECT_EQ(r.NormalBoxMuller(0.0, 1.0), 0.78948445147521817);
+  EXPECT_EQ(r.NormalBoxMuller(0.0, 1.0), -1.3148329119824431);
+  EXPECT_EQ(r.NormalBoxMuller(0.0, 1.0), 1.5535792960117336);
+}
+
+TEST(Rng, BoxMullerHasTheRequestedMomentsOverManyDraws) {
+  Rng r(7, "moments");
+  double sum = 0, sum2 = 0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const double x = r.NormalBoxMuller(1.0, 2.0);
+    sum += x;
+    sum2 += x * x;
+  }
+  const double mean = sum / n, var = sum2 / n - mean * mean;
+  EXPECT_NEAR(mean, 1.0, 0.025);  // as for Normal above
   EXPECT_NEAR(std::sqrt(var), 2.0, 0.02);
 }
 
