@@ -21,11 +21,11 @@ void Tremor::Params::Validate(double dt_s) const {
 Tremor::Tremor(const Params& params, double dt_s, Rng rng) : params_(params), rng_(rng) {
   params_.Validate(dt_s);
   a_ = std::exp(-2.0 * kPi * params_.bandwidth_hz * dt_s);
+  innovation_gain_ = std::sqrt(1.0 - a_ * a_);
 }
 
 Wrench Tremor::Step() {
-  const double gain =
-      started_ ? std::sqrt(1.0 - a_ * a_) : 1.0;  // first draw: stationary N(0, sigma^2)
+  const double gain = started_ ? innovation_gain_ : 1.0;  // first draw: stationary N(0, sigma^2)
   const double keep = started_ ? a_ : 0.0;
   for (int i = 0; i < 6; ++i) {
     const double sigma = i < 3 ? params_.force_std_N : params_.torque_std_Nm;

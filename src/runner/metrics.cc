@@ -11,6 +11,8 @@ namespace clever::runner {
 MetricsAccumulator::MetricsAccumulator(const scenario::Scenario&, const sim::CleverSim& sim,
                                        const Pose2& base_start_W)
     : base_start_W_(sim.BaseTruePose_W()),
+      base_start_cos_(std::cos(base_start_W_.phi_rad)),
+      base_start_sin_(std::sin(base_start_W_.phi_rad)),
       tcp_start_W_(sim.X_WTcp().p),
       tcp_start_yaw_rad_(ToolYaw_rad(sim.X_WTcp().R)),
       tcp_prev_W_(tcp_start_W_),
@@ -56,7 +58,7 @@ void MetricsAccumulator::OnStep(const sim::CleverSim& sim, const Pose2& odometry
   const Eigen::Vector2d b(truth.x_m, truth.y_m);
   base_path_m_ += (b - base_prev_W_).norm();
   base_prev_W_ = b;
-  const double c = std::cos(base_start_W_.phi_rad), s = std::sin(base_start_W_.phi_rad);
+  const double c = base_start_cos_, s = base_start_sin_;
   max_abs_forward_m_ = std::max(max_abs_forward_m_, std::abs(c * (truth.x_m - base_start_W_.x_m) +
                                                              s * (truth.y_m - base_start_W_.y_m)));
   max_abs_yaw_change_rad_ =

@@ -125,9 +125,9 @@ MobileManipulator::FtSample MobileManipulator::MakeFtSample(const Pose2& p_W,
                                                             const Wrench& ft_S) const {
   // The arm's kinematics relative to the platform (what joint encoders give), and the platform's
   // heading from odometry: the controllers never see ground truth.
-  const Transform X_WB = sim_.X_WBase();
-  const Transform X_PS = X_WB.inverse() * sim_.X_WS();
-  const Transform X_PT = X_WB.inverse() * sim_.X_WTcp();
+  const Transform X_BW = sim_.X_WBase().inverse();
+  const Transform X_PS = X_BW * sim_.X_WS();
+  const Transform X_PT = X_BW * sim_.X_WTcp();
   const Transform X_WP = PlatformTransform(p_W);
   FtSample sample;
   sample.ft_S = ft_S;

@@ -56,6 +56,15 @@ TEST(Rng, BoxMullerHasTheRequestedMomentsOverManyDraws) {
   EXPECT_NEAR(std::sqrt(var), 2.0, 0.02);
 }
 
+TEST(WrapAngle, LeavesAnAngleInRangeAsItIsAndWrapsOthersAsTheRemainderDoes) {
+  // The fast path for angles in (-pi, pi] must give what std::remainder gives, bit for bit.
+  for (const double a : {0.0, -0.0, 1e-300, 1.0, -1.0, 3.0, -3.0, kPi, std::nextafter(-kPi, 0.0)})
+    EXPECT_EQ(WrapAngle(a), std::remainder(a, 2.0 * kPi)) << a;
+  EXPECT_EQ(WrapAngle(-kPi), kPi);
+  EXPECT_EQ(WrapAngle(7.0), std::remainder(7.0, 2.0 * kPi));
+  EXPECT_TRUE(std::isnan(WrapAngle(std::nan(""))));
+}
+
 TEST(WrapAngle, MapsIntoMinusPiToPi) {
   EXPECT_NEAR(WrapAngle(3 * kPi / 2), -kPi / 2, 1e-12);
   EXPECT_NEAR(WrapAngle(-3 * kPi / 2), kPi / 2, 1e-12);

@@ -36,6 +36,9 @@ constexpr double kGravity_mps2 = 9.81;
 
 /// Wraps an angle to (-pi, pi].
 inline double WrapAngle(double a_rad) {
+  // An angle already in range is its own remainder (exact: the quotient rounds to 0, a tie at pi
+  // to the even 0), so it is returned as it is, without the costly remainder call.
+  if (a_rad > -kPi && a_rad <= kPi) return a_rad;
   double w = std::remainder(a_rad, 2.0 * kPi);
   if (w <= -kPi) w += 2.0 * kPi;
   return w;

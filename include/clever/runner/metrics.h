@@ -42,6 +42,8 @@ class MetricsAccumulator {
   void OnArmTorques(const sim::CleverSim& sim);
 
   Pose2 base_start_W_;
+  double base_start_cos_ = 1.0;  ///< cos and sin of its heading (OnStep's forward distance)
+  double base_start_sin_ = 0.0;
   Eigen::Vector3d tcp_start_W_;
   double tcp_start_yaw_rad_ = 0.0;
   Eigen::Vector3d tcp_prev_W_;
