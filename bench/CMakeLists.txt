@@ -22,14 +22,17 @@ target_compile_definitions(sim_speed_bench PRIVATE CLEVER_EXE="$<TARGET_FILE:cle
                                                    CLEVER_STEP_TIMER="$<TARGET_FILE:clever_mj_step_timer>")
 
 # The coarse CI guard of issue 19: two scenarios run for 10 s each (best of 3, about 4 s in all) must
-# spend at least 85 % of their stepping time inside MuJoCo's step. Measured on the loaded 2-core
-# machine (docs/performance.md): 0.894 (bench_60s) and 0.955 (grasp_lift_place_release) with the
-# split step, 0.836 and 0.901 with the old mj_step + mj_kinematics loop, which fails it. A ratio of
-# two times in one process, so a busy machine slows both alike. Labels bench and slow: the sanitizer
-# stage builds no benches (CLEVER_BUILD_BENCH=OFF) and its ctest -LE "slow|..." would leave it out.
+# spend at least 92 % of their stepping time inside MuJoCo's step. Measured on the loaded 2-core
+# machine with the shim that leaves mj_loadXML's own step out (docs/performance.md): 0.954
+# (bench_60s) and 0.983 (grasp_lift_place_release) on branch speed3, 0.935 and 0.984 on main
+# 1f0e0d1. A regression the size of the old extra mj_kinematics + mj_camlight pass (about 7 % of a
+# step, ../shared/MUJOCO_NOTES.md) would bring bench_60s near 0.89 (estimated, not measured) and
+# fail it. A ratio of two times in one process, so a busy machine slows both alike. Labels bench and
+# slow: the sanitizer stage builds no benches (CLEVER_BUILD_BENCH=OFF) and its ctest -LE "slow|..."
+# would leave it out.
 if(CLEVER_BUILD_TESTS)
   add_test(NAME bench.share_inside_mujoco_step
-           COMMAND sim_speed_bench --repeats 3 --no-bare --min-share 0.85 --set duration_s=10
+           COMMAND sim_speed_bench --repeats 3 --no-bare --min-share 0.92 --set duration_s=10
                    ${PROJECT_SOURCE_DIR}/scenarios/bench_60s.yaml
                    ${PROJECT_SOURCE_DIR}/scenarios/grasp_lift_place_release.yaml)
   set_tests_properties(bench.share_inside_mujoco_step PROPERTIES LABELS "bench;slow" TIMEOUT 120)
