@@ -82,13 +82,12 @@ __attribute__((destructor)) void Report() {
   const char* path = std::getenv("CLEVER_STEP_TIMER_OUT");
   std::FILE* out = path != nullptr ? std::fopen(path, "a") : stderr;
   if (out == nullptr) out = stderr;
-  std::fprintf(out,
-               "mj_step_timer steps=%ld step1=%ld step2=%ld inside_s=%.6f window_s=%.6f "
-               "load_steps=%ld\n",
-               totals.steps, totals.step1, totals.step2,
-               static_cast<double>(totals.inside_ns) * 1e-9,
-               static_cast<double>(totals.last_end_ns - totals.first_start_ns) * 1e-9,
-               totals.load_steps);
+  std::fprintf(
+      out,
+      "mj_step_timer steps=%ld step1=%ld step2=%ld inside_s=%.6f window_s=%.6f "
+      "load_steps=%ld\n",
+      totals.steps, totals.step1, totals.step2, static_cast<double>(totals.inside_ns) * 1e-9,
+      static_cast<double>(totals.last_end_ns - totals.first_start_ns) * 1e-9, totals.load_steps);
   if (out != stderr) std::fclose(out);
 }
 

@@ -23,7 +23,7 @@ class Rng {
   /// The normal numbers of the Box-Muller transform (one log, sqrt and cos and two uniform draws
   /// each), which Normal() gave before the ziggurat: kept for the scan simulations
   /// (sensors::LaserRangeModel, perception's synthetic scans), whose tests and documented
-  /// accuracies are of those numbers (docs/performance.md, "The normal generator"). Per-tick
+  /// accuracies are of those numbers (docs/performance.md, "What changed"). Per-tick
   /// noise uses Normal().
   double NormalBoxMuller(double mean, double stddev);
   double Uniform(double lo, double hi);

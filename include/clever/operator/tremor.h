@@ -31,7 +31,7 @@ class Tremor {
  private:
   Params params_;
   Rng rng_;
-  double a_ = 0.0;  // pole
+  double a_ = 0.0;                // pole
   double innovation_gain_ = 0.0;  // sqrt(1 - a^2): keeps the variance stationary
   bool started_ = false;
   Eigen::Matrix<double, 6, 1> y_ = Eigen::Matrix<double, 6, 1>::Zero();
