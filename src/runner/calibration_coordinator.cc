@@ -134,7 +134,11 @@ SkillStatus CalibrationCoordinator::BeginPeriod(const ControlInput& in, SkillHos
   if (!claim.has_arm) {
     if (cs.online && !online_ && cs.source != scenario::CalibrationSource::kSkill)
       online_.emplace(online_params_, host.payload_model());
-    if (online_) host.SetPayloadModel(online_->Estimate());
+    if (online_) {
+      const calibration::PayloadParams e = online_->Estimate();
+      host.SetPayloadModel(e);
+      online_mass_set_kg_ = e.mass_kg;
+    }
   }
   return SkillStatus::Ok();
 }
@@ -240,6 +244,7 @@ void CalibrationCoordinator::AddMetrics(std::map<std::string, double>& m) {
                          (re_.ran ? re_.payload_carried : (!full_.ran || full_.payload_carried));
     const sim::DistalMassTruth truth = sim_.DistalMass(carried ? s_.calibration.payload_body : "");
     m["online_payload_mass_kg"] = e.mass_kg;
+    m["online_payload_mass_set_kg"] = online_mass_set_kg_;
     m["online_payload_mass_error_kg"] = std::abs(e.mass_kg - truth.mass_kg);
     m["online_payload_com_error_m"] = (e.com_S_m - truth.com_S_m).norm();
     m["online_payload_updates"] = static_cast<double>(online_->state().updates);

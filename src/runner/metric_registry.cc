@@ -232,6 +232,10 @@ const Entry kAfter[] = {
     {"recalibrations", "count", "mass-only recalibrations that succeeded", P::kRecalibrate},
     {"online_payload_mass_kg", "kg", "the on-line estimator's mass estimate at the end",
      P::kOnline},
+    {"online_payload_mass_set_kg", "kg",
+     "the on-line estimate's mass last handed to the controllers (at the last control tick; -1: "
+     "none)",
+     P::kOnline},
     {"online_payload_mass_error_kg", "kg",
      "|its mass - the true mass at the end| (payload counted as by the last calibration)",
      P::kOnline},

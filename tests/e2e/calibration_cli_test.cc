@@ -52,11 +52,12 @@ void ExpectWithinIssueLimits(const nlohmann::json& m, double true_mass_kg) {
   EXPECT_LT(m["calibration_condition_force"].get<double>(), 30.0);
   EXPECT_LT(m["calibration_condition_torque"].get<double>(), 30.0);
   EXPECT_LT(m["user_max_force_no_contact_N"].get<double>(), 1.0);
-  // The controllers compensate with the estimate (refined on-line when enabled), not the truth.
-  // (The on-line estimate moves on after the last control tick that set the model.)
+  // The controllers compensate with the estimate (refined on-line when enabled), not the truth:
+  // the model is the on-line estimate the last control tick handed over (the estimate itself
+  // moves on after that tick, by up to about a gram, depending on the noise).
   if (m.contains("online_payload_mass_kg")) {
-    EXPECT_NEAR(m["payload_model_mass_kg"].get<double>(), m["online_payload_mass_kg"].get<double>(),
-                1e-3);
+    EXPECT_EQ(m["payload_model_mass_kg"].get<double>(),
+              m["online_payload_mass_set_kg"].get<double>());
   } else {
     EXPECT_EQ(m["payload_model_mass_kg"].get<double>(), m["calibration_mass_kg"].get<double>());
   }

@@ -64,6 +64,7 @@ class CalibrationCoordinator final : public Skill {
   std::int64_t wdot_ticks_ = 1;  ///< the angular acceleration is a difference over this many ticks
   std::vector<Eigen::Vector3d> w_history_;
   long online_too_fast_samples_ = 0;  ///< samples refused: motion too fast for a static model
+  double online_mass_set_kg_ = -1.0;  ///< the estimate last handed to the controllers (-1: none)
   long online_contact_samples_ = 0;   ///< samples refused: an unscripted contact was detected
   Record full_, re_;
   long recalibrations_ = 0;
