@@ -224,7 +224,7 @@ Scenario LoadScenarioNode(YAML::Node root, const std::string& path, const fs::pa
   if (s.replay.enabled) {
     auto resolve = [&](const std::string& file, const std::string& key) {
       const fs::path f(file);
-      const std::string resolved =
+      std::string resolved =
           f.is_absolute() ? f.string() : (base_dir / f).lexically_normal().string();
       if (!fs::is_regular_file(resolved))
         reader.Fail(NodeAt(root, key), key, "file '" + resolved + "' does not exist");

@@ -19,7 +19,7 @@ const sensors::HeadSweepPlan& CheckPlan(const mjModel* m, const sensors::HeadSwe
 
 }  // namespace
 
-HeadSweepRecorder::HeadSweepRecorder(const CleverSim& sim, sensors::HeadSweepPlan plan,
+HeadSweepRecorder::HeadSweepRecorder(const CleverSim& sim, const sensors::HeadSweepPlan& plan,
                                      const sensors::LaserRangeModel::Params& scanner,
                                      std::uint64_t seed)
     : plan_(CheckPlan(sim.model(), plan)),

@@ -78,9 +78,10 @@ TEST_F(TeachReplayCli, WhichCupIsFoundDependsOnTheGuessAndTheWorkpieceIsRejected
     const auto& p = info["X_W_objects"][cup]["p_m"];
     const double x = p[0], y = p[1];
     // A guess 3 cm off toward the robot: the cup it points at is found, none of the others.
-    const std::string guess = std::to_string(x - 0.03) + "," + std::to_string(y) + ",0.755,0";
-    const auto r = RunClever("localise " + Source("scenarios/taught/cup.ply") + " " + scan +
-                             " --guess " + guess + options);
+    std::string args = "localise " + Source("scenarios/taught/cup.ply");
+    args += " " + scan + " --guess " + std::to_string(x - 0.03) + "," + std::to_string(y);
+    args += ",0.755,0" + options;
+    const auto r = RunClever(args);
     EXPECT_EQ(r.exit_code, 0) << cup << ":\n" << r.output;
     // The model frame stands on the table under the cup's axis (the truth sidecar: 7 um off it).
     EXPECT_LT((Found(r.output) - Eigen::Vector2d(x, y)).norm(), 0.005) << cup << ":\n" << r.output;

@@ -228,6 +228,7 @@ std::vector<ProbeRun> ProbeRuns() {
       {kSource + "/scenarios/calibration.yaml",
        {"duration_s=25", "calibration.settle_s=0.1", "calibration.average_s=0.1",
         "calibration.online=true", "events=[{at_s: 0.5, action: recalibrate}]",
+        // NOLINTNEXTLINE(bugprone-suspicious-missing-comma): one --set value over two lines
         "operator.segments=[{start_s: 23.5, duration_s: 1.5, shape: lead, frame: world, "
         "waypoints: [[0.7, 0.0, 0.9, 0.0]]}]",
         "expect=[]"}},

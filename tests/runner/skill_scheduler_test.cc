@@ -13,7 +13,7 @@ using ::testing::HasSubstr;
 class FakeHost final : public SkillHost {
  public:
   void SetPayloadModel(const calibration::PayloadParams& p) override { set.push_back(p.mass_kg); }
-  const calibration::PayloadParams& payload_model() const override { return payload; }
+  [[nodiscard]] const calibration::PayloadParams& payload_model() const override { return payload; }
   void RequestHeadScan(const std::string& skill, const scenario::HeadScanSettings&) override {
     scans.push_back(skill);
   }
@@ -27,7 +27,7 @@ class FakeSkill final : public Skill {
  public:
   FakeSkill(std::string name, std::int64_t from, std::int64_t to, std::vector<std::string>* log)
       : name_(std::move(name)), from_(from), to_(to), log_(log) {}
-  const char* name() const override { return name_.c_str(); }
+  [[nodiscard]] const char* name() const override { return name_.c_str(); }
   void OnEvent(std::int64_t tick, const scenario::Event&) override {
     log_->push_back(name_ + ".event@" + std::to_string(tick));
   }
@@ -50,7 +50,7 @@ class FakeSkill final : public Skill {
     }
     return SkillStatus::Ok();
   }
-  bool WantsPhysicsTicks() const override { return wants_ticks; }
+  [[nodiscard]] bool WantsPhysicsTicks() const override { return wants_ticks; }
   void OnPhysicsTick(const PhysicsSample& s) override { last_tick = s.tick; }
   bool wants_ticks = true;
   void AddMetrics(std::map<std::string, double>& m) override { m[name_ + "_ran"] = 1.0; }

@@ -27,7 +27,7 @@ class HeadSweepRecorder {
  public:
   /// Resolves the head's names in `sim`'s model (clever::InputError when missing, or when the
   /// plan's timestep differs from the model's). `sim` must outlive the recorder.
-  HeadSweepRecorder(const CleverSim& sim, sensors::HeadSweepPlan plan,
+  HeadSweepRecorder(const CleverSim& sim, const sensors::HeadSweepPlan& plan,
                     const sensors::LaserRangeModel::Params& scanner, std::uint64_t seed);
 
   /// Before the physics step: the tilt servo's goal of this tick of the sweep.
