@@ -400,52 +400,37 @@ TEST(ScenarioText, AnUnknownKeyNamesTheSourceTheLineAndTheKey) {
 namespace clever::scenario {
 namespace {
 
-class TeachReplayKeys : public ::testing::Test {
- protected:
-  std::string ErrorOf(const std::string& body) {
-    const fs::path dir = fs::temp_directory_path() /
-                         ("clever_teach_keys_" + std::to_string(::getpid()) + "_" +
-                          ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir);
-    const fs::path file = dir / "s.yaml";
-    std::ofstream(file) << "model: " << std::string(CLEVER_SOURCE_DIR)
-                        << "/models/scenes/teach_station.xml\n"
-                        << body;
-    std::string what;
-    try {
-      (void)LoadScenario(file.string());
-      ADD_FAILURE() << "expected an InputError";
-    } catch (const InputError& e) {
-      what = e.what();
-    }
-    fs::remove_all(dir);
-    return what;
-  }
-};
+// The teaching station as the model (the replay's files are resolved only once the model is
+// there).
+std::string Station() {
+  return "model: " + std::string(CLEVER_SOURCE_DIR) + "/models/scenes/teach_station.xml\n";
+}
 
-TEST_F(TeachReplayKeys, ACropBoxOfFiveNumbersNamesTheKey) {
+TEST_F(ScenarioFile, ACropBoxOfFiveNumbersNamesTheKey) {
   const std::string msg = ErrorOf(
+      Station() +
       "teach:\n  enabled: true\n  crop_m: [0, 0, 0, 1, 1]\n  phases: [{at_s: 1, phase: grasp}]\n");
   EXPECT_THAT(msg, HasSubstr("teach.crop_m"));
   EXPECT_THAT(msg, HasSubstr("got 5 values"));
 }
 
-TEST_F(TeachReplayKeys, PhaseMarksOutOfTimeOrderNameTheMark) {
-  const std::string msg = ErrorOf(
-      "teach:\n  enabled: true\n  crop_m: [0, 0, 0, 1, 1, 1]\n"
-      "  phases: [{at_s: 2, phase: grasp}, {at_s: 1, phase: lift}]\n");
+TEST_F(ScenarioFile, PhaseMarksOutOfTimeOrderNameTheMark) {
+  const std::string msg = ErrorOf(Station() +
+                                  "teach:\n  enabled: true\n  crop_m: [0, 0, 0, 1, 1, 1]\n"
+                                  "  phases: [{at_s: 2, phase: grasp}, {at_s: 1, phase: lift}]\n");
   EXPECT_THAT(msg, HasSubstr("teach.phases.1.at_s"));
 }
 
-TEST_F(TeachReplayKeys, AMissingTaughtFileNamesItsKeyAndPath) {
+TEST_F(ScenarioFile, AMissingTaughtFileNamesItsKeyAndPath) {
   const std::string msg = ErrorOf(
+      Station() +
       "replay:\n  enabled: true\n  taught_file: nowhere.taught.yaml\n  model_file: nowhere.ply\n"
       "  guess: [0.6, 0.08, 0.755, 0]\n");
   EXPECT_THAT(msg, HasSubstr("replay.taught_file"));
   EXPECT_THAT(msg, HasSubstr("nowhere.taught.yaml' does not exist"));
 }
 
-TEST_F(TeachReplayKeys, AHintFromABodyNeedsItsTruthBody) {
+TEST_F(ScenarioFile, AHintFromABodyNeedsItsTruthBody) {
   const std::string msg = ErrorOf(
       "replay:\n  enabled: true\n  taught_file: a\n  model_file: b\n  guess: [0.6, 0.08, 0.755, "
       "0]\n"
@@ -453,15 +438,15 @@ TEST_F(TeachReplayKeys, AHintFromABodyNeedsItsTruthBody) {
   EXPECT_THAT(msg, HasSubstr("replay.guess_body"));
 }
 
-TEST_F(TeachReplayKeys, AGuessOfThreeNumbersNamesTheKey) {
+TEST_F(ScenarioFile, AGuessOfThreeNumbersNamesTheKey) {
   const std::string msg = ErrorOf(
       "replay:\n  enabled: true\n  taught_file: a\n  model_file: b\n  guess: [0.6, 0.08, 0]\n");
   EXPECT_THAT(msg, HasSubstr("replay.guess"));
   EXPECT_THAT(msg, HasSubstr("got 3 values"));
 }
 
-TEST_F(TeachReplayKeys, AnObjectPlacementWithoutABodyNamesTheEntry) {
-  const std::string msg = ErrorOf("initial:\n  objects: [{x_m: 0.6, y_m: 0.1}]\n");
+TEST_F(ScenarioFile, AnObjectPlacementWithoutABodyNamesTheEntry) {
+  const std::string msg = ErrorOf(Station() + "initial:\n  objects: [{x_m: 0.6, y_m: 0.1}]\n");
   EXPECT_THAT(msg, HasSubstr("initial.objects.0.body"));
 }
 
