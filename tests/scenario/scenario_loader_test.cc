@@ -400,30 +400,24 @@ TEST(ScenarioText, AnUnknownKeyNamesTheSourceTheLineAndTheKey) {
 namespace clever::scenario {
 namespace {
 
-// The teaching station as the model (the replay's files are resolved only once the model is
-// there).
-std::string Station() {
-  return "model: " + std::string(CLEVER_SOURCE_DIR) + "/models/scenes/teach_station.xml\n";
-}
-
 TEST_F(ScenarioFile, ACropBoxOfFiveNumbersNamesTheKey) {
   const std::string msg = ErrorOf(
-      Station() +
+
       "teach:\n  enabled: true\n  crop_m: [0, 0, 0, 1, 1]\n  phases: [{at_s: 1, phase: grasp}]\n");
   EXPECT_THAT(msg, HasSubstr("teach.crop_m"));
   EXPECT_THAT(msg, HasSubstr("got 5 values"));
 }
 
 TEST_F(ScenarioFile, PhaseMarksOutOfTimeOrderNameTheMark) {
-  const std::string msg = ErrorOf(Station() +
-                                  "teach:\n  enabled: true\n  crop_m: [0, 0, 0, 1, 1, 1]\n"
-                                  "  phases: [{at_s: 2, phase: grasp}, {at_s: 1, phase: lift}]\n");
+  const std::string msg = ErrorOf(
+      "teach:\n  enabled: true\n  crop_m: [0, 0, 0, 1, 1, 1]\n"
+      "  phases: [{at_s: 2, phase: grasp}, {at_s: 1, phase: lift}]\n");
   EXPECT_THAT(msg, HasSubstr("teach.phases.1.at_s"));
 }
 
 TEST_F(ScenarioFile, AMissingTaughtFileNamesItsKeyAndPath) {
   const std::string msg = ErrorOf(
-      Station() +
+
       "replay:\n  enabled: true\n  taught_file: nowhere.taught.yaml\n  model_file: nowhere.ply\n"
       "  guess: [0.6, 0.08, 0.755, 0]\n");
   EXPECT_THAT(msg, HasSubstr("replay.taught_file"));
@@ -446,7 +440,7 @@ TEST_F(ScenarioFile, AGuessOfThreeNumbersNamesTheKey) {
 }
 
 TEST_F(ScenarioFile, AnObjectPlacementWithoutABodyNamesTheEntry) {
-  const std::string msg = ErrorOf(Station() + "initial:\n  objects: [{x_m: 0.6, y_m: 0.1}]\n");
+  const std::string msg = ErrorOf("initial:\n  objects: [{x_m: 0.6, y_m: 0.1}]\n");
   EXPECT_THAT(msg, HasSubstr("initial.objects.0.body"));
 }
 
