@@ -108,6 +108,17 @@ RunComponents::RunComponents(const scenario::Scenario& scen)
   stp.max_kinetic_energy_J = s.stability.max_kinetic_energy_J;
   stp.max_penetration_m = s.stability.max_penetration_m;
   monitor = std::make_unique<sim::StabilityMonitor>(sim.model(), stp);
+  if (!s.faults.empty()) {
+    safety::FaultInjector::Params fp;
+    fp.faults = s.faults;
+    try {
+      faults = std::make_unique<safety::FaultInjector>(fp, Rng(s.seed, "fault_noise"));
+    } catch (const InputError& e) {
+      throw InputError(s.source_file, 0, e.key(), e.what());
+    }
+  }
+  safety_monitor = std::make_unique<safety::SafetyMonitor>(s.safety.monitor, dt);
+  envelope = std::make_unique<safety::SafetyEnvelope>(s.safety.envelope);
 
   std::vector<std::unique_ptr<Skill>> list;
   list.push_back(std::make_unique<CalibrationCoordinator>(s, sim, q_init));

@@ -16,6 +16,9 @@
 #include "clever/runner/replay_coordinator.h"
 #include "clever/runner/skill_scheduler.h"
 #include "clever/runner/teach_coordinator.h"
+#include "clever/safety/fault_injector.h"
+#include "clever/safety/safety_envelope.h"
+#include "clever/safety/safety_monitor.h"
 #include "clever/scenario/scenario.h"
 #include "clever/sensors/arm_bridge.h"
 #include "clever/sensors/ft_sensor_model.h"
@@ -91,6 +94,9 @@ class RunComponents final : public SkillHost {
   std::unique_ptr<op::VirtualOperator> op;
   std::unique_ptr<MobileManipulator> controller;
   std::unique_ptr<sim::StabilityMonitor> monitor;
+  std::unique_ptr<safety::FaultInjector> faults;  ///< nullptr when the scenario injects none
+  std::unique_ptr<safety::SafetyMonitor> safety_monitor;
+  std::unique_ptr<safety::SafetyEnvelope> envelope;
   std::unique_ptr<SkillScheduler> skills;
   std::vector<TickEvent> events;
   std::unique_ptr<ObjectMetrics> object;  ///< when the scenario names a `grasp.object_body`

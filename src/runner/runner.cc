@@ -56,6 +56,22 @@ struct LoopState {
   bool op_active_in_period = false;
   LawReports reports;
   TrajectoryRow row;
+  // The arm bridge's goals (fault injection: late or missed) and the safety stop.
+  std::int64_t last_bridge_goal_tick = 0;  ///< when a goal last reached the bridge
+  bool late_goal_pending = false;
+  ArmVector late_goal = ArmVector::Zero();
+  std::int64_t late_goal_tick = 0;
+  int stuck_joint = -1;  ///< the joint whose drive stopped following (0-based), -1 none
+  double stuck_q_rad = 0.0;
+  bool safety_stopped = false;  ///< the monitor tripped: the arm holds q_hold, the platform brakes
+  ArmVector q_hold = ArmVector::Zero();
+  std::string safety_stop_warning;
+  // The truth after the stop: how far the TCP and the platform still went.
+  Eigen::Vector3d stop_tcp_last_W = Eigen::Vector3d::Zero();
+  Pose2 stop_base_last_W;
+  double stop_tcp_travel_m = 0.0;
+  double stop_base_travel_m = 0.0;
+  Eigen::Vector3d v_tcp_W = Eigen::Vector3d::Zero();  ///< the TCP's true velocity before the step
 };
 
 /// The run's files: trajectory.csv, state.bin and scenario.resolved.yaml (summary.json at the end).
@@ -130,6 +146,32 @@ ControlInput MakeControlInput(const RunComponents& c, std::int64_t tick, const L
   return in;
 }
 
+/// The control tick's goal to the arm bridge, unless an injected fault drops it or holds it back.
+void SendArmGoal(RunComponents& c, std::int64_t tick, LoopState& st, MetricsAccumulator& metrics) {
+  if (c.faults) {
+    const safety::FaultInjector::Delivery d = c.faults->BridgeDelivery(c.clock.t_s(tick));
+    if (d.dropped) return;
+    if (d.delay_s > 0.0) {
+      st.late_goal_pending = true;
+      st.late_goal = st.control.q_goal;
+      st.late_goal_tick = tick + std::max<std::int64_t>(1, std::llround(d.delay_s / c.clock.dt_s));
+      return;
+    }
+  }
+  metrics.OnArmCommand(c.arm_bridge->Command(st.control.q_goal, tick, c.clock.control_ticks));
+  st.last_bridge_goal_tick = tick;
+}
+
+/// A goal held back by a late-tick fault reaches the bridge (with the full interval).
+void DeliverLateGoal(RunComponents& c, std::int64_t tick, LoopState& st,
+                     MetricsAccumulator& metrics) {
+  if (!st.late_goal_pending || tick < st.late_goal_tick) return;
+  st.late_goal_pending = false;
+  if (st.safety_stopped) return;
+  metrics.OnArmCommand(c.arm_bridge->Command(st.late_goal, tick, c.clock.control_ticks));
+  st.last_bridge_goal_tick = tick;
+}
+
 /// One control tick: the skills claim the arm or not, the controllers run, then the arm bridge,
 /// the platform's velocity limits and the wheel servo take the commands.
 SkillStatus ControlTick(RunComponents& c, std::int64_t tick, LoopState& st,
@@ -159,7 +201,7 @@ SkillStatus ControlTick(RunComponents& c, std::int64_t tick, LoopState& st,
   st.reports.Count(st.control);
   metrics.OnControlTick(c.sim, st.control);
   st.op_active_in_period = false;
-  metrics.OnArmCommand(c.arm_bridge->Command(st.control.q_goal, tick, c.clock.control_ticks));
+  SendArmGoal(c, tick, st, metrics);
   const sensors::PlatformVelocity v =
       c.limiter->Limit({st.control.v_lin_mps, st.control.v_rot_radps});
   metrics.OnPlatformCommand(st.control, c.limiter->status().any());
@@ -176,6 +218,7 @@ void StepPhysics(RunComponents& c, std::int64_t tick, LoopState& st, const RunOp
   obs.X_W_tcp = c.sim.X_WTcp();
   c.sim.TcpVelocity_W(&obs.v_tcp_W, &obs.w_tcp_W);
   obs.platform_W = c.sim.BaseTruePose_W();
+  st.v_tcp_W = obs.v_tcp_W;
   Wrench hand_W = c.op->Step(tick, obs);
   if (options.on_operator) {  // a caller's own operator model (RunOptions)
     options.on_operator(tick, obs, hand_W);
@@ -195,17 +238,45 @@ void StepPhysics(RunComponents& c, std::int64_t tick, LoopState& st, const RunOp
     const Wrench w = c.hand->Step(tick, seen);
     c.sim.SetBodyWrench_W(c.hand_body, w.force_N, w.torque_Nm);
   }
-  c.sim.SetArmGoal(c.arm_bridge->Setpoint(tick + 1));
-  c.sim.SetArmGoalVelocity(c.arm_bridge->SetpointVelocity(tick));
+  ArmVector setpoint = c.arm_bridge->Setpoint(tick + 1);
+  ArmVector setpoint_v = c.arm_bridge->SetpointVelocity(tick);
+  if (st.safety_stopped) {
+    setpoint = st.q_hold;
+    setpoint_v.setZero();
+  }
+  if (c.faults) {
+    // A drive that stopped following holds where it was; a slipping grasp lets go.
+    const double t = c.clock.t_s(tick);
+    const int j = c.faults->StuckJoint(t);
+    if (j != st.stuck_joint) {
+      st.stuck_joint = j;
+      if (j >= 0) st.stuck_q_rad = c.sim.ArmQ_rad()[j];
+    }
+    if (j >= 0) {
+      setpoint[j] = st.stuck_q_rad;
+      setpoint_v[j] = 0.0;
+    }
+    c.sim.SetGripSlipping(c.faults->GripperSlipping(t));
+  }
+  c.sim.SetArmGoal(setpoint);
+  c.sim.SetArmGoalVelocity(setpoint_v);
   c.HeadScanBeforeStep();
   c.sim.Step();
 }
 
 /// The sensor models read the new instant `tick`; metrics and skills see it.
 void ReadSensors(RunComponents& c, std::int64_t tick, LoopState& st, MetricsAccumulator& metrics) {
-  const auto enc = c.sim.WheelEncoders_rad();
-  c.odometry->Update(enc[0], enc[1]);
-  st.ft_reading_S = c.ft_sensor->Measure(c.sim.FtIdeal_S());
+  if (!c.faults) {
+    const auto enc = c.sim.WheelEncoders_rad();
+    c.odometry->Update(enc[0], enc[1]);
+    st.ft_reading_S = c.ft_sensor->Measure(c.sim.FtIdeal_S());
+  } else {
+    const double t = c.clock.t_s(tick);
+    const auto enc = c.faults->ApplyEncoders(t, c.sim.WheelEncoders_rad());
+    c.odometry->Update(enc[0], enc[1]);
+    const Wrench reading = c.ft_sensor->Measure(c.faults->BeforeFtSensor(t, c.sim.FtIdeal_S()));
+    if (!c.faults->FtStale(t)) st.ft_reading_S = reading;  // stale: the last sample repeats
+  }
   c.controller->SampleFt(c.odometry->pose(), st.ft_reading_S);
   metrics.OnStep(c.sim, c.odometry->pose(), c.ft_sensor->saturated(), c.op->last_wrench_W());
   metrics.OnOperatorWrench(c.op->last_wrench_P());
@@ -221,6 +292,61 @@ void ReadSensors(RunComponents& c, std::int64_t tick, LoopState& st, MetricsAccu
   sample.w_WS_radps = c.sim.TcpAngularVelocity_W();
   sample.operator_active = c.op->active();
   c.skills->OnPhysicsTick(sample);
+}
+
+/// The monitor on the robot's readings of instant `tick` (a trip stops the robot: the arm holds
+/// where it is, the platform brakes), then the envelope on the truth. Returns the envelope's
+/// violation ("" when none), which fails the run.
+std::string CheckSafety(RunComponents& c, std::int64_t tick, LoopState& st) {
+  const double t = c.clock.t_s(tick);
+  safety::SafetyMonitor::Reading r;
+  r.t_s = t;
+  r.ft_S = st.ft_reading_S;
+  r.ft_saturated = c.ft_sensor->saturated();
+  r.ft_has_noise = c.s.sensors.ft.noise_force_N > 0.0 || c.s.sensors.ft.noise_torque_Nm > 0.0;
+  r.user_force_N = st.control.user_P.force_N.norm();
+  r.q_rad = c.sim.ArmQ_rad();
+  r.q_setpoint_rad = c.arm_bridge->Setpoint(tick);
+  r.since_bridge_goal_s = c.clock.t_s(tick - st.last_bridge_goal_tick);
+  r.control_period_s = c.clock.t_s(c.clock.control_ticks);
+  r.gripper_opening_m = c.sim.GripperOpening_m();
+  r.jaws_commanded_closed = c.sim.GripperGoal_m() < r.gripper_opening_m - 0.001;
+  r.holding = c.sim.HeldBody() >= 0;
+  if (st.safety_stopped) {
+    const Eigen::Vector3d p = c.sim.X_WTcp().p;
+    const Pose2 b = c.sim.BaseTruePose_W();
+    st.stop_tcp_travel_m += (p - st.stop_tcp_last_W).norm();
+    st.stop_base_travel_m +=
+        std::hypot(b.x_m - st.stop_base_last_W.x_m, b.y_m - st.stop_base_last_W.y_m);
+    st.stop_tcp_last_W = p;
+    st.stop_base_last_W = b;
+  } else if (c.safety_monitor->Check(r)) {
+    st.safety_stopped = true;
+    st.stop_tcp_last_W = c.sim.X_WTcp().p;
+    st.stop_base_last_W = c.sim.BaseTruePose_W();
+    st.q_hold = r.q_rad;
+    st.late_goal_pending = false;
+    c.sim.SetWheelRateCommand(0.0, 0.0);  // the wheel servo holds the platform where it is
+    std::ostringstream why;
+    why << "safety stop at t = " << t << " s: " << c.safety_monitor->trip().cause;
+    if (c.faults) {
+      const std::string active = c.faults->ActiveNames(t);
+      why << " (injected faults acting: " << (active.empty() ? "none" : active) << ")";
+    }
+    st.safety_stop_warning = why.str();
+  }
+  safety::SafetyEnvelope::Sample e;
+  e.t_s = t;
+  e.tcp_speed_mps = st.v_tcp_W.norm();
+  c.sim.BaseTrueVelocity_W(&e.platform_speed_mps, &e.platform_rate_radps);
+  e.operator_force_N = c.op->last_wrench_W().force_N.norm();
+  const sim::ArmVector ratio =
+      c.sim.ArmTorqueDemand_Nm().cwiseAbs().cwiseQuotient(c.sim.ArmTorqueLimit_Nm());
+  int joint = 0;
+  e.joint_torque_ratio = ratio.maxCoeff(&joint);
+  e.joint = joint + 1;
+  if (c.envelope->Check(e)) return "safety envelope crossed: " + c.envelope->violation().what;
+  return "";
 }
 
 /// Trajectory row, state record and video frame of instant `tick`, each at its own rate.
@@ -278,6 +404,30 @@ void AddRunMetrics(RunComponents& c, const LoopState& st, RunResult& result) {
     c.replay->SetTruthAtEnd(c.sim.BodyPose_W(c.replay->truth_body()),
                             c.sim.BodyPose_W(c.replay->container_body()));
   m["head_scans"] = static_cast<double>(c.head_scans);
+  const safety::SafetyMonitor& sm = *c.safety_monitor;
+  m["safety_stopped"] = st.safety_stopped ? 1.0 : 0.0;
+  m["safety_stop_time_s"] = st.safety_stopped ? sm.trip().t_s : -1.0;
+  double first_fault_s = -1.0;
+  for (const auto& f : c.s.faults) {
+    if (first_fault_s < 0.0 || f.start_s < first_fault_s) first_fault_s = f.start_s;
+  }
+  m["safety_stop_delay_s"] =
+      st.safety_stopped && first_fault_s >= 0.0 ? sm.trip().t_s - first_fault_s : -1.0;
+  m["safety_stop_tcp_travel_m"] = st.stop_tcp_travel_m;
+  m["safety_stop_base_travel_m"] = st.stop_base_travel_m;
+  m["safety_ft_step_rms_max_N"] = sm.peaks().ft_step_rms_N;
+  m["safety_ft_step_rms_max_Nm"] = sm.peaks().ft_step_rms_Nm;
+  m["safety_user_force_max_N"] = sm.peaks().user_force_N;
+  m["safety_tracking_error_max_rad"] = sm.peaks().tracking_error_rad;
+  m["safety_bridge_gap_max_periods"] = sm.peaks().bridge_gap_periods;
+  const safety::SafetyEnvelope::Peaks& ep = c.envelope->peaks();
+  m["envelope_tcp_speed_max_mps"] = ep.tcp_speed_mps;
+  m["envelope_platform_speed_max_mps"] = ep.platform_speed_mps;
+  m["envelope_platform_rate_max_radps"] = ep.platform_rate_radps;
+  m["envelope_operator_force_max_N"] = ep.operator_force_N;
+  m["envelope_joint_torque_ratio_max"] = ep.joint_torque_ratio;
+  m["envelope_torque_saturation_max_s"] = ep.torque_saturation_s;
+  if (!st.safety_stop_warning.empty()) result.warnings.push_back(st.safety_stop_warning);
   c.skills->AddMetrics(m);
   if (c.object) c.object->AddMetrics(c.sim, m);
   if (c.handover_watch) c.handover_watch->AddMetrics(m);
@@ -329,7 +479,7 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
   std::int64_t tick = 0;
   for (; tick < clock.total_ticks; ++tick) {
     if (ApplyEvents(c, tick)) break;
-    if (tick % clock.control_ticks == 0) {
+    if (tick % clock.control_ticks == 0 && !st.safety_stopped) {
       SkillStatus status = ControlTick(c, tick, st, metrics, options);
       if (status.ok() && !c.head_scan_failure.empty())
         status = SkillStatus::Fail(c.head_scan_failure);
@@ -339,6 +489,7 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
       }
       if (options.on_progress) options.on_progress(clock.t_s(tick), s.duration_s);
     }
+    DeliverLateGoal(c, tick, st, metrics);
     StepPhysics(c, tick, st, options);
     const auto& health = c.monitor->Check(c.sim.data(), clock.t_s(tick + 1));
     if (!health.ok) {
@@ -350,7 +501,13 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
     }
     const std::int64_t now = tick + 1;
     ReadSensors(c, now, st, metrics);
+    const std::string violation = CheckSafety(c, now, st);
     Record(c, now, st, files, options);
+    if (!violation.empty()) {
+      result.failure = violation;
+      tick = now;
+      break;
+    }
     // The goal error is the controllers': periods under a skill do not count.
     if (now % clock.control_ticks == 0 && !st.skill_has_arm)
       metrics.OnControlPeriodEnd(c.sim, c.odometry->pose(), st.control);

@@ -199,6 +199,7 @@ void CleverSim::Reset(const Pose2& base_pose_W, const ArmVector* arm_q_rad,
   // The holds as the model has them (switching changed eq_active and the anchors).
   std::copy(eq_active_initial_.begin(), eq_active_initial_.end(), m->eq_active);
   std::copy(eq_data_initial_.begin(), eq_data_initial_.end(), m->eq_data);
+  SetGripSlipping(false);
   OnHoldsChanged();
   jaw_target_m_ = jaw_goal_m_ = d->ctrl[gripper_act_];
   jaw_goal_v_mps_ = 0.0;
@@ -337,6 +338,14 @@ Transform CleverSim::X_WBase() const {
   return TransformFromMj(data_->xpos + 3 * base_body_, data_->xmat + 9 * base_body_);
 }
 
+void CleverSim::BaseTrueVelocity_W(double* speed_mps, double* yaw_rate_radps) const {
+  // A free joint's linear velocity is in W; its angular velocity in the body frame, whose z is
+  // the vertical to within the platform's tilt (below 0.1 degree, models/README.md).
+  const mjtNum* v = data_->qvel + base_dof_adr_;
+  *speed_mps = std::hypot(v[0], v[1]);
+  *yaw_rate_radps = v[5];
+}
+
 Pose2 CleverSim::BaseTruePose_W() const {
   const mjtNum* q = data_->qpos + base_qpos_adr_;
   const double w = q[3], x = q[4], y = q[5], z = q[6];
@@ -469,7 +478,9 @@ double CleverSim::PadForceOn(int pad_geom, int body) const {
 }
 
 bool CleverSim::FindHoldsToEngage() {
-  if (holds_.empty() || !(jaw_target_m_ < GripperOpening_m() - kJawCommandMargin_m)) return false;
+  if (grip_slipping_ || holds_.empty() ||
+      !(jaw_target_m_ < GripperOpening_m() - kJawCommandMargin_m))
+    return false;
   const mjModel* m = model_.get();
   bool any = false;
   for (std::size_t i = 0; i < holds_.size(); ++i) {
@@ -615,6 +626,29 @@ void CleverSim::SetCarriedLoad(const DistalMassTruth& load_S) {
   }
   carried_load_S_ = load_S;
   if (!stepped_since_reset_) ForwardHeld();
+}
+
+void CleverSim::SetGripSlipping(bool slipping) {
+  mjModel* m = model_.get();
+  mjtNum* range = m->actuator_forcerange + 2 * gripper_act_;
+  if (slipping == grip_slipping_) return;
+  grip_slipping_ = slipping;
+  if (slipping) {
+    gripper_forcerange_N_[0] = range[0];
+    gripper_forcerange_N_[1] = range[1];
+    range[0] *= kSlipGripFraction;
+    range[1] *= kSlipGripFraction;
+    if (held_body_ >= 0) {
+      for (const Hold& h : holds_) {
+        for (const int e : h.eqs) m->eq_active[e] = 0;
+      }
+      OnHoldsChanged();
+      if (stepped_since_reset_) mj_step1(m, data_.get());  // this instant's constraints without it
+    }
+  } else {
+    range[0] = gripper_forcerange_N_[0];
+    range[1] = gripper_forcerange_N_[1];
+  }
 }
 
 void CleverSim::SetGripperOpening(double per_finger_m) {

@@ -14,6 +14,9 @@
 #include "clever/control/virtual_preferred_point.h"
 #include "clever/operator/object_hand.h"
 #include "clever/operator/tremor.h"
+#include "clever/safety/fault_injector.h"
+#include "clever/safety/safety_envelope.h"
+#include "clever/safety/safety_monitor.h"
 #include "clever/sensors/arm_bridge.h"
 #include "clever/sensors/ft_sensor_model.h"
 #include "clever/sensors/platform_velocity_limiter.h"
@@ -392,6 +395,12 @@ struct ReplaySettings {
   std::string model_path;
 };
 
+/// The plausibility monitor and the safety envelope (safety/, docs/robustness.md).
+struct SafetySettings {
+  safety::SafetyMonitor::Params monitor;
+  safety::SafetyEnvelope::Params envelope;
+};
+
 struct StabilitySettings {
   double max_kinetic_energy_J = 2000.0;
   double max_penetration_m = 0.05;
@@ -435,6 +444,8 @@ struct Scenario {
   LoggingSettings logging;
   RenderSettings render;
   OutputSettings output;
+  std::vector<safety::Fault> faults;
+  SafetySettings safety;
   StabilitySettings stability;
   std::vector<Expectation> expect;
 

@@ -112,6 +112,19 @@ struct EnumNames<SidewaysStrategy> {
   }
 };
 template <>
+struct EnumNames<safety::FaultKind> {
+  using K = safety::FaultKind;
+  static const std::vector<std::pair<K, const char*>>& Get() {
+    static const std::vector<std::pair<K, const char*>> names = {
+        {K::kFtDrift, "ft_drift"},           {K::kFtNoiseBurst, "ft_noise_burst"},
+        {K::kFtOverload, "ft_overload"},     {K::kFtStale, "ft_stale"},
+        {K::kOdometrySlip, "odometry_slip"}, {K::kBridgeLate, "bridge_late"},
+        {K::kBridgeMissed, "bridge_missed"}, {K::kJointStuck, "joint_stuck"},
+        {K::kGripperSlip, "gripper_slip"}};
+    return names;
+  }
+};
+template <>
 struct EnumNames<CompareOp> {
   static const std::vector<std::pair<CompareOp, const char*>>& Get() {
     static const std::vector<std::pair<CompareOp, const char*>> names = {
@@ -697,6 +710,86 @@ void VisitFields(V& v, ReplaySettings& s) {
 }
 
 template <class V>
+void VisitFields(V& v, safety::Fault& s) {
+  using safety::FaultKind;
+  v.Field("kind", s.kind, "",
+          "ft_drift, ft_noise_burst, ft_overload, ft_stale, odometry_slip, bridge_late, "
+          "bridge_missed, joint_stuck or gripper_slip");
+  v.Field("start_s", s.start_s, "s", "when the fault begins", Range(0, 1e6));
+  v.Field("duration_s", s.duration_s, "s", "how long it acts (a drift's bias stays after it)",
+          Range(1e-6, 1e6));
+  const bool all = v.documenting();
+  if (all || s.kind == FaultKind::kFtDrift || s.kind == FaultKind::kFtOverload) {
+    v.Field("force_N", s.force_N, "N, N/s",
+            "ft_drift: bias rate in S (N/s); ft_overload: force added in S before the range",
+            Range(-10000, 10000));
+    v.Field("torque_Nm", s.torque_Nm, "N m, N m/s", "the same for the torque", Range(-1000, 1000));
+  }
+  if (all || s.kind == FaultKind::kFtNoiseBurst) {
+    v.Field("noise_force_N", s.noise_force_N, "N", "ft_noise_burst: extra noise std per axis",
+            Range(0, 1000));
+    v.Field("noise_torque_Nm", s.noise_torque_Nm, "N m", "ft_noise_burst: the same for torque",
+            Range(0, 100));
+  }
+  if (all || s.kind == FaultKind::kOdometrySlip) {
+    v.Field("slip_fraction", s.slip_fraction, "",
+            "odometry_slip: extra encoder travel per unit of ground travel", Range(-0.99, 10));
+    v.Field("wheel", s.wheel, "", "odometry_slip: 0 left, 1 right", Range(0, 1));
+  }
+  if (all || s.kind == FaultKind::kBridgeLate)
+    v.Field("delay_s", s.delay_s, "s", "bridge_late: each goal reaches the arm this late",
+            Range(0, 10));
+  if (all || s.kind == FaultKind::kJointStuck)
+    v.Field("joint", s.joint, "", "joint_stuck: which joint, 1..7", Range(1, 7));
+}
+
+template <class V>
+void VisitFields(V& v, safety::SafetyMonitor::Params& s) {
+  v.Field("enabled", s.enabled, "",
+          "stop the robot (arm holds, platform brakes) on an implausible reading");
+  v.Field("ft_max_step_rms_N", s.ft_max_step_rms_N, "N",
+          "F/T noise: RMS sample-to-sample change of a force axis over ft_window_s", Positive());
+  v.Field("ft_max_step_rms_Nm", s.ft_max_step_rms_Nm, "N m", "the same for a torque axis",
+          Positive());
+  v.Field("ft_window_s", s.ft_window_s, "s", "window of that RMS", Range(0.002, 10));
+  v.Field("ft_stale_samples", s.ft_stale_samples, "",
+          "identical F/T samples in a row that make a stale reading (noisy sensors only)",
+          Range(2, 100000));
+  v.Field("trip_on_saturation", s.trip_on_saturation, "", "an F/T axis at its range trips");
+  v.Field("max_user_force_N", s.max_user_force_N, "N",
+          "estimated user force above which the reading is no hand", Positive());
+  v.Field("max_tracking_error_rad", s.max_tracking_error_rad, "rad",
+          "a joint this far from its setpoint ...", Positive());
+  v.Field("tracking_time_s", s.tracking_time_s, "s", "... for this long has stopped tracking",
+          Range(0.001, 10));
+  v.Field("bridge_timeout_periods", s.bridge_timeout_periods, "",
+          "control periods without a goal at the arm bridge that trip", Range(1.01, 100));
+  v.Field("grip_loss_m", s.grip_loss_m, "m",
+          "jaws closing this far past their grip (per finger): the object slipped out",
+          Range(0.0005, 0.05));
+}
+
+template <class V>
+void VisitFields(V& v, safety::SafetyEnvelope::Params& s) {
+  v.Field("enabled", s.enabled, "", "a crossed limit fails the run");
+  v.Field("max_tcp_speed_mps", s.max_tcp_speed_mps, "m/s", "TCP speed in W", Positive());
+  v.Field("max_platform_speed_mps", s.max_platform_speed_mps, "m/s", "platform speed in W",
+          Positive());
+  v.Field("max_platform_rate_radps", s.max_platform_rate_radps, "rad/s", "platform yaw rate",
+          Positive());
+  v.Field("max_operator_force_N", s.max_operator_force_N, "N", "the hand's force on the gripper",
+          Positive());
+  v.Field("max_torque_saturation_s", s.max_torque_saturation_s, "s",
+          "a joint's torque demand above its rated torque for longer than this", Positive());
+}
+
+template <class V>
+void VisitFields(V& v, SafetySettings& s) {
+  v.Field("monitor", s.monitor, "", "plausibility monitor of the readings (safety stop)");
+  v.Field("envelope", s.envelope, "", "limits checked every tick on the truth (run fails)");
+}
+
+template <class V>
 void VisitFields(V& v, StabilitySettings& s) {
   v.Field("max_kinetic_energy_J", s.max_kinetic_energy_J, "J",
           "fail the run above this kinetic energy", Positive());
@@ -740,6 +833,8 @@ void VisitFields(V& v, Scenario& s) {
   v.Field("render", s.render, "", "video and still defaults (clever run --video, clever render)");
   v.Field("output", s.output, "",
           "plots and video made by `clever run` (--plot/--no-plot, --video/--no-video override)");
+  v.Field("faults", s.faults, "", "faults injected into the run (docs/robustness.md)");
+  v.Field("safety", s.safety, "", "safety monitor and envelope (docs/robustness.md)");
   v.Field("stability", s.stability, "", "physics stability watch");
   v.Field("expect", s.expect, "", "assertions on summary metrics; the run passes when all hold");
 }

@@ -92,6 +92,9 @@ class CleverSim {
   [[nodiscard]] Transform X_WTcp() const;
   [[nodiscard]] Transform X_WBase() const;  ///< ground truth platform pose (3D)
   [[nodiscard]] Pose2 BaseTruePose_W() const;
+  /// The platform's true velocity: speed in the W x-y plane and yaw rate (its free joint's
+  /// velocities, read without a kinematics call).
+  void BaseTrueVelocity_W(double* speed_mps, double* yaw_rate_radps) const;
   [[nodiscard]] ArmVector ArmQ_rad() const;
   [[nodiscard]] ArmVector ArmQd_radps() const;
   [[nodiscard]] Eigen::Vector3d TcpLinearVelocity_W() const;
@@ -165,6 +168,12 @@ class CleverSim {
   /// off and the object is left to the pads' friction and gravity. Holds active in the model (a
   /// payload scene's block) start active after Reset().
   void SetGripperOpening(double per_finger_m);
+  /// A slipping grasp (fault injection, issue 18): while on, every hold is off and none engages,
+  /// and the jaws press with kSlipGripFraction of their gripping force, so a held object slides
+  /// out under its weight; off gives the jaws their force back. Reset() turns it off.
+  void SetGripSlipping(bool slipping);
+  [[nodiscard]] bool grip_slipping() const { return grip_slipping_; }
+  static constexpr double kSlipGripFraction = 0.05;
   /// Rated jaw speed and acceleration, per jaw: half of the Schunk PG 70's 83 mm/s and 320 mm/s^2
   /// for the opening between the jaws (models/README.md "Gripper" gives the source).
   static constexpr double kJawSpeed_mps = 0.0415;
@@ -300,6 +309,8 @@ class CleverSim {
   std::array<double, 2> wheel_angle_ref_rad_{};
   DistalMassTruth carried_load_S_;
   bool stepped_since_reset_ = false;
+  bool grip_slipping_ = false;
+  double gripper_forcerange_N_[2] = {0.0, 0.0};  ///< the model's, restored when the slip ends
   Eigen::Vector3d tcp_force_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d tcp_moment_W_ = Eigen::Vector3d::Zero();
 };

@@ -1,0 +1,23 @@
+# Fault injection (issue 18): an overload of the F/T sensor (a blow on the gripper, or a gauge gone
+# wrong): 900 N along the sensor's x for 0.2 s from 2.0 s, more than its 400 N range. The ADC clips; the
+# reading says nothing of the load, so the monitor stops the robot at the first clipped sample.
+description: F/T overload during guidance; saturation stops the robot
+model: ../../models/scenes/factory_hall.xml
+duration_s: 6
+seed: 5
+initial: {base_yaw_rad: 3.141592653589793}
+sensors:
+  ft: {bias_force_N: [3, -2, 4], bias_torque_Nm: [0.1, -0.05, 0.02], noise_force_N: 0.5, noise_torque_Nm: 0.02}
+control:
+  mode: guidance
+  guidance: {v_max_mps: 0.15, omega_max_radps: 0.4, F_max_N: 40, M_max_Nm: 8}
+operator:
+  segments:
+    - {start_s: 1, duration_s: 4, frame: platform, shape: constant, force_N: [0, 30, 0]}
+faults:
+  - {kind: ft_overload, start_s: 2.0, duration_s: 0.2, force_N: [900, 0, 0]}
+expect:
+  - {metric: safety_stopped, op: near, value: 1, tolerance: 0}
+  - {metric: safety_stop_delay_s, op: le, value: 0.002}
+  - {metric: safety_stop_tcp_travel_m, op: lt, value: 0.01}
+  - {metric: safety_stop_base_travel_m, op: lt, value: 0.01}
