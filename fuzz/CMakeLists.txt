@@ -19,3 +19,9 @@ clever_add_fuzzer(fuzz_set DEPS clever::scenario)
 clever_add_fuzzer(fuzz_sweep DEPS clever::sweep)
 # The golden reader alone (runner/golden.cc needs only core): the rest of the runner layer is not built.
 clever_add_fuzzer(fuzz_golden SOURCES ${PROJECT_SOURCE_DIR}/src/runner/golden.cc DEPS clever::core)
+# The state file reader (MuJoCo, for the model the recording must match), the taught motion file
+# (runner/taught_motion_file.cc and the number formatting of trajectory_log.cc) and the clouds.
+clever_add_fuzzer(fuzz_state DEPS clever::sim)
+clever_add_fuzzer(fuzz_taught SOURCES ${PROJECT_SOURCE_DIR}/src/runner/taught_motion_file.cc
+                  ${PROJECT_SOURCE_DIR}/src/runner/trajectory_log.cc DEPS clever::scenario clever::skills)
+clever_add_fuzzer(fuzz_cloud DEPS clever::perception)
