@@ -72,6 +72,7 @@ struct LoopState {
   double stop_tcp_travel_m = 0.0;
   double stop_base_travel_m = 0.0;
   Eigen::Vector3d v_tcp_W = Eigen::Vector3d::Zero();  ///< the TCP's true velocity before the step
+  ArmVector setpoint = ArmVector::Zero();  ///< the arm bridge's setpoint the last step followed
 };
 
 /// The run's files: trajectory.csv, state.bin and scenario.resolved.yaml (summary.json at the end).
@@ -238,7 +239,8 @@ void StepPhysics(RunComponents& c, std::int64_t tick, LoopState& st, const RunOp
     const Wrench w = c.hand->Step(tick, seen);
     c.sim.SetBodyWrench_W(c.hand_body, w.force_N, w.torque_Nm);
   }
-  ArmVector setpoint = c.arm_bridge->Setpoint(tick + 1);
+  st.setpoint = c.arm_bridge->Setpoint(tick + 1);
+  ArmVector setpoint = st.setpoint;
   ArmVector setpoint_v = c.arm_bridge->SetpointVelocity(tick);
   if (st.safety_stopped) {
     setpoint = st.q_hold;
@@ -306,7 +308,7 @@ std::string CheckSafety(RunComponents& c, std::int64_t tick, LoopState& st) {
   r.ft_has_noise = c.s.sensors.ft.noise_force_N > 0.0 || c.s.sensors.ft.noise_torque_Nm > 0.0;
   r.user_force_N = st.control.user_P.force_N.norm();
   r.q_rad = c.sim.ArmQ_rad();
-  r.q_setpoint_rad = c.arm_bridge->Setpoint(tick);
+  r.q_setpoint_rad = st.setpoint;  // Setpoint(tick), as the step to this instant followed it
   r.since_bridge_goal_s = c.clock.t_s(tick - st.last_bridge_goal_tick);
   r.control_period_s = c.clock.t_s(c.clock.control_ticks);
   r.gripper_opening_m = c.sim.GripperOpening_m();

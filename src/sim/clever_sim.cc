@@ -342,7 +342,7 @@ void CleverSim::BaseTrueVelocity_W(double* speed_mps, double* yaw_rate_radps) co
   // A free joint's linear velocity is in W; its angular velocity in the body frame, whose z is
   // the vertical to within the platform's tilt (below 0.1 degree, models/README.md).
   const mjtNum* v = data_->qvel + base_dof_adr_;
-  *speed_mps = std::hypot(v[0], v[1]);
+  *speed_mps = std::sqrt(v[0] * v[0] + v[1] * v[1]);
   *yaw_rate_radps = v[5];
 }
 

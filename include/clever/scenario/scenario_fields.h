@@ -712,9 +712,7 @@ void VisitFields(V& v, ReplaySettings& s) {
 template <class V>
 void VisitFields(V& v, safety::Fault& s) {
   using safety::FaultKind;
-  v.Field("kind", s.kind, "",
-          "ft_drift, ft_noise_burst, ft_overload, ft_stale, odometry_slip, bridge_late, "
-          "bridge_missed, joint_stuck or gripper_slip");
+  v.Field("kind", s.kind, "", "which fault, and where it acts (docs/robustness.md)");
   v.Field("start_s", s.start_s, "s", "when the fault begins", Range(0, 1e6));
   v.Field("duration_s", s.duration_s, "s", "how long it acts (a drift's bias stays after it)",
           Range(1e-6, 1e6));
