@@ -63,6 +63,19 @@ if(TARGET clever AND CLEVER_BUILD_E2E)
     set_tests_properties(scenario.${_name} PROPERTIES LABELS "e2e;scenario_run" TIMEOUT 600)
   endforeach()
 endif()
+# tools/plot-localisation on the replay_cup run of the scenario test above (its outputs), and its refusal of
+# a directory that is no replay run.
+if(TARGET clever AND CLEVER_BUILD_E2E)
+  set_tests_properties(scenario.replay_cup PROPERTIES FIXTURES_SETUP replay_cup_run)
+  add_test(NAME tools.plot_localisation
+           COMMAND ${PROJECT_SOURCE_DIR}/tools/plot-localisation ${PROJECT_BINARY_DIR}/scenario_runs/replay_cup
+                   --out ${PROJECT_BINARY_DIR}/plot_localisation_test/plot.png)
+  add_test(NAME tools.plot_localisation_refuses_a_run_without_a_scan
+           COMMAND ${PROJECT_SOURCE_DIR}/tools/plot-localisation ${PROJECT_SOURCE_DIR}/scenarios)
+  set_tests_properties(tools.plot_localisation PROPERTIES FIXTURES_REQUIRED replay_cup_run LABELS e2e TIMEOUT 120)
+  set_tests_properties(tools.plot_localisation_refuses_a_run_without_a_scan PROPERTIES WILL_FAIL FALSE
+                       PASS_REGULAR_EXPRESSION "no scan.ply" LABELS e2e TIMEOUT 60)
+endif()
 # A sweep end to end through a one-node Slurm and GNU parallel; skips (77) when not root or when
 # Slurm cannot start.
 if(TARGET clever)
