@@ -18,12 +18,12 @@ class FaultCli : public TempDirTest {
   static std::string Scenario(const std::string& name) {
     return std::string(kSourceDir) + "/scenarios/" + name;
   }
-  nlohmann::json Summary(const std::string& run) const {
+  [[nodiscard]] nlohmann::json Summary(const std::string& run) const {
     std::ifstream in(dir_ / run / "summary.json");
     return nlohmann::json::parse(in);
   }
-  CommandResult Run(const std::string& scenario, const std::string& run,
-                    const std::string& extra = "") const {
+  [[nodiscard]] CommandResult Run(const std::string& scenario, const std::string& run,
+                                  const std::string& extra = "") const {
     return RunClever("run " + Scenario(scenario) + " --quiet --no-video --no-plot --out " +
                      Out(run) + " " + extra);
   }

@@ -158,6 +158,38 @@ TEST_F(GripperTest, OpeningWhileCarryingReleasesTheObjectAndItFalls) {
   EXPECT_NEAR(sim.BodyPosition_W(workpiece).z(), z0, 2e-3);
 }
 
+TEST_F(GripperTest, ASlippingGripLetsTheCarriedObjectSlideOutWithTheJawsStillClosed) {
+  CleverSim sim(ModelPath("scenes/grasp_workpiece.xml"), 0.0);
+  const int workpiece = sim.BodyId("workpiece");
+  const ArmVector home = sim.HomeArmQ();
+  sim.SetGripperOpening(0.0);
+  StepFor(&sim, 0.8);
+  ASSERT_EQ(sim.HeldBody(), workpiece);
+  MoveArm(&sim, home, home + LiftOffset(), 2.0);
+  StepFor(&sim, 0.5);
+  const double z_lifted = sim.BodyPosition_W(workpiece).z();
+  const double grip_m = sim.GripperOpening_m();
+  const double grip_force_N = sim.FingerForces_N()[0];
+  sim.SetGripSlipping(true);
+  EXPECT_EQ(sim.HeldBody(), -1) << "the hold gives way at once";
+  StepFor(&sim, 1.0);
+  std::printf(
+      "[gripper] slipping grip: %.1f N per finger before, the workpiece %.1f mm lower after 1 s, "
+      "the jaws %.1f mm further closed\n",
+      grip_force_N, 1e3 * (z_lifted - sim.BodyPosition_W(workpiece).z()),
+      1e3 * (grip_m - sim.GripperOpening_m()));
+  EXPECT_EQ(sim.HeldBody(), -1) << "no hold engages while the grip slips";
+  EXPECT_GT(z_lifted - sim.BodyPosition_W(workpiece).z(), 0.05) << "it slid out and fell";
+  EXPECT_GT(grip_m - sim.GripperOpening_m(), 0.004) << "the closed jaws followed it";
+  // The grip back: the jaw servo has its full force range again.
+  const int act = mj_name2id(sim.model(), mjOBJ_ACTUATOR, "gripper_act");
+  const double slipping_N = sim.model()->actuator_forcerange[2 * act + 1];
+  sim.SetGripSlipping(false);
+  EXPECT_FALSE(sim.grip_slipping());
+  EXPECT_DOUBLE_EQ(sim.model()->actuator_forcerange[2 * act + 1],
+                   slipping_N / CleverSim::kSlipGripFraction);
+}
+
 TEST_F(GripperTest, TheHoldKeepsTenKilogramsStillInTheGripperAtTwoMillisecondSteps) {
   // Why a switched hold and not the pads' friction: the same 10 kg block held by friction alone
   // (100 N per finger, friction 1) crept 50.6 mm in 60 s at rest at 1 ms and slid out of the
