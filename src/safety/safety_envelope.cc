@@ -21,26 +21,37 @@ bool SafetyEnvelope::Check(const Sample& s) {
   const double saturated_s = saturated_since_s_ < 0.0 ? 0.0 : s.t_s - saturated_since_s_;
   peaks_.torque_saturation_s = std::max(peaks_.torque_saturation_s, saturated_s);
   if (!params_.enabled || violated()) return false;
-  std::ostringstream what;
-  auto over = [&](const char* name, double value, double limit, const char* unit) {
-    if (!(value > limit) && std::isfinite(value)) return false;
-    what << name << " " << value << " " << unit << " above its limit " << limit << " " << unit
-         << " at t = " << s.t_s << " s";
-    return true;
-  };
-  std::ostringstream joint_name;
-  joint_name << "joint " << s.joint << "'s torque demand above its rated torque for";
-  if (over("TCP speed", s.tcp_speed_mps, params_.max_tcp_speed_mps, "m/s") ||
-      over("platform speed", s.platform_speed_mps, params_.max_platform_speed_mps, "m/s") ||
-      over("platform yaw rate", std::abs(s.platform_rate_radps), params_.max_platform_rate_radps,
-           "rad/s") ||
-      over("operator force", s.operator_force_N, params_.max_operator_force_N, "N") ||
-      over(joint_name.str().c_str(), saturated_s, params_.max_torque_saturation_s, "s")) {
-    violation_.t_s = s.t_s;
-    violation_.what = what.str();
-    return true;
+  // The checks first, the message only for a violation (a stream costs more than the checks).
+  auto over = [](double value, double limit) { return value > limit || !std::isfinite(value); };
+  const char* name = nullptr;
+  double value = 0.0, limit = 0.0;
+  const char* unit = "";
+  if (over(s.tcp_speed_mps, params_.max_tcp_speed_mps)) {
+    name = "TCP speed", value = s.tcp_speed_mps, limit = params_.max_tcp_speed_mps, unit = "m/s";
+  } else if (over(s.platform_speed_mps, params_.max_platform_speed_mps)) {
+    name = "platform speed", value = s.platform_speed_mps, limit = params_.max_platform_speed_mps;
+    unit = "m/s";
+  } else if (over(std::abs(s.platform_rate_radps), params_.max_platform_rate_radps)) {
+    name = "platform yaw rate", value = std::abs(s.platform_rate_radps);
+    limit = params_.max_platform_rate_radps, unit = "rad/s";
+  } else if (over(s.operator_force_N, params_.max_operator_force_N)) {
+    name = "operator force", value = s.operator_force_N, limit = params_.max_operator_force_N;
+    unit = "N";
+  } else if (over(saturated_s, params_.max_torque_saturation_s)) {
+    name = "", value = saturated_s, limit = params_.max_torque_saturation_s, unit = "s";
   }
-  return false;
+  if (name == nullptr) return false;
+  std::ostringstream what;
+  if (*name == '\0') {
+    what << "joint " << s.joint << "'s torque demand above its rated torque for";
+  } else {
+    what << name;
+  }
+  what << " " << value << " " << unit << " above its limit " << limit << " " << unit
+       << " at t = " << s.t_s << " s";
+  violation_.t_s = s.t_s;
+  violation_.what = what.str();
+  return true;
 }
 
 }  // namespace clever::safety

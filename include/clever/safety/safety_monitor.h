@@ -80,7 +80,7 @@ class SafetyMonitor {
     double tracking_error_rad = 0.0;  ///< the worst joint's, at any tick
     double bridge_gap_periods = 0.0;
   };
-  [[nodiscard]] const Peaks& peaks() const { return peaks_; }
+  [[nodiscard]] Peaks peaks() const;
 
  private:
   void TripNow(double t_s, std::string cause);
@@ -99,7 +99,9 @@ class SafetyMonitor {
   int tracking_over_ticks_ = 0;  ///< ticks in a row with a joint beyond the tracking limit
   double grip_width_m_ = -1.0;   ///< where the jaws stopped on the held object (-1: none)
   Trip trip_;
-  Peaks peaks_;
+  Peaks peaks_;               ///< all but the F/T RMS, kept as mean squares:
+  double peak_ms_N2_ = 0.0;   ///< largest mean square of a force axis's change
+  double peak_ms_Nm2_ = 0.0;  ///< ... of a torque axis's
 };
 
 }  // namespace clever::safety
