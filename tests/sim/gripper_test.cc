@@ -40,6 +40,16 @@ void StepFor(CleverSim* sim, double seconds) {
   for (int i = 0; i < n; ++i) sim->Step();
 }
 
+/// Closes the jaws on grasp_workpiece.xml's workpiece (the hold switches on) and lifts it 8 cm.
+void GraspAndLiftWorkpiece(CleverSim* sim) {
+  const ArmVector home = sim->HomeArmQ();
+  sim->SetGripperOpening(0.0);
+  StepFor(sim, 0.8);
+  ASSERT_EQ(sim->HeldBody(), sim->BodyId("workpiece"));
+  MoveArm(sim, home, home + LiftOffset(), 2.0);
+  StepFor(sim, 0.5);
+}
+
 TEST_F(GripperTest, JawsMoveAtThePg70sRatedSpeed) {
   CleverSim sim(ModelPath("clever.xml"), 0.0);
   sim.SetGripperOpening(0.05);  // before the first step: the fingers are put there
@@ -133,13 +143,8 @@ TEST_F(GripperTest, ClosingOnTheWorkpieceGripsWithTheRatedForceAndSwitchesTheHol
 TEST_F(GripperTest, OpeningWhileCarryingReleasesTheObjectAndItFalls) {
   CleverSim sim(ModelPath("scenes/grasp_workpiece.xml"), 0.0);
   const int workpiece = sim.BodyId("workpiece");
-  const ArmVector home = sim.HomeArmQ();
-  sim.SetGripperOpening(0.0);
-  StepFor(&sim, 0.8);
-  ASSERT_EQ(sim.HeldBody(), workpiece);
   const double z0 = sim.BodyPosition_W(workpiece).z();
-  MoveArm(&sim, home, home + LiftOffset(), 2.0);
-  StepFor(&sim, 0.5);
+  ASSERT_NO_FATAL_FAILURE(GraspAndLiftWorkpiece(&sim));
   const double z_lifted = sim.BodyPosition_W(workpiece).z();
   const double tcp_lifted = sim.X_WTcp().p.z();
   sim.SetGripperOpening(0.05);
@@ -161,12 +166,7 @@ TEST_F(GripperTest, OpeningWhileCarryingReleasesTheObjectAndItFalls) {
 TEST_F(GripperTest, ASlippingGripLetsTheCarriedObjectSlideOutWithTheJawsStillClosed) {
   CleverSim sim(ModelPath("scenes/grasp_workpiece.xml"), 0.0);
   const int workpiece = sim.BodyId("workpiece");
-  const ArmVector home = sim.HomeArmQ();
-  sim.SetGripperOpening(0.0);
-  StepFor(&sim, 0.8);
-  ASSERT_EQ(sim.HeldBody(), workpiece);
-  MoveArm(&sim, home, home + LiftOffset(), 2.0);
-  StepFor(&sim, 0.5);
+  ASSERT_NO_FATAL_FAILURE(GraspAndLiftWorkpiece(&sim));
   const double z_lifted = sim.BodyPosition_W(workpiece).z();
   const double grip_m = sim.GripperOpening_m();
   const double grip_force_N = sim.FingerForces_N()[0];
