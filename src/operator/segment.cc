@@ -97,13 +97,19 @@ void Segment::Validate(const std::string& key) const {
   if (frame != Frame::kWorld && frame != Frame::kPlatform && frame != Frame::kTool) {
     throw InputError("", 0, key + ".frame", "unknown frame (expected world, platform or tool)");
   }
-  static const char* const kShapeNames[] = {"constant", "ramp", "sine",
-                                            "zigzag",   "lead", "sideways"};
+  static const char* const kShapeNames[] = {"constant", "ramp",     "sine",    "zigzag",
+                                            "lead",     "sideways", "recorded"};
   const std::string shape_key = key + "." + kShapeNames[shape.index()];
   std::visit([&](const auto& s) { s.Validate(shape_key); }, shape);
   if (std::holds_alternative<LeadShape>(shape) && frame != Frame::kWorld) {
     throw InputError("", 0, key + ".frame",
                      std::string("a lead segment's targets are in W: frame must be world, got ") +
+                         FrameName(frame));
+  }
+  if (std::holds_alternative<RecordedShape>(shape) && frame != Frame::kWorld) {
+    throw InputError("", 0, key + ".frame",
+                     std::string("a recorded segment's wrenches are in W: frame must be world, "
+                                 "got ") +
                          FrameName(frame));
   }
 }
@@ -135,6 +141,19 @@ void SidewaysShape::Validate(const std::string& key) const {
   LeadShape h = hand;
   if (h.waypoints.empty()) h.waypoints.push_back(LeadWaypoint{});
   h.Validate(key + ".hand");
+}
+
+void RecordedShape::Validate(const std::string& key) const {
+  for (std::size_t i = 0; i < timeline.rows.size(); ++i) {
+    const RecordedRow& r = timeline.rows[i];
+    const bool finite =
+        std::isfinite(r.t_s) && r.wrench_W.force_N.allFinite() && r.wrench_W.torque_Nm.allFinite();
+    if (!finite || r.t_s < 0 || (i > 0 && !(r.t_s > timeline.rows[i - 1].t_s))) {
+      throw InputError(timeline.file, r.line, key,
+                       "row " + std::to_string(i) +
+                           ": times must be finite, >= 0 and increasing, wrenches finite");
+    }
+  }
 }
 
 }  // namespace clever::op

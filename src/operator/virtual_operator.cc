@@ -141,6 +141,19 @@ VirtualOperator::VirtualOperator(const Params& params, std::uint64_t seed)
       c.delay_ticks = ToTicks(sw->hand.reaction_delay_s, dt);
       c.sideways.emplace(*sw, dt);
     }
+    if (const auto* rec = std::get_if<RecordedShape>(&s.shape)) {
+      c.recorded = true;
+      for (const RecordedRow& r : rec->timeline.rows) {
+        const std::int64_t t = c.start_tick + ToTicks(r.t_s, dt);
+        if (!c.row_ticks.empty() && t <= c.row_ticks.back()) {
+          throw InputError(rec->timeline.file, r.line, "",
+                           "column 1: time " + Num(r.t_s) + " s falls on tick " +
+                               std::to_string(t - c.start_tick) +
+                               ", as the previous row's (tick period " + Num(dt) + " s)");
+        }
+        c.row_ticks.push_back(t);
+      }
+    }
     compiled_.push_back(std::move(c));
   }
   active_.reserve(compiled_.size());
@@ -168,6 +181,11 @@ Wrench VirtualOperator::Evaluate(std::size_t i, std::int64_t tick, const Observa
           static_cast<std::size_t>((j / period) % static_cast<std::int64_t>(zz->symbols.size()));
       local = Scaled(zz->symbols[symbol], ZigzagEnvelope(j % period, c.rise_ticks, c.hold_ticks));
     }
+  } else if (const auto* rec = std::get_if<RecordedShape>(&s.shape)) {  // in W
+    // The last row at or before this tick (zero-order hold); none yet: zero.
+    const auto after = std::upper_bound(c.row_ticks.begin(), c.row_ticks.end(), tick);
+    if (after == c.row_ticks.begin()) return Wrench{};
+    return rec->timeline.rows[static_cast<std::size_t>(after - c.row_ticks.begin() - 1)].wrench_W;
   } else if (c.lead) {  // lead: already in W
     return c.lead->Step(seen_.Delayed(c.delay_ticks));
   } else {  // sideways worker: already in W
@@ -185,12 +203,17 @@ Wrench VirtualOperator::Step(std::int64_t tick, const Observation& obs) {
   if (tick < end_tick()) tremor_W = tremor_.Step();
   active_.clear();
   Wrench sum_W;
+  bool tremor_applies = false;
   for (std::size_t i = 0; i < compiled_.size(); ++i) {
     if (tick < compiled_[i].start_tick || tick >= compiled_[i].end_tick) continue;
+    const Wrench w = Evaluate(i, tick, obs);
+    // A recorded hand is on the gripper only where it pushes; it carries its own tremor.
+    if (compiled_[i].recorded && w.force_N.isZero(0.0) && w.torque_Nm.isZero(0.0)) continue;
     active_.push_back(i);
-    sum_W = Plus(sum_W, Evaluate(i, tick, obs));
+    tremor_applies |= !compiled_[i].recorded;
+    sum_W = Plus(sum_W, w);
   }
-  if (!active_.empty()) sum_W = Plus(sum_W, tremor_W);
+  if (tremor_applies) sum_W = Plus(sum_W, tremor_W);
   last_W_ = sum_W;
   last_P_ = Rotated(PlatformTransform(obs.platform_W).R.transpose(), sum_W);
   replaced_active_ = false;

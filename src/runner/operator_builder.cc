@@ -100,6 +100,9 @@ std::unique_ptr<op::VirtualOperator> BuildOperator(const scenario::Scenario& s, 
         seg.shape = sh;
         break;
       }
+      case scenario::OperatorShape::kRecorded:
+        seg.shape = op::RecordedShape{in.recorded};
+        break;
     }
     p.timeline.segments.push_back(seg);
   }

@@ -197,6 +197,7 @@ void StepPhysics(RunComponents& c, std::int64_t tick, LoopState& st, const RunOp
   }
   c.sim.SetArmGoal(c.arm_bridge->Setpoint(tick + 1));
   c.sim.SetArmGoalVelocity(c.arm_bridge->SetpointVelocity(tick));
+  if (options.on_physics) options.on_physics(tick, c.sim);  // a caller's disturbances (RunOptions)
   c.HeadScanBeforeStep();
   c.sim.Step();
 }
@@ -356,6 +357,13 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
       metrics.OnControlPeriodEnd(c.sim, c.odometry->pose(), st.control);
     if (clock.stop_after_done_ticks >= 0 && st.operator_done_tick >= 0 &&
         now >= st.operator_done_tick + clock.stop_after_done_ticks) {
+      tick = now;
+      break;
+    }
+    if (options.stop_requested && options.stop_requested()) {
+      std::ostringstream why;
+      why << "stopped by the caller at t = " << clock.t_s(now) << " s";
+      result.failure = why.str();
       tick = now;
       break;
     }

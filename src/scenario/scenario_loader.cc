@@ -221,15 +221,23 @@ Scenario LoadScenarioNode(YAML::Node root, const std::string& path, const fs::pa
   if (!fs::exists(s.model_path)) {
     reader.Fail(NodeAt(root, "model"), "model", "model file '" + s.model_path + "' does not exist");
   }
+  auto resolve = [&](const std::string& file, const std::string& key) {
+    const fs::path f(file);
+    std::string resolved =
+        f.is_absolute() ? f.string() : (base_dir / f).lexically_normal().string();
+    if (!fs::is_regular_file(resolved))
+      reader.Fail(NodeAt(root, key), key, "file '" + resolved + "' does not exist");
+    return resolved;
+  };
+  for (std::size_t i = 0; i < s.operator_.segments.size(); ++i) {
+    OperatorSegment& seg = s.operator_.segments[i];
+    if (seg.shape != OperatorShape::kRecorded) continue;
+    const std::string key = "operator.segments." + std::to_string(i) + ".file";
+    if (seg.file.empty()) reader.Fail(NodeAt(root, key), key, "name the operator timeline file");
+    seg.file_path = resolve(seg.file, key);
+    seg.recorded = op::ReadRecordedTimeline(seg.file_path);  // InputError: file, line, column
+  }
   if (s.replay.enabled) {
-    auto resolve = [&](const std::string& file, const std::string& key) {
-      const fs::path f(file);
-      std::string resolved =
-          f.is_absolute() ? f.string() : (base_dir / f).lexically_normal().string();
-      if (!fs::is_regular_file(resolved))
-        reader.Fail(NodeAt(root, key), key, "file '" + resolved + "' does not exist");
-      return resolved;
-    };
     s.replay.taught_path = resolve(s.replay.taught_file, "replay.taught_file");
     s.replay.model_path = resolve(s.replay.model_file, "replay.model_file");
   }
@@ -261,6 +269,9 @@ std::string ToResolvedYaml(const Scenario& s) {
     resolved.replay.taught_file = fs::absolute(s.replay.taught_path).lexically_normal().string();
   if (!s.replay.model_path.empty())
     resolved.replay.model_file = fs::absolute(s.replay.model_path).lexically_normal().string();
+  for (auto& seg : resolved.operator_.segments) {
+    if (!seg.file_path.empty()) seg.file = fs::absolute(seg.file_path).lexically_normal().string();
+  }
   w.WriteStruct(resolved);
   return std::string(out.c_str()) + "\n";
 }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "clever/core/types.h"
+#include "clever/operator/recorded_timeline.h"
 
 namespace clever::op {
 
@@ -128,8 +129,18 @@ struct SidewaysShape {
   void Validate(const std::string& key) const;
 };
 
-using Shape =
-    std::variant<ConstantShape, RampShape, SineShape, ZigzagShape, LeadShape, SidewaysShape>;
+/// A recorded hand (recorded_timeline.h, e.g. a person's drag in `clever view`): each row's wrench
+/// from tick start_tick + round(t_s / dt) on, held to the next row's tick; zero before the first
+/// row, the last row's held to the segment's end. The segment's frame must be World. It counts as
+/// active only on ticks where its wrench is not zero (as a hand that let go), and no tremor is
+/// added to it: the recording already holds what the hand did.
+struct RecordedShape {
+  RecordedTimeline timeline;
+  void Validate(const std::string& key) const;
+};
+
+using Shape = std::variant<ConstantShape, RampShape, SineShape, ZigzagShape, LeadShape,
+                           SidewaysShape, RecordedShape>;
 
 struct Segment {
   std::string name;         ///< Free text for logs.

@@ -90,6 +90,8 @@ class VirtualOperator {
     std::int64_t rise_ticks = 0, hold_ticks = 0, pause_ticks = 0, pattern_ticks = 0;
     std::optional<LeadHand> lead;
     std::optional<SidewaysWorker> sideways;
+    bool recorded = false;
+    std::vector<std::int64_t> row_ticks;  ///< recorded: each row's first tick
   };
 
   Wrench Evaluate(std::size_t i, std::int64_t tick, const Observation& obs);

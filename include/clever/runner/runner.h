@@ -75,6 +75,16 @@ struct RunOptions {
   /// caller's own operator model may rewrite `hand_W`. The op_* columns and the operator metrics
   /// report the rewritten wrench. Not called when unset.
   std::function<void(std::int64_t tick, const op::Observation& obs, Wrench& hand_W)> on_operator;
+  /// Called at every physics tick just before the step, after the operator's and the hand-over
+  /// worker's wrenches are written, with the simulation of the instant before the step: a caller
+  /// may read it and put external wrenches on bodies other than the gripper
+  /// (sim::CleverSim::SetBodyWrench_W, held until changed; on the hand-over's object it replaces
+  /// the worker's wrench of this tick), e.g. the viewer's mouse drag on an object or the platform.
+  /// Not called when unset.
+  std::function<void(std::int64_t tick, sim::CleverSim& sim)> on_physics;
+  /// Polled at every physics tick after its records: true ends the run there, incomplete, with
+  /// RunResult::failure "stopped by the caller at t = ... s" (e.g. the viewer's reset or quit).
+  std::function<bool()> stop_requested;
 };
 
 /// Runs the scenario. Bad models or names throw clever::InputError before anything is written.

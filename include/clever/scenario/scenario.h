@@ -13,6 +13,7 @@
 #include "clever/control/platform_controller.h"
 #include "clever/control/virtual_preferred_point.h"
 #include "clever/operator/object_hand.h"
+#include "clever/operator/recorded_timeline.h"
 #include "clever/operator/tremor.h"
 #include "clever/sensors/arm_bridge.h"
 #include "clever/sensors/ft_sensor_model.h"
@@ -38,7 +39,7 @@ enum class FtInput {
                 ///< (noise / sqrt(samples), half a period of delay)
 };
 enum class OperatorFrame { kWorld, kPlatform, kTool };
-enum class OperatorShape { kConstant, kRamp, kSine, kZigzag, kLead, kSideways };
+enum class OperatorShape { kConstant, kRamp, kSine, kZigzag, kLead, kSideways, kRecorded };
 enum class SidewaysStrategy { kClassic, kShunting };
 
 /// A free body placed elsewhere than the keyframe has it: on the same support (its height and
@@ -192,6 +193,10 @@ struct OperatorSegment {
   double phase_timeout_s = 20.0;
   double stop_after_done_s =
       -1.0;  ///< the run ends this long after the worker is done (< 0: never)
+  // recorded: an operator timeline file (operator/recorded_timeline.h), e.g. from `clever view`
+  std::string file;
+  std::string file_path;          ///< `file` resolved against the scenario's directory (loader)
+  op::RecordedTimeline recorded;  ///< its rows, read by the loader
 };
 
 struct OperatorSettings {

@@ -99,7 +99,8 @@ struct EnumNames<OperatorShape> {
     static const std::vector<std::pair<OperatorShape, const char*>> names = {
         {OperatorShape::kConstant, "constant"}, {OperatorShape::kRamp, "ramp"},
         {OperatorShape::kSine, "sine"},         {OperatorShape::kZigzag, "zigzag"},
-        {OperatorShape::kLead, "lead"},         {OperatorShape::kSideways, "sideways"}};
+        {OperatorShape::kLead, "lead"},         {OperatorShape::kSideways, "sideways"},
+        {OperatorShape::kRecorded, "recorded"}};
     return names;
   }
 };
@@ -349,7 +350,7 @@ void VisitFields(V& v, OperatorSegment& s) {
   v.Field("start_s", s.start_s, "s", "start time", NonNegative());
   v.Field("duration_s", s.duration_s, "s", "duration", Positive());
   v.Field("frame", s.frame, "", "frame of the wrench components: world, platform or tool");
-  v.Field("shape", s.shape, "", "constant, ramp, sine, zigzag, lead or sideways");
+  v.Field("shape", s.shape, "", "constant, ramp, sine, zigzag, lead, sideways or recorded");
   const bool all = v.documenting();
   if (all || s.shape == OperatorShape::kConstant || s.shape == OperatorShape::kRamp ||
       s.shape == OperatorShape::kSine) {
@@ -433,6 +434,12 @@ void VisitFields(V& v, OperatorSegment& s) {
     v.Field("stop_after_done_s", s.stop_after_done_s, "s",
             "sideways: the run ends this long after every worker is done (< 0: at duration_s)",
             Range(-1, 1000));
+  }
+  if (all || s.shape == OperatorShape::kRecorded) {
+    v.Field("file", s.file, "",
+            "recorded: operator timeline CSV (t_s, force in W, moment in W about the TCP; e.g. "
+            "from `clever view --record-timeline`), relative to the scenario; rows held from "
+            "start_s + t_s to the next row");
   }
 }
 
