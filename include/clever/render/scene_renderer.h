@@ -82,12 +82,6 @@ class SceneRenderer {
   [[nodiscard]] double top_pixels_per_m() const;
 
  private:
-  void UpdateCamera(const mjData* data);
-  void AddOverlayGeoms(const Overlay& overlay);
-  /// 2D parts drawn over the rendered image: text panel, legend, scale bar.
-  void DrawPanels(const Overlay& overlay, const mjrRect& viewport);
-  mjvGeom* NextGeom();
-
   const mjModel* model_;
   RenderSettings settings_;
   OffscreenContext gl_;
