@@ -21,6 +21,7 @@ option(CLEVER_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(CLEVER_BUILD_BENCH "Build the benchmarks" ON)
 option(CLEVER_BUILD_E2E "Build the end-to-end tests (the clever CLI, the shipped scenarios)" ON)
 option(CLEVER_WITH_RENDER "Build the OSMesa off-screen renderer" ON)
+option(CLEVER_WITH_VIEW "Build the live window `clever view` (GLFW, Debian libglfw3-dev; needs the renderer)" ON)
 option(CLEVER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CLEVER_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; tools/fuzz)" OFF)
 

@@ -19,3 +19,18 @@ if(CLEVER_WITH_RENDER)
   clever_find_pkg(OSMESA osmesa)  # cmake/CleverInstall.cmake: found again by cleverConfig.cmake
   clever_add_layer(render    DEPS clever::core clever::runner mujoco::mujoco PkgConfig::OSMESA)
 endif()
+# The live window of `clever view` (include/clever/view): GLFW over the render layer's scene drawing.
+# Not installed with the library layers (the installed `clever` has it); skipped without GLFW.
+if(CLEVER_WITH_RENDER AND CLEVER_WITH_VIEW)
+  find_package(glfw3 3.3 QUIET)
+  if(glfw3_FOUND)
+    file(GLOB _view_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/view/*.cc")
+    add_library(clever_view STATIC ${_view_srcs})
+    add_library(clever::view ALIAS clever_view)
+    target_include_directories(clever_view PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+    target_link_libraries(clever_view PUBLIC clever::render clever::runner mujoco::mujoco glfw)
+    clever_set_warnings(clever_view)
+  else()
+    message(STATUS "clever view: GLFW 3.3 not found (Debian: libglfw3-dev): the live window is not built")
+  endif()
+endif()

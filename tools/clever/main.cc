@@ -31,6 +31,7 @@
 #include "scan_command.h"
 #include "settle_command.h"
 #include "sweep_command.h"
+#include "view_command.h"
 
 namespace fs = std::filesystem;
 using namespace clever;
@@ -295,7 +296,7 @@ int Main(int argc, char** argv) {
   // scan, model-from-scan, localise, settle (tools/clever/<name>_command.cc)
   const cli::Command own_option_cmds[] = {
       cli::AddScanCommand(&app), cli::AddModelFromScanCommand(&app), cli::AddLocaliseCommand(&app),
-      cli::AddSettleCommand(&app)};
+      cli::AddSettleCommand(&app), cli::AddViewCommand(&app)};
 
   // schema
   auto* schema = app.add_subcommand(
