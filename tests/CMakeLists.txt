@@ -40,6 +40,17 @@ if(TARGET e2e_tests)
   target_compile_definitions(e2e_tests PRIVATE CLEVER_EXE="$<TARGET_FILE:clever>")
   target_link_libraries(e2e_tests PRIVATE nlohmann_json::nlohmann_json)
 endif()
+# `clever view` under Xvfb with xdotool (label xvfb; each test skips with its reason when xvfb-run or
+# xdotool is missing).
+if(TARGET clever_view AND TARGET clever AND CLEVER_BUILD_E2E)
+  add_executable(view_e2e_tests ${CMAKE_CURRENT_SOURCE_DIR}/view_e2e/view_xvfb_test.cc)
+  target_link_libraries(view_e2e_tests PRIVATE clever::operator GTest::gtest GTest::gtest_main)
+  target_compile_definitions(view_e2e_tests PRIVATE CLEVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                    CLEVER_EXE="$<TARGET_FILE:clever>")
+  add_dependencies(view_e2e_tests clever)
+  clever_set_warnings(view_e2e_tests)
+  gtest_discover_tests(view_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS xvfb TIMEOUT 300)
+endif()
 # Every shipped scenario with an `expect:` section runs as its own test and passes when `clever run`
 # exits 0 (every expectation held). The zigzag scenarios run in e2e/zigzag_test.cc, bench_60s.yaml
 # is a benchmark. Editing a scenario reconfigures, so a new `expect:` is picked up.

@@ -94,6 +94,7 @@ class Session {
     disturbed_body_ = -1;
     pending_hand_W_ = Wrench{};
     mjv_defaultPerturb(&perturb_);
+    preselect_pending_ = !o_.select_body.empty();
     total_ticks_ = std::llround(s_.duration_s / s_.timestep_s);
     drawn_once_ = false;
     screenshot_done_ = o_.screenshot_path.empty();
@@ -154,8 +155,10 @@ class Session {
     if (disturbance_names_.empty()) {
       for (int b = 0; b < m->nbody; ++b) disturbance_names_.push_back(BodyName(m, b));
     }
-    if (!drawn_once_ && !o_.select_body.empty() && perturb_.select <= 0)
+    if (preselect_pending_) {  // --select: from the run's first tick
       perturb_.select = mj_name2id(m, mjOBJ_BODY, o_.select_body.c_str());
+      preselect_pending_ = false;
+    }
     const BodyWrench bw = PerturbWrench(m, sim.mutable_data(), perturb_);
     const double t_s = static_cast<double>(tick) * s_.timestep_s;
     pending_hand_W_ = Wrench{};
@@ -511,6 +514,7 @@ class Session {
   Clock::time_point anchor_wall_{};
   Clock::time_point last_draw_{};
   bool drawn_once_ = false;
+  bool preselect_pending_ = false;
   double stats_sim_s_ = 0;
   Clock::time_point stats_wall_{};
   long stats_frames_ = 0;

@@ -1,0 +1,101 @@
+// `clever view` under Xvfb, driven by xdotool as a person would drive it (tests/view_e2e/
+// drag_gripper.sh): the mouse drags the gripper, guidance moves the tool the way the push goes, the
+// hand's wrench is saved as an operator timeline, and the same scenario replayed headless with that
+// timeline gives the live run's trajectory exactly (clever check against it with tolerance 0).
+// Skipped, with the reason, where xvfb-run or xdotool is missing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "../e2e/cli_util.h"
+#include "clever/operator/recorded_timeline.h"
+
+namespace clever::test {
+namespace {
+
+class ViewXvfb : public TempDirTest {
+ protected:
+  ViewXvfb() : TempDirTest("clever_view_xvfb_") {}
+};
+
+bool Have(const std::string& program) {
+  return Shell("command -v " + program + " >/dev/null").exit_code == 0;
+}
+
+TEST_F(ViewXvfb, ADragOnTheGripperGuidesTheToolAndItsTimelineReplaysHeadlessExactly) {
+  if (!Have("xvfb-run") || !Have("xdotool"))
+    GTEST_SKIP() << "xvfb-run or xdotool not installed (Debian xvfb, xauth, xdotool)";
+  const std::string scenario = std::string(kSourceDir) + "/scenarios/guidance_arm_only.yaml";
+  const std::string live = Out("live"), timeline = Out("timeline.csv");
+  // Arm-only guidance (platform braked), the scripted operator off: only the mouse pushes. The
+  // drag starts 1.5 s after the window shows and is held 1.5 s.
+  const CommandResult v =
+      Shell("xvfb-run -a -s '-screen 0 1280x800x24' " + std::string(kSourceDir) +
+            "/tests/view_e2e/drag_gripper.sh 1.5 80 1.5 -- " + CLEVER_EXE + " view " + scenario +
+            " --set duration_s=6 --no-expect --select gripper --quit-at-end --record-timeline " +
+            timeline + " --out " + live);
+  ASSERT_EQ(v.exit_code, 0) << v.output;
+  ASSERT_TRUE(fs::exists(live + "/trajectory.csv")) << v.output;
+
+  // The hand: a push of more than 5 N, from a timeline of more than 100 rows.
+  const std::vector<op::RecordedRow> hand = op::ReadRecordedTimeline(timeline).rows;
+  ASSERT_GT(hand.size(), 100u) << ReadFile(timeline).substr(0, 400);
+  // The push's impulse in the x-y plane of W (rows held to the next row's time, the last to 6 s).
+  double ix = 0, iy = 0, peak = 0;
+  for (std::size_t i = 0; i < hand.size(); ++i) {
+    const double until = i + 1 < hand.size() ? hand[i + 1].t_s : 6.0;
+    const Eigen::Vector3d& f = hand[i].wrench_W.force_N;
+    ix += f.x() * (until - hand[i].t_s);
+    iy += f.y() * (until - hand[i].t_s);
+    peak = std::max(peak, std::hypot(f.x(), f.y()));
+  }
+  EXPECT_GT(peak, 5.0);
+  // Guidance (equation 1) moves the tool along the force: the tool's x-y displacement points the
+  // way of the push's impulse (cosine above 0.9; measured 0.998 in two runs) and is more than 1 cm.
+  const auto traj = ReadColumns(live + "/trajectory.csv");
+  const double dx = traj.at("tcp_x").back() - traj.at("tcp_x").front();
+  const double dy = traj.at("tcp_y").back() - traj.at("tcp_y").front();
+  const double moved = std::hypot(dx, dy);
+  EXPECT_GT(moved, 0.01);
+  const double cosine = (dx * ix + dy * iy) / (moved * std::hypot(ix, iy));
+  std::printf("tool moved %.4f m; cosine to the push %.4f; peak push %.1f N\n", moved, cosine,
+              peak);
+  EXPECT_GT(cosine, 0.9) << "tool moved (" << dx << ", " << dy << ") m, impulse (" << ix << ", "
+                         << iy << ") N s";
+
+  // The demonstration as a regression test: the scenario with the timeline replayed headless
+  // against the live trajectory as its golden, tolerance 0 (the timeline holds every tick's wrench
+  // to 17 digits, the run is deterministic).
+  const std::string replay_set =
+      "--set 'operator.segments=[{start_s: 0, duration_s: 1000000, frame: world, shape: recorded, "
+      "file: " +
+      timeline + "}]' --set duration_s=6";
+  const CommandResult c = RunClever("check " + scenario + " " + replay_set + " --golden " + live +
+                                    "/trajectory.csv --tol 0 --out " + Out("replay"));
+  EXPECT_EQ(c.exit_code, 0) << c.output;
+  EXPECT_EQ(ReadFile(Out("replay") + "/trajectory.csv"), ReadFile(live + "/trajectory.csv"));
+}
+
+TEST_F(ViewXvfb, WritesAScreenshotOfTheWindowAndReportsFrameRateAndRealTimeFactor) {
+  if (!Have("xvfb-run")) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb, xauth)";
+  const std::string png = Out("shot.png");
+  const CommandResult v = Shell("xvfb-run -a -s '-screen 0 1280x800x24' " +
+                                std::string(CLEVER_EXE) + " view " + std::string(kSourceDir) +
+                                "/scenarios/demo_push.yaml --set duration_s=2 --no-expect "
+                                "--quit-at-end --screenshot " +
+                                png + " --screenshot-at 1 --size 640x400 --out " + Out("run"));
+  ASSERT_EQ(v.exit_code, 0) << v.output;
+  const std::string bytes = ReadFile(png);
+  ASSERT_GT(bytes.size(), 640u * 400u * 3u);  // stored (uncompressed) PNG of the whole window
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  EXPECT_NE(v.output.find("frames/s; real-time factor"), std::string::npos) << v.output;
+  EXPECT_TRUE(fs::exists(Out("run") + "/trajectory.csv"));
+  EXPECT_TRUE(fs::exists(Out("run") + "/disturbances.csv"));
+}
+
+}  // namespace
+}  // namespace clever::test
