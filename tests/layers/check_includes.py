@@ -22,7 +22,7 @@ CHECKED_LIBRARIES = {
     "MuJoCo": re.compile(r"^mujoco/"),
     "OSMesa": re.compile(r"^GL/osmesa\.h$"),
 }
-DOCUMENTED_LIBRARIES = {"Eigen", "nanoflann", "yaml-cpp", "nlohmann_json", "libsndfile", "CLI11"}
+DOCUMENTED_LIBRARIES = {"Eigen", "nanoflann", "yaml-cpp", "nlohmann_json", "libsndfile", "CLI11", "GLFW"}
 
 # Violations that exist today and are being fixed, as (file, what it includes). The check fails when one of them
 # is gone, so that its line here goes too.
