@@ -146,8 +146,25 @@ void LiveWindow::Draw(const mjData* d, const render::Overlay& overlay,
                       const std::string& help, std::vector<std::uint8_t>* rgb_top_down) {
   Render(d, overlay, camera, free_camera, perturb);
   const mjrRect viewport{0, 0, width_, height_};
-  if (!help.empty())
-    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMRIGHT, viewport, help.c_str(), nullptr, &context_);
+  if (!help.empty()) {
+    // Two columns: what comes before each line's tab, and what after.
+    std::string keys, what;
+    std::size_t start = 0;
+    while (start <= help.size()) {
+      std::size_t end = help.find('\n', start);
+      if (end == std::string::npos) end = help.size();
+      const std::string line = help.substr(start, end - start);
+      const std::size_t tab = line.find('\t');
+      if (!keys.empty()) {
+        keys += '\n';
+        what += '\n';
+      }
+      keys += line.substr(0, tab);
+      what += tab == std::string::npos ? "" : line.substr(tab + 1);
+      start = end + 1;
+    }
+    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, keys.c_str(), what.c_str(), &context_);
+  }
   if (rgb_top_down != nullptr) {
     const std::size_t row = static_cast<std::size_t>(width_) * 3;
     const std::size_t h = static_cast<std::size_t>(height_);

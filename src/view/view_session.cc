@@ -528,20 +528,20 @@ class Session {
 }  // namespace
 
 std::string HelpText() {
-  return "Space        pause / run\n"
-         "Right        one physics tick (paused)\n"
-         "S            slow motion on / off\n"
-         "Backspace    reset (run again)\n"
-         "C            camera: follow, top, model's, free\n"
-         "H, F1        this help\n"
-         "G            select the gripper\n"
-         "double click select a body\n"
-         "Ctrl+R drag  push the selected body (Shift: view plane)\n"
-         "Ctrl+L drag  twist it\n"
-         "L / R drag   turn / move the camera (free)\n"
-         "scroll       zoom (free camera)\n"
-         "P            screenshot\n"
-         "Q, Esc       quit";
+  return "Space\tpause / run\n"
+         "Right\tone physics tick (when paused)\n"
+         "S\tslow motion on / off\n"
+         "Backspace\treset: run again from the start\n"
+         "C\tcamera: follow, top, the model's, free\n"
+         "H, F1\tthis help\n"
+         "G\tselect the gripper\n"
+         "double click\tselect a body\n"
+         "Ctrl + right drag\tpush the selected body (+ Shift: in the view plane)\n"
+         "Ctrl + left drag\ttwist it\n"
+         "left / right drag\tturn / move the (free) camera\n"
+         "scroll\tzoom the (free) camera\n"
+         "P\tscreenshot into the output directory\n"
+         "Q, Esc\tquit";
 }
 
 ViewReport RunView(const scenario::Scenario& s, const ViewOptions& options, std::ostream& log) {

@@ -61,7 +61,7 @@ struct ViewReport {
 /// options (an unknown body or camera). Progress and the disturbance log go to `log`.
 ViewReport RunView(const scenario::Scenario& s, const ViewOptions& options, std::ostream& log);
 
-/// The keys, one a line, as the help overlay shows them.
+/// The keys, one a line, each "KEYS<tab>WHAT", as the help overlay shows them.
 std::string HelpText();
 
 }  // namespace clever::view
