@@ -44,7 +44,8 @@ endif()
 # xdotool is missing).
 if(TARGET clever_view AND TARGET clever AND CLEVER_BUILD_E2E)
   add_executable(view_e2e_tests ${CMAKE_CURRENT_SOURCE_DIR}/view_e2e/view_xvfb_test.cc)
-  target_link_libraries(view_e2e_tests PRIVATE clever::operator GTest::gtest GTest::gtest_main)
+  target_link_libraries(view_e2e_tests PRIVATE clever::operator nlohmann_json::nlohmann_json GTest::gtest
+                                               GTest::gtest_main)
   target_compile_definitions(view_e2e_tests PRIVATE CLEVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                     CLEVER_EXE="$<TARGET_FILE:clever>")
   add_dependencies(view_e2e_tests clever)

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <ostream>
@@ -35,6 +36,13 @@ struct DisturbanceRow {
 };
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+/// All the digits a double needs to read back the same (the disturbance log is data, not prose).
+std::string Exact(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
 
 std::string BodyName(const mjModel* m, int body) {
   const char* name = mj_id2name(m, mjOBJ_BODY, body);
@@ -138,9 +146,9 @@ class Session {
     if (o_.out_dir.empty()) return;
     std::string csv = "t_s,body,fx_N,fy_N,fz_N,tx_Nm,ty_Nm,tz_Nm\n";
     for (const DisturbanceRow& r : disturbance_rows_) {
-      csv += FormatNumber(r.t_s) + "," + disturbance_names_[static_cast<std::size_t>(r.body)];
-      for (int i = 0; i < 3; ++i) csv += "," + FormatNumber(r.wrench_W.force_N[i]);
-      for (int i = 0; i < 3; ++i) csv += "," + FormatNumber(r.wrench_W.torque_Nm[i]);
+      csv += Exact(r.t_s) + "," + disturbance_names_[static_cast<std::size_t>(r.body)];
+      for (int i = 0; i < 3; ++i) csv += "," + Exact(r.wrench_W.force_N[i]);
+      for (int i = 0; i < 3; ++i) csv += "," + Exact(r.wrench_W.torque_Nm[i]);
       csv += "\n";
     }
     fs::create_directories(o_.out_dir);

@@ -5,9 +5,12 @@
 // Skipped, with the reason, where xvfb-run or xdotool is missing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -67,6 +70,10 @@ TEST_F(ViewXvfb, ADragOnTheGripperGuidesTheToolAndItsTimelineReplaysHeadlessExac
   EXPECT_GT(cosine, 0.9) << "tool moved (" << dx << ", " << dy << ") m, impulse (" << ix << ", "
                          << iy << ") N s";
 
+  // Released, the tool stops (the dead band of equation 1): the summary's final TCP speed.
+  const auto summary = nlohmann::json::parse(ReadFile(live + "/summary.json"));
+  EXPECT_LT(summary["metrics"]["tcp_final_speed_mps"].get<double>(), 1e-3);
+
   // The demonstration as a regression test: the scenario with the timeline replayed headless
   // against the live trajectory as its golden, tolerance 0 (the timeline holds every tick's wrench
   // to 17 digits, the run is deterministic).
@@ -95,6 +102,67 @@ TEST_F(ViewXvfb, WritesAScreenshotOfTheWindowAndReportsFrameRateAndRealTimeFacto
   EXPECT_NE(v.output.find("frames/s; real-time factor"), std::string::npos) << v.output;
   EXPECT_TRUE(fs::exists(Out("run") + "/trajectory.csv"));
   EXPECT_TRUE(fs::exists(Out("run") + "/disturbances.csv"));
+}
+
+// The real-time factor the view reports ("real-time factor X"), or -1.
+double ReportedRealTimeFactor(const std::string& output) {
+  std::smatch m;
+  static const std::regex kFactor("real-time factor ([0-9.]+)");
+  return std::regex_search(output, m, kFactor) ? std::stod(m[1].str()) : -1.0;
+}
+
+TEST_F(ViewXvfb, PausedItStepsOneTickPerRightArrowResetsOnBackspaceAndQuitsOnQ) {
+  if (!Have("xvfb-run") || !Have("xdotool"))
+    GTEST_SKIP() << "xvfb-run or xdotool not installed (Debian xvfb, xauth, xdotool)";
+  // Started paused: two ticks, a reset (the new run starts paused too), one tick, C twice, the
+  // help, quit.
+  const CommandResult v =
+      Shell("xvfb-run -a -s '-screen 0 1280x800x24' " + std::string(kSourceDir) +
+            "/tests/view_e2e/press_keys.sh 0.5 Right Right BackSpace Right c c h q -- " +
+            CLEVER_EXE + " view " + std::string(kSourceDir) +
+            "/scenarios/demo_push.yaml --paused --no-expect --out " + Out("run"));
+  EXPECT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_NE(v.output.find("view: reset at t = 0.002 s"), std::string::npos) << v.output;
+  EXPECT_NE(v.output.find("stopped by the user at t = 0.001 s"), std::string::npos) << v.output;
+  // A run quit before its end keeps its trajectory as partial, as any incomplete run does.
+  EXPECT_TRUE(fs::exists(Out("run") + "/trajectory.partial.csv"));
+  EXPECT_FALSE(fs::exists(Out("run") + "/trajectory.csv"));
+}
+
+TEST_F(ViewXvfb, SlowMotionRunsAtItsRate) {
+  if (!Have("xvfb-run") || !Have("xdotool"))
+    GTEST_SKIP() << "xvfb-run or xdotool not installed (Debian xvfb, xauth, xdotool)";
+  // Started paused, S (slow, 0.2x) then Space: 1 s simulated in about 5 s; measured 0.200.
+  const CommandResult v =
+      Shell("xvfb-run -a -s '-screen 0 1280x800x24' " + std::string(kSourceDir) +
+            "/tests/view_e2e/press_keys.sh 0.5 s space -- " + CLEVER_EXE + " view " +
+            std::string(kSourceDir) +
+            "/scenarios/demo_push.yaml --paused --set duration_s=1 --no-expect --quit-at-end "
+            "--size 640x400 --out " +
+            Out("run"));
+  ASSERT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_NEAR(ReportedRealTimeFactor(v.output), 0.2, 0.03) << v.output;
+}
+
+TEST_F(ViewXvfb, ADragOnThePlatformIsAnExternalDisturbanceLoggedAsSuch) {
+  if (!Have("xvfb-run") || !Have("xdotool"))
+    GTEST_SKIP() << "xvfb-run or xdotool not installed (Debian xvfb, xauth, xdotool)";
+  const CommandResult v =
+      Shell("xvfb-run -a -s '-screen 0 1280x800x24' " + std::string(kSourceDir) +
+            "/tests/view_e2e/drag_gripper.sh 1 100 1 -- " + CLEVER_EXE + " view " +
+            std::string(kSourceDir) +
+            "/scenarios/demo_push.yaml --select base --set duration_s=4 --no-expect --quit-at-end "
+            "--record-timeline " +
+            Out("t.csv") + " --out " + Out("run"));
+  ASSERT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_NE(v.output.find("external disturbance on 'base' (mouse drag) starts"), std::string::npos)
+      << v.output;
+  EXPECT_NE(v.output.find("1 disturbance(s)"), std::string::npos) << v.output;
+  const auto rows = ReadFile(Out("run") + "/disturbances.csv");
+  EXPECT_GT(std::count(rows.begin(), rows.end(), '\n'), 100) << rows.substr(0, 300);
+  EXPECT_NE(rows.find(",base,"), std::string::npos);
+  // Not the operator's: the hand's timeline holds only zeros (its one row at t = 0).
+  EXPECT_EQ(op::ReadRecordedTimeline(Out("t.csv")).rows.size(), 1u);
 }
 
 }  // namespace

@@ -63,8 +63,9 @@ class LiveWindow {
 
   /// Draws the state in `d` from `camera` (Follow and Top placed on their body, Named fixed; a
   /// free camera when `free_camera`), the overlay and its panels, `help` bottom left in two columns
-  /// (each line's text before and after its tab; none when empty), and the perturbation's selection; then swaps. When `rgb_top_down` is not null, the
-  /// frame's pixels are read into it first (width()*height()*3 bytes, top row first).
+  /// (each line's text before and after its tab; none when empty), and the perturbation's
+  /// selection; then swaps. When `rgb_top_down` is not null, the frame's pixels are read into it
+  /// first (width()*height()*3 bytes, top row first).
   void Draw(const mjData* d, const render::Overlay& overlay, const render::CameraMode& camera,
             bool free_camera, const mjvPerturb& perturb, const std::string& help,
             std::vector<std::uint8_t>* rgb_top_down = nullptr);
