@@ -128,7 +128,7 @@ class Session {
     WriteLogs();
   }
 
-  std::string Verdict() const {
+  [[nodiscard]] std::string Verdict() const {
     const runner::RunResult& r = report_.last_run;
     if (!r.failure.empty()) return "incomplete (" + r.failure + ")";
     return r.passed ? "PASSED" : "FAILED (an expectation failed)";

@@ -29,7 +29,7 @@ std::string Slurp(const fs::path& p) {
 }
 
 fs::path TempDir(const std::string& name) {
-  const fs::path d = fs::path(testing::TempDir()) / ("clever_recorded_replay_" + name);
+  fs::path d = fs::path(testing::TempDir()) / ("clever_recorded_replay_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
