@@ -190,6 +190,7 @@ double HandoverCoordinator::ToneHzAt(double t_s) {
   while (tone_cursor_ < events.size() && events[tone_cursor_].t_s <= t_s) {
     const audio::ToneEvent& e = events[tone_cursor_];
     tone_now_hz_ = e.amplitude > 0.0 ? e.tone_hz : 0.0;
+    tone_now_amplitude_ = e.amplitude > 0.0 ? e.amplitude : 0.0;
     ++tone_cursor_;
   }
   return tone_now_hz_;

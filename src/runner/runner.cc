@@ -256,6 +256,10 @@ void Record(RunComponents& c, std::int64_t tick, LoopState& st, RunFiles& files,
     f.operator_W = c.op->last_wrench_W();
     f.operator_phase = c.op->sideways_phase();
     f.odometry_W = c.odometry->pose();
+    if (c.handover) {
+      f.tone_hz = c.handover->ToneHzAt(f.t_s);
+      f.tone_amplitude = c.handover->tone_amplitude();
+    }
     options.on_frame(f);
   }
 }

@@ -21,6 +21,7 @@
 #include "clever/sim/clever_sim.h"
 #include "clever/view/live_window.h"
 #include "clever/view/perturb_wrench.h"
+#include "clever/view/tone_player.h"
 
 namespace clever::view {
 namespace {
@@ -77,6 +78,12 @@ class Session {
     ws.quality = o_.quality;
     ws.title = "clever view: " + s_.name;
     window_ = std::make_unique<LiveWindow>(probe.model(), ws);
+    if (s_.handover.enabled) {
+      std::string why_not;
+      tone_ = TonePlayer::Open(&why_not);
+      if (!tone_)
+        log_ << "view: " << why_not << ": the hand-over's tone is in the run's audio.wav only\n";
+    }
     paused_ = o_.start_paused;
     for (;;) {
       RunOnce();
@@ -87,6 +94,7 @@ class Session {
       WaitAfterRun();
       if (quit_) break;
     }
+    tone_.reset();
     window_.reset();
     return report_;
   }
@@ -217,6 +225,7 @@ class Session {
     const bool pace = f.tick % kPaceTicks == 0 || last || paused_;
     if (!pace) return;
     HandleInput(f);
+    if (tone_) tone_->Play(paused_ ? 0.0 : f.tone_hz, paused_ ? 0.0 : f.tone_amplitude);
     const Clock::time_point now = Clock::now();
     if (!paused_) {
       const double ahead_s = (f.t_s - anchor_sim_s_) / rate_ - Seconds(now - anchor_wall_);
@@ -234,6 +243,7 @@ class Session {
       if (!paused_) ++report_.frames;
     }
     while ((paused_ && step_ticks_ == 0) && !quit_ && !reset_) {
+      if (tone_) tone_->Silence();
       std::this_thread::sleep_for(std::chrono::milliseconds(15));
       HandleInput(f);
       DrawFrame(f);
@@ -245,6 +255,7 @@ class Session {
   /// The last tick: the run is complete; wait for Q or a reset unless told to quit.
   void AtEnd(const runner::FrameContext& f) {
     at_end_ = true;
+    if (tone_) tone_->Silence();
     log_ << "view: the run reached its end at t = " << FormatFixed(f.t_s, 3) << " s\n";
     if (o_.quit_at_end) {
       quit_ = true;
@@ -497,6 +508,7 @@ class Session {
   std::ostream& log_;
   ViewReport report_;
   std::unique_ptr<LiveWindow> window_;
+  std::unique_ptr<TonePlayer> tone_;
   std::vector<render::CameraMode> cameras_;
   std::size_t camera_index_ = 0;
   bool free_camera_ = false;

@@ -51,6 +51,8 @@ class HandoverCoordinator final : public Skill {
   /// The tone sounding at `t_s` (0: silent), from the events of the periods that began before or at
   /// it. Calls must come in non-decreasing t_s.
   [[nodiscard]] double ToneHzAt(double t_s);
+  /// The amplitude (of full scale) of the tone the last ToneHzAt() found sounding (0: silent).
+  [[nodiscard]] double tone_amplitude() const { return tone_now_amplitude_; }
   [[nodiscard]] const audio::AudioTrack& audio_track() const { return track_; }
   [[nodiscard]] const skills::HandoverSkill& skill() const { return skill_; }
   [[nodiscard]] bool started() const { return start_tick_ >= 0; }
@@ -76,6 +78,7 @@ class HandoverCoordinator final : public Skill {
   audio::AudioTrack track_;
   std::size_t tone_cursor_ = 0;
   double tone_now_hz_ = 0.0;
+  double tone_now_amplitude_ = 0.0;
 
   std::int64_t start_tick_ = -1;
   calibration::PayloadParams model_;  ///< gripper + object, at the start

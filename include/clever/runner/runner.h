@@ -47,6 +47,8 @@ struct FrameContext {
   Wrench operator_W;        ///< what the operator applied: force in W, moment about the TCP
   int operator_phase = -1;  ///< the sideways worker's phase code (-1: none active)
   Pose2 odometry_W;
+  double tone_hz = 0.0;         ///< the hand-over's tone at this instant (0: silent or none) ...
+  double tone_amplitude = 0.0;  ///< ... and its amplitude (of full scale), as audio.wav has them
 };
 
 struct RunOptions {
