@@ -240,8 +240,10 @@ class Session {
     const Clock::time_point after = Clock::now();
     if (!drawn_once_ || Seconds(after - last_draw_) >= 1.0 / o_.fps || paused_ || last) {
       DrawFrame(f);
-      if (!paused_) ++report_.frames;
+      if (!paused_) ++frames_drawn_;
     }
+    // The clock starts when the first frame is on screen (not when the run's set-up began).
+    if (f.tick == 0 && !paused_) Anchor(0.0);
     while ((paused_ && step_ticks_ == 0) && !quit_ && !reset_) {
       if (tone_) tone_->Silence();
       std::this_thread::sleep_for(std::chrono::milliseconds(15));
@@ -471,7 +473,7 @@ class Session {
     anchor_wall_ = Clock::now();
     stats_sim_s_ = t_s;
     stats_wall_ = anchor_wall_;
-    stats_frames_ = report_.frames;
+    stats_frames_ = frames_drawn_;
     stats_open_ = !paused_;
   }
 
@@ -484,19 +486,21 @@ class Session {
     if (!stats_open_) {
       stats_sim_s_ = t_s;
       stats_wall_ = now;
-      stats_frames_ = report_.frames;
+      stats_frames_ = frames_drawn_;
       stats_open_ = true;
       return;
     }
     const double wall_s = Seconds(now - stats_wall_);
     if (wall_s < 1.0) return;
-    shown_fps_ = static_cast<double>(report_.frames - stats_frames_) / wall_s;
+    // A whole window of running: it counts in the panel and in the report.
+    shown_fps_ = static_cast<double>(frames_drawn_ - stats_frames_) / wall_s;
     shown_rtf_ = (t_s - stats_sim_s_) / wall_s;
+    report_.frames += frames_drawn_ - stats_frames_;
     report_.running_wall_s += wall_s;
     report_.running_sim_s += t_s - stats_sim_s_;
     stats_sim_s_ = t_s;
     stats_wall_ = now;
-    stats_frames_ = report_.frames;
+    stats_frames_ = frames_drawn_;
   }
 
   static constexpr std::int64_t kPaceTicks = 5;
@@ -538,6 +542,7 @@ class Session {
   double stats_sim_s_ = 0;
   Clock::time_point stats_wall_{};
   long stats_frames_ = 0;
+  long frames_drawn_ = 0;  ///< while running, over all runs
   bool stats_open_ = false;
   double shown_fps_ = 0, shown_rtf_ = 0;
   bool screenshot_requested_ = false, screenshot_done_ = true;

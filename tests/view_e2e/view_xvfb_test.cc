@@ -104,6 +104,27 @@ TEST_F(ViewXvfb, WritesAScreenshotOfTheWindowAndReportsFrameRateAndRealTimeFacto
   EXPECT_TRUE(fs::exists(Out("run") + "/disturbances.csv"));
 }
 
+// Nobody touching, --operator keep: the view's run is `clever run`'s, byte for byte (the hooks add
+// nothing, and the scripted operator plays).
+TEST_F(ViewXvfb, UntouchedWithTheScriptedOperatorKeptTheRunIsTheHeadlessOne) {
+  if (!Have("xvfb-run")) GTEST_SKIP() << "xvfb-run not installed (Debian xvfb, xauth)";
+  const std::string demo = std::string(kSourceDir) + "/scenarios/demo_push.yaml";
+  const CommandResult v =
+      Shell("xvfb-run -a -s '-screen 0 1280x800x24' " + std::string(CLEVER_EXE) + " view " + demo +
+            " --operator keep --set duration_s=3 --no-expect --quit-at-end "
+            "--size 640x400 --out " +
+            Out("view"));
+  ASSERT_EQ(v.exit_code, 0) << v.output;
+  const CommandResult r =
+      RunClever("run " + demo + " --set duration_s=3 --no-expect --no-plot --out " + Out("run"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string viewed = ReadFile(Out("view") + "/trajectory.csv");
+  EXPECT_FALSE(viewed.empty());
+  EXPECT_TRUE(viewed == ReadFile(Out("run") + "/trajectory.csv"));
+  const auto summary = nlohmann::json::parse(ReadFile(Out("view") + "/summary.json"));
+  EXPECT_GT(summary["metrics"]["operator_max_force_N"].get<double>(), 10.0);  // the script's ramp
+}
+
 // The real-time factor the view reports ("real-time factor X"), or -1.
 double ReportedRealTimeFactor(const std::string& output) {
   std::smatch m;

@@ -40,11 +40,12 @@ struct ViewOptions {
 /// What the session did, for the CLI's report and the benchmark.
 struct ViewReport {
   runner::RunResult last_run;
-  bool quit_by_user = false;    ///< Q, Esc or the window closed before the run's end
-  int runs = 0;                 ///< 1 + the resets
-  long frames = 0;              ///< frames drawn while running (not paused)
-  double running_wall_s = 0.0;  ///< wall time while running (not paused, not at the end)
-  double running_sim_s = 0.0;   ///< simulated time over that wall time
+  bool quit_by_user = false;  ///< Q, Esc or the window closed before the run's end
+  int runs = 0;               ///< 1 + the resets
+  /// Over the whole one-second windows of wall time while running (not paused, not at the end):
+  long frames = 0;              ///< frames drawn in them
+  double running_wall_s = 0.0;  ///< their wall time
+  double running_sim_s = 0.0;   ///< the simulated time they covered
   int catch_ups = 0;            ///< times the simulation fell more than 0.2 s behind the clock
   long timeline_rows = 0;       ///< rows written to the timeline file
   int disturbances = 0;         ///< drags on bodies other than the gripper
