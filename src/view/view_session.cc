@@ -239,6 +239,7 @@ class Session {
     UpdateStats(f.t_s);
     const Clock::time_point after = Clock::now();
     if (!drawn_once_ || Seconds(after - last_draw_) >= 1.0 / o_.fps || paused_ || last) {
+      last_draw_ = after;  // frames due from the start of the last one: the draw's own time counts
       DrawFrame(f);
       if (!paused_) ++frames_drawn_;
     }
@@ -448,7 +449,6 @@ class Session {
         screenshot_requested_ || (!screenshot_done_ && f.t_s >= o_.screenshot_at_s);
     window_->Draw(f.sim->data(), ov, cameras_[std::min(camera_index_, cameras_.size() - 1)],
                   free_camera_, perturb_, help_ ? HelpText() : "", want_shot ? &rgb_ : nullptr);
-    last_draw_ = Clock::now();
     drawn_once_ = true;
     if (want_shot) {
       std::string path = o_.screenshot_path;
