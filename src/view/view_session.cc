@@ -227,6 +227,7 @@ class Session {
     HandleInput(f);
     if (tone_) tone_->Play(paused_ ? 0.0 : f.tone_hz, paused_ ? 0.0 : f.tone_amplitude);
     const Clock::time_point now = Clock::now();
+    double behind_s = 0.0;
     if (!paused_) {
       const double ahead_s = (f.t_s - anchor_sim_s_) / rate_ - Seconds(now - anchor_wall_);
       if (ahead_s > 0) {
@@ -234,17 +235,28 @@ class Session {
       } else if (ahead_s < -kMaxLag_s) {
         ++report_.catch_ups;  // behind the clock: start again from here
         Anchor(f.t_s);
+      } else {
+        behind_s = -ahead_s;
       }
     }
     UpdateStats(f.t_s);
     const Clock::time_point after = Clock::now();
-    if (!drawn_once_ || Seconds(after - last_draw_) >= 1.0 / o_.fps || paused_ || last) {
-      last_draw_ = after;  // frames due from the start of the last one: the draw's own time counts
+    // A frame is due 1/fps after the start of the last one (the draw's own time counts); while the
+    // simulation is behind the clock the physics goes first, but a frame at least every
+    // kMaxFrameGap_s.
+    const double since_draw_s = Seconds(after - last_draw_);
+    const bool due = since_draw_s >= 1.0 / o_.fps &&
+                     (behind_s < 0.5 / o_.fps || since_draw_s >= kMaxFrameGap_s);
+    if (!drawn_once_ || due || paused_ || last) {
+      last_draw_ = after;
       DrawFrame(f);
       if (!paused_) ++frames_drawn_;
     }
     // The clock starts when the first frame is on screen (not when the run's set-up began).
-    if (f.tick == 0 && !paused_) Anchor(0.0);
+    if (f.tick == 0 && !paused_) {
+      Anchor(0.0);
+      stats_open_ = false;
+    }
     while ((paused_ && step_ticks_ == 0) && !quit_ && !reset_) {
       if (tone_) tone_->Silence();
       std::this_thread::sleep_for(std::chrono::milliseconds(15));
@@ -468,13 +480,10 @@ class Session {
 
   // --- clock ---
 
+  /// The pacing's reference: simulated time t_s is now (the statistics go on).
   void Anchor(double t_s = 0.0) {
     anchor_sim_s_ = t_s;
     anchor_wall_ = Clock::now();
-    stats_sim_s_ = t_s;
-    stats_wall_ = anchor_wall_;
-    stats_frames_ = frames_drawn_;
-    stats_open_ = !paused_;
   }
 
   void UpdateStats(double t_s) {
@@ -505,6 +514,7 @@ class Session {
 
   static constexpr std::int64_t kPaceTicks = 5;
   static constexpr double kMaxLag_s = 0.2;
+  static constexpr double kMaxFrameGap_s = 0.25;
   static constexpr std::int64_t trail_ticks_ = 20;
 
   scenario::Scenario s_;
