@@ -241,14 +241,19 @@ class Session {
     }
     UpdateStats(f.t_s);
     const Clock::time_point after = Clock::now();
-    // A frame is due 1/fps after the start of the last one (the draw's own time counts); while the
+    // A frame is due 1/fps after the last one was due (the draw's own time counts); while the
     // simulation is behind the clock the physics goes first, but a frame at least every
     // kMaxFrameGap_s.
     const double since_draw_s = Seconds(after - last_draw_);
-    const bool due = since_draw_s >= 1.0 / o_.fps &&
-                     (behind_s < 0.5 / o_.fps || since_draw_s >= kMaxFrameGap_s);
+    const bool due =
+        since_draw_s >= 1.0 / o_.fps && (behind_s < 0.5 / o_.fps || since_draw_s >= kMaxFrameGap_s);
     if (!drawn_once_ || due || paused_ || last) {
-      last_draw_ = after;
+      // On the grid of frame times while it keeps up (checks come every kPaceTicks, a little
+      // after a frame falls due), from now when it does not.
+      const auto period =
+          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / o_.fps));
+      last_draw_ =
+          (drawn_once_ && due && since_draw_s < 2.0 / o_.fps) ? last_draw_ + period : after;
       DrawFrame(f);
       if (!paused_) ++frames_drawn_;
     }
