@@ -20,3 +20,27 @@ if(CLEVER_WITH_RENDER)
   clever_find_pkg(OSMESA osmesa)  # cmake/CleverInstall.cmake: found again by cleverConfig.cmake
   clever_add_layer(render    DEPS clever::core clever::runner mujoco::mujoco PkgConfig::OSMESA)
 endif()
+# The live window of `clever view` (include/clever/view): GLFW over the render layer's scene drawing.
+# Not installed with the library layers (the installed `clever` has it); skipped without GLFW.
+if(CLEVER_WITH_RENDER AND CLEVER_WITH_VIEW)
+  find_package(glfw3 3.3 QUIET)
+  if(glfw3_FOUND)
+    file(GLOB _view_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/view/*.cc")
+    add_library(clever_view STATIC ${_view_srcs})
+    add_library(clever::view ALIAS clever_view)
+    target_include_directories(clever_view PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+    target_link_libraries(clever_view PUBLIC clever::render clever::runner mujoco::mujoco glfw)
+    clever_set_warnings(clever_view)
+    # The hand-over's tone through the sound card (Debian libasound2-dev); without ALSA the view
+    # says so and the tone is in the run's audio.wav only.
+    find_package(ALSA QUIET)
+    if(ALSA_FOUND)
+      target_link_libraries(clever_view PRIVATE ALSA::ALSA)
+      target_compile_definitions(clever_view PRIVATE CLEVER_VIEW_ALSA=1)
+    else()
+      message(STATUS "clever view: ALSA not found (Debian: libasound2-dev): the tone is not played")
+    endif()
+  else()
+    message(STATUS "clever view: GLFW 3.3 not found (Debian: libglfw3-dev): the live window is not built")
+  endif()
+endif()

@@ -262,6 +262,7 @@ void StepPhysics(RunComponents& c, std::int64_t tick, LoopState& st, const RunOp
   }
   c.sim.SetArmGoal(setpoint);
   c.sim.SetArmGoalVelocity(setpoint_v);
+  if (options.on_physics) options.on_physics(tick, c.sim);  // a caller's disturbances (RunOptions)
   c.HeadScanBeforeStep();
   c.sim.Step();
 }
@@ -383,6 +384,10 @@ void Record(RunComponents& c, std::int64_t tick, LoopState& st, RunFiles& files,
     f.operator_W = c.op->last_wrench_W();
     f.operator_phase = c.op->sideways_phase();
     f.odometry_W = c.odometry->pose();
+    if (c.handover) {
+      f.tone_hz = c.handover->ToneHzAt(f.t_s);
+      f.tone_amplitude = c.handover->tone_amplitude();
+    }
     options.on_frame(f);
   }
 }
@@ -515,6 +520,13 @@ RunResult Run(const Scenario& s, const RunOptions& options) {
       metrics.OnControlPeriodEnd(c.sim, c.odometry->pose(), st.control);
     if (clock.stop_after_done_ticks >= 0 && st.operator_done_tick >= 0 &&
         now >= st.operator_done_tick + clock.stop_after_done_ticks) {
+      tick = now;
+      break;
+    }
+    if (options.stop_requested && options.stop_requested()) {
+      std::ostringstream why;
+      why << "stopped by the caller at t = " << clock.t_s(now) << " s";
+      result.failure = why.str();
       tick = now;
       break;
     }
