@@ -287,6 +287,13 @@ PointCloud ReadPly(const std::string& path, const PlyReadOptions& options) {
       points.reserve(e.count);
       if (n_normals == 3) normals.reserve(e.count);
     }
+    // A row of an element without properties holds nothing: none to read, whatever the count
+    // (looping over a count of 5e12 such rows never ended). A row with properties takes at least
+    // a byte, so a count beyond the rest of the file is an error for every element.
+    if (e.props.empty()) continue;
+    if (e.count > body.remaining()) {
+      fail("element " + e.name + " " + std::to_string(e.count) + " is more than the file can hold");
+    }
     std::vector<double> v(e.props.size());
     for (std::size_t i = 0; i < e.count; ++i) {
       for (std::size_t k = 0; k < e.props.size(); ++k) {

@@ -100,6 +100,25 @@ TEST(PlyIoTest, BadFilesAreRejectedNamingTheFileAndWhatWasExpected) {
   expect_error("ply\nformat ascii 1.0\nelement vertex 0\n", "no end_header line");
 }
 
+// Found by fuzz_cloud: an element of no properties with a count of 5.5e12 looped for ever (over
+// two minutes for a 401-byte file); a count beyond the file was checked for the vertices only.
+TEST(PlyIoTest, AnElementWithoutPropertiesOrBeyondTheFileIsReadAtOnce) {
+  const std::string path = TempPath("huge_count.ply");
+  WriteText(path,
+            "ply\nformat binary_little_endian 1.0\nelement junk 5555555555555\n"
+            "element vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n" +
+                std::string(12, '\0'));
+  const PointCloud c = ReadPly(path);  // nothing to read for the junk, then one vertex
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_TRUE(c.points()[0].isZero(0.0));
+  WriteText(path,
+            "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+            "property float z\nelement face 5555555555555\nproperty uchar n\nend_header\n0 0 0\n");
+  EXPECT_THAT([&] { (void)ReadPly(path); },
+              ThrowsMessage<InputError>(
+                  HasSubstr("element face 5555555555555 is more than the file can hold")));
+}
+
 TEST(PlyIoTest, RefusesDirectoriesMissingFilesAndFilesOverTheSizeLimit) {
   EXPECT_THAT([] { (void)ReadPly(std::filesystem::temp_directory_path().string()); },
               ThrowsMessage<InputError>(HasSubstr("not a regular file")));
