@@ -92,7 +92,7 @@ void YamlReader::Fail(const YAML::Node& node, const std::string& key_path,
 void YamlReader::Renamed(const char* old_key, const char* new_key) const {
   if (!node_.IsMap()) return;
   for (const auto& kv : node_) {
-    if (kv.first.as<std::string>() != old_key) continue;
+    if (!kv.first.IsScalar() || kv.first.Scalar() != old_key) continue;
     Fail(kv.first, Join(old_key), "this key was renamed (did you mean '" + Join(new_key) + "'?)");
   }
 }
@@ -100,7 +100,11 @@ void YamlReader::Renamed(const char* old_key, const char* new_key) const {
 void YamlReader::CheckNoUnknownKeys() const {
   if (!node_.IsMap()) return;
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    // A key that is a map or a list (`{a: 1}: 2`, from a file or a --set value) names nothing.
+    if (!kv.first.IsScalar())
+      Fail(kv.first, path_.empty() ? std::string("(key)") : path_ + ".(key)",
+           "a key must be a plain name, not a list or a map");
+    const std::string key = kv.first.Scalar();
     if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
     const std::string hint = ClosestMatch(key, known_);
     std::string allowed;

@@ -122,6 +122,14 @@ TEST_F(ScenarioFile, AKeyThatIsAListOrAMapIsAnError) {
   EXPECT_THAT(msg, HasSubstr("a key must be a plain name"));
 }
 
+// Found by fuzz_set: a --set value is not walked as a file is, and a map as a key inside it
+// (`{x: 1}: 2`) escaped as yaml-cpp's conversion error and aborted the process.
+TEST_F(ScenarioFile, AKeyThatIsAMapInASetValueIsAnErrorNamingTheSet) {
+  const std::string msg = ErrorOf("duration_s: 2\n", {"expect=[{metric: a, {x: 1}: 2}]"});
+  EXPECT_THAT(msg, HasSubstr("--set expect="));
+  EXPECT_THAT(msg, HasSubstr("a key must be a plain name"));
+}
+
 TEST_F(ScenarioFile, AnAliasBombStopsWithAnErrorInsteadOfExpanding) {
   // Seven levels of ten aliases each: 10^7 values once expanded.
   std::string body = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
