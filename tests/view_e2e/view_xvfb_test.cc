@@ -35,11 +35,13 @@ TEST_F(ViewXvfb, ADragOnTheGripperGuidesTheToolAndItsTimelineReplaysHeadlessExac
   const std::string scenario = std::string(kSourceDir) + "/scenarios/guidance_arm_only.yaml";
   const std::string live = Out("live"), timeline = Out("timeline.csv");
   // Arm-only guidance (platform braked), the scripted operator off: only the mouse pushes. The
-  // drag starts 1.5 s after the window shows and is held 1.5 s.
+  // drag starts 1.5 s after the window shows and is held 1.5 s; the run lasts 10 s, so that the
+  // tool has time to come to rest after it even when a loaded machine delays the drag (one CI
+  // dry run at load 7 ended a 6 s run with the tool still at 1.03 mm/s).
   const CommandResult v =
       Shell("xvfb-run -a -s '-screen 0 1280x800x24' " + std::string(kSourceDir) +
             "/tests/view_e2e/drag_gripper.sh 1.5 80 1.5 -- " + CLEVER_EXE + " view " + scenario +
-            " --set duration_s=6 --no-expect --select gripper --quit-at-end --record-timeline " +
+            " --set duration_s=10 --no-expect --select gripper --quit-at-end --record-timeline " +
             timeline + " --out " + live);
   ASSERT_EQ(v.exit_code, 0) << v.output;
   ASSERT_TRUE(fs::exists(live + "/trajectory.csv")) << v.output;
@@ -47,14 +49,16 @@ TEST_F(ViewXvfb, ADragOnTheGripperGuidesTheToolAndItsTimelineReplaysHeadlessExac
   // The hand: a push of more than 5 N, from a timeline of more than 100 rows.
   const std::vector<op::RecordedRow> hand = op::ReadRecordedTimeline(timeline).rows;
   ASSERT_GT(hand.size(), 100u) << ReadFile(timeline).substr(0, 400);
-  // The push's impulse in the x-y plane of W (rows held to the next row's time, the last to 6 s).
-  double ix = 0, iy = 0, peak = 0;
+  // The push's impulse in the x-y plane of W (rows held to the next row's time, the last to 10 s)
+  // and when it ended (the last row above 0.5 N).
+  double ix = 0, iy = 0, peak = 0, released_s = 0;
   for (std::size_t i = 0; i < hand.size(); ++i) {
-    const double until = i + 1 < hand.size() ? hand[i + 1].t_s : 6.0;
+    const double until = i + 1 < hand.size() ? hand[i + 1].t_s : 10.0;
     const Eigen::Vector3d& f = hand[i].wrench_W.force_N;
     ix += f.x() * (until - hand[i].t_s);
     iy += f.y() * (until - hand[i].t_s);
     peak = std::max(peak, std::hypot(f.x(), f.y()));
+    if (f.norm() > 0.5) released_s = until;
   }
   EXPECT_GT(peak, 5.0);
   // Guidance (equation 1) moves the tool along the force: the tool's x-y displacement points the
@@ -70,9 +74,13 @@ TEST_F(ViewXvfb, ADragOnTheGripperGuidesTheToolAndItsTimelineReplaysHeadlessExac
   EXPECT_GT(cosine, 0.9) << "tool moved (" << dx << ", " << dy << ") m, impulse (" << ix << ", "
                          << iy << ") N s";
 
-  // Released, the tool stops (the dead band of equation 1): the summary's final TCP speed.
+  // Released, the tool stops (the dead band of equation 1): the summary's final TCP speed, at
+  // least 3 s after the hand let go.
   const auto summary = nlohmann::json::parse(ReadFile(live + "/summary.json"));
-  EXPECT_LT(summary["metrics"]["tcp_final_speed_mps"].get<double>(), 1e-3);
+  const double final_speed = summary["metrics"]["tcp_final_speed_mps"].get<double>();
+  std::printf("hand let go at %.2f s; final tool speed %.2e m/s\n", released_s, final_speed);
+  ASSERT_LT(released_s, 7.0) << "the drag ended too late to judge the stop (machine overloaded?)";
+  EXPECT_LT(final_speed, 1e-3);
 
   // The demonstration as a regression test: the scenario with the timeline replayed headless
   // against the live trajectory as its golden, tolerance 0 (the timeline holds every tick's wrench
@@ -80,7 +88,7 @@ TEST_F(ViewXvfb, ADragOnTheGripperGuidesTheToolAndItsTimelineReplaysHeadlessExac
   const std::string replay_set =
       "--set 'operator.segments=[{start_s: 0, duration_s: 1000000, frame: world, shape: recorded, "
       "file: " +
-      timeline + "}]' --set duration_s=6";
+      timeline + "}]' --set duration_s=10";
   const CommandResult c = RunClever("check " + scenario + " " + replay_set + " --golden " + live +
                                     "/trajectory.csv --tol 0 --out " + Out("replay"));
   EXPECT_EQ(c.exit_code, 0) << c.output;
