@@ -6,12 +6,11 @@
 #include <utility>
 
 #include "check.h"
+#include "clever/core/ticks.h"
 
 namespace clever::op {
 namespace {
 using internal::Num;
-
-std::int64_t ToTicks(double t_s, double dt_s) { return std::llround(t_s / dt_s); }
 
 std::string SegmentKey(std::size_t i) { return "timeline.segments[" + std::to_string(i) + "]"; }
 

@@ -5,14 +5,11 @@
 #include <sstream>
 
 #include "clever/core/error.h"
+#include "clever/core/ticks.h"
 
 namespace clever::runner {
 
 namespace {
-
-std::int64_t ToTicks(double t_s, double dt_s) {
-  return static_cast<std::int64_t>(std::llround(t_s / dt_s));
-}
 
 std::vector<skills::ArmVector> PoseOffsets(const std::vector<std::vector<double>>& lists,
                                            const std::vector<skills::ArmVector>& defaults,

@@ -4,14 +4,11 @@
 #include <cmath>
 
 #include "clever/core/error.h"
+#include "clever/core/ticks.h"
 
 namespace clever::runner {
 
 namespace {
-
-std::int64_t ToTicks(double t_s, double dt_s) {
-  return static_cast<std::int64_t>(std::llround(t_s / dt_s));
-}
 
 skills::HandoverParams SkillParams(const scenario::Scenario& s) {
   const auto& h = s.handover;

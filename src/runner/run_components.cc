@@ -6,16 +6,13 @@
 
 #include "clever/core/error.h"
 #include "clever/core/rng.h"
+#include "clever/core/ticks.h"
 #include "clever/runner/calibration_coordinator.h"
 #include "clever/runner/operator_builder.h"
 
 namespace clever::runner {
 
 namespace {
-
-std::int64_t ToTicks(double t_s, double dt_s) {
-  return static_cast<std::int64_t>(std::llround(t_s / dt_s));
-}
 
 sim::ArmVector InitialArm(const scenario::Scenario& s, const sim::CleverSim& sim) {
   sim::ArmVector q = sim.HomeArmQ();

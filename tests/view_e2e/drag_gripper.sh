@@ -10,15 +10,8 @@ set -u
 delay=$1 dx=$2 hold=$3
 shift 3
 [ "${1:-}" = "--" ] && shift
-"$@" &
-pid=$!
-if ! wid=$(timeout 30 xdotool search --sync --onlyvisible --name "clever view"); then
-  echo "drag_gripper.sh: no 'clever view' window within 30 s" >&2
-  kill "$pid" 2>/dev/null
-  wait "$pid"
-  exit 3
-fi
-wid=$(echo "$wid" | head -n 1)
+. "$(dirname "$0")/start_view.sh"
+start_view drag_gripper.sh "$@"
 sleep "$delay"
 xdotool mousemove --window "$wid" 640 300
 for k in ${PRESS_FIRST:-}; do xdotool key "$k"; done

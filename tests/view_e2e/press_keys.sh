@@ -12,15 +12,8 @@ while [ $# -gt 0 ] && [ "$1" != "--" ]; do
   shift
 done
 shift
-"$@" &
-pid=$!
-if ! wid=$(timeout 30 xdotool search --sync --onlyvisible --name "clever view"); then
-  echo "press_keys.sh: no 'clever view' window within 30 s" >&2
-  kill "$pid" 2>/dev/null
-  wait "$pid"
-  exit 3
-fi
-wid=$(echo "$wid" | head -n 1)
+. "$(dirname "$0")/start_view.sh"
+start_view press_keys.sh "$@"
 xdotool mousemove --window "$wid" 400 300
 sleep "$delay"
 for k in "${keys[@]}"; do
