@@ -95,7 +95,7 @@ void WriteScanInfo(const std::string& path, const ScanInfo& info) {
   for (const auto& [name, X] : info.X_W_objects) objects[name] = ToJson(X);
   json scanner = json::object();
   for (const auto& [name, v] : info.scanner) scanner[name] = v;
-  const json j = {
+  json j = {
       {"format", ScanInfo::kFormat},
       {"cloud_file", info.cloud_file},
       {"frame", info.frame},
@@ -115,6 +115,10 @@ void WriteScanInfo(const std::string& path, const ScanInfo& info) {
       {"scanner", scanner},
       {"X_W_objects", objects},
   };
+  if (!info.line_t_s.empty() || !info.line_points.empty()) {
+    j["line_t_s"] = info.line_t_s;
+    j["line_points"] = info.line_points;
+  }
   WriteFileAtomically(path, j.dump(2) + "\n");
 }
 
@@ -127,10 +131,26 @@ ScanInfo ReadScanInfo(const std::string& path) {
   } catch (const json::parse_error& e) {
     throw InputError(path + ": not JSON: " + e.what());
   }
-  r.ExpectKeys(j, "",
-               {"format", "cloud_file", "frame", "points", "scene", "seed", "written_utc",
-                "t_first_line_s", "t_last_line_s", "X_W_scanner_first", "X_W_scanner_last", "X_WP",
-                "platform_pose_W", "scanner", "X_W_objects"});
+  // The lines' times and counts are optional (sidecars of `clever scan` and of runs before them
+  // have none): both or neither.
+  const bool has_lines = j.is_object() && (j.contains("line_t_s") || j.contains("line_points"));
+  std::set<std::string> keys = {"format",
+                                "cloud_file",
+                                "frame",
+                                "points",
+                                "scene",
+                                "seed",
+                                "written_utc",
+                                "t_first_line_s",
+                                "t_last_line_s",
+                                "X_W_scanner_first",
+                                "X_W_scanner_last",
+                                "X_WP",
+                                "platform_pose_W",
+                                "scanner",
+                                "X_W_objects"};
+  if (has_lines) keys.insert({"line_t_s", "line_points"});
+  r.ExpectKeys(j, "", keys);
   if (r.String(j["format"], "format") != ScanInfo::kFormat) {
     r.Fail("format",
            "'" + j["format"].get<std::string>() + "' (expected " + ScanInfo::kFormat + ")");
@@ -157,6 +177,28 @@ ScanInfo ReadScanInfo(const std::string& path) {
   if (!j["X_W_objects"].is_object()) r.Fail("X_W_objects", "expected an object");
   for (const auto& [k, v] : j["X_W_objects"].items()) {
     info.X_W_objects[k] = r.ToTransform(v, "X_W_objects." + k);
+  }
+  if (has_lines) {
+    const json& t = j["line_t_s"];
+    const json& n = j["line_points"];
+    if (!t.is_array()) r.Fail("line_t_s", "expected an array of times");
+    if (!n.is_array() || n.size() != t.size()) {
+      r.Fail("line_points", "expected an array of counts, one per line_t_s (" +
+                                std::to_string(t.size()) + ")");
+    }
+    std::uint64_t sum = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const std::string k = "[" + std::to_string(i) + "]";
+      info.line_t_s.push_back(r.Number(t[i], "line_t_s" + k));
+      if (i > 0 && info.line_t_s[i] < info.line_t_s[i - 1])
+        r.Fail("line_t_s" + k, "times out of order");
+      info.line_points.push_back(r.Unsigned(n[i], "line_points" + k));
+      sum += info.line_points.back();
+    }
+    if (sum != info.points) {
+      r.Fail("line_points", "the counts sum to " + std::to_string(sum) + ", not points (" +
+                                std::to_string(info.points) + ")");
+    }
   }
   return info;
 }

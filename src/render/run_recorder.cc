@@ -97,6 +97,10 @@ std::string ModeName(int mode) {
       return "shunting";
     case 3:
       return "calibration";
+    case 4:
+      return "teach: robot drives";  // the scan posture, a crude move of the GUI
+    case 5:
+      return "replay";
     case 10:
       return "hand-over: present";
     case 11:
@@ -347,7 +351,13 @@ void RunRecorder::AddState(const mjModel* m, const mjData* d, const FrameQuantit
   still = still && stills_ != nullptr;
   if (!video_frame && !still) return;
   const auto t0 = std::chrono::steady_clock::now();
-  renderer_->Render(d, overlay_->Build(d, q), &rgb_);
+  Overlay overlay = overlay_->Build(d, q);
+  if (options_.scan_overlay) {
+    // Dots of 3 px at 640 px wide, one more per 640 px.
+    const float size_px = 2.0f + static_cast<float>(std::max(1, options_.render.width / 640));
+    options_.scan_overlay->AddTo(q.t_s, options_.overlays.text, size_px, &overlay);
+  }
+  renderer_->Render(d, overlay, &rgb_);
   dropped_geoms_ = std::max(dropped_geoms_, renderer_->dropped_overlay_geoms());
   if (video_frame) encoder_->AddFrame(rgb_);
   if (still) stills_->Write(rgb_);

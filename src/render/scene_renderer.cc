@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "clever/core/error.h"
+#include "clever/render/point_drawing.h"
 #include "clever/render/scene_drawing.h"
 
 namespace clever::render {
@@ -99,6 +100,7 @@ void SceneRenderer::Render(const mjData* data, const Overlay& overlay,
 
   const mjrRect viewport{0, 0, settings_.width, settings_.height};
   mjr_render(viewport, &scene_, &context_);
+  DrawOverlayPoints(overlay, scene_, viewport);
   DrawOverlayPanels(overlay, viewport, top_pixels_per_m(), context_);
   mjr_readPixels(rows_bottom_up_.data(), nullptr, viewport, &context_);
 

@@ -392,6 +392,18 @@ const Entry kAfter[] = {
     {"teach_waypoints", "count", "waypoints recorded (one per control period of the recording)",
      P::kTeach},
     {"teach_duration_s", "s", "span of the recorded motion", P::kTeach},
+    {"teach_gui_moves_done", "count", "crude moves of the GUI (teach.gui_waypoints) completed",
+     P::kTeachGui},
+    {"teach_gui_moves_missing", "count",
+     "crude moves of the GUI not completed by the end of the run", P::kTeachGui},
+    {"teach_gui_max_error_m", "m",
+     "largest distance of the TCP (encoders, odometry) from a GUI move's goal one control period "
+     "after its last goal",
+     P::kTeachGui},
+    {"teach_gui_max_joint_speed_radps", "rad/s",
+     "largest joint speed the GUI moves commanded (goal change per control period)", P::kTeachGui},
+    {"teach_gui_waypoints", "count", "recorded waypoints marked `source: gui` in taught.yaml",
+     P::kTeachGui},
     {"replay_phase", "1",
      "the replay at the end: 0 idle, 1 to scan pose, 2 scanning, 3 to start, 4 following, 5 done, "
      "6 failed, 7 driving (skills::ReplayPhase)",
@@ -495,6 +507,8 @@ bool CanBePresent(MetricPresence p, const scenario::Scenario& s) {
       return s.handover.enabled;
     case P::kTeach:
       return s.teach.enabled;
+    case P::kTeachGui:
+      return s.teach.enabled && !s.teach.gui_waypoints.empty();
     case P::kReplay:
       return s.replay.enabled;
     case P::kReplayTruth:
@@ -526,6 +540,8 @@ std::string PresenceRequirement(MetricPresence p) {
       return "`handover.enabled: true`";
     case P::kTeach:
       return "`teach.enabled: true`";
+    case P::kTeachGui:
+      return "`teach.gui_waypoints`";
     case P::kReplay:
       return "`replay.enabled: true`";
     case P::kReplayTruth:

@@ -238,6 +238,10 @@ void RunComponents::HeadScanAfterStep() {
                     {"tilt_step_deg", head_scan_settings_.tilt_step_deg},
                     {"lines", static_cast<double>(scan.lines)}};
     info.X_W_objects = sim.FreeBodyPoses_W();
+    for (const sim::ScanLine& line : sweep.lines) {
+      info.line_t_s.push_back(line.t_s);
+      info.line_points.push_back(line.points_P.size());
+    }
     scan_records.push_back(std::move(rec));
   }
   const std::string skill = head_scan_skill_;

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 #include <vector>
 
 #include "clever/core/error.h"
@@ -27,6 +28,7 @@ struct WaypointEntry {
   std::vector<double> quat_FT_wxyz = {1.0, 0.0, 0.0, 0.0};
   double gripper_opening_m = 0.0;
   std::string phase;
+  std::string source;  // "gui" for a crude move of the GUI; "" (not written) or "led": led
 };
 
 struct FramePoseEntry {
@@ -61,6 +63,10 @@ void VisitFields(V& v, WaypointEntry& w) {
   v.Field("gripper_opening_m", w.gripper_opening_m, "m", "commanded per-finger opening",
           Range(0.0, 1.0));
   v.Field("phase", w.phase, "", "what the worker was doing (approach, grasp, lift ...)");
+  // Optional, and written only for the GUI's waypoints, so that a motion taught by leading alone
+  // writes the file it wrote before the GUI's moves existed (and older files read as led).
+  if (!std::is_same_v<V, scenario::YamlWriter> || !w.source.empty())
+    v.Field("source", w.source, "", "optional: gui for a crude move by the GUI; led (default)");
 }
 
 template <class V>
@@ -99,6 +105,7 @@ std::string TaughtMotionYaml(const skills::TaughtMotion& motion, const std::stri
     e.quat_FT_wxyz = {q.w(), q.x(), q.y(), q.z()};
     e.gripper_opening_m = w.gripper_opening_m;
     e.phase = w.phase;
+    if (w.by_gui) e.source = "gui";
     f.waypoints.push_back(e);
   }
   YAML::Emitter out;
@@ -181,6 +188,9 @@ skills::TaughtMotion ReadTaughtMotionFile(const std::string& path) {
     w.X_FT.R = q.normalized().toRotationMatrix();
     w.gripper_opening_m = e.gripper_opening_m;
     w.phase = e.phase;
+    if (!e.source.empty() && e.source != "gui" && e.source != "led")
+      reader.Fail(node["source"], key + ".source", "'" + e.source + "' (expected gui or led)");
+    w.by_gui = e.source == "gui";
     try {
       motion.Append(w);
     } catch (const InputError& err) {

@@ -157,6 +157,29 @@ void CheckScenario(const Scenario& s, const YAML::Node& root, const SourceInfo& 
                   "phase marks in time order (after " + FormatNumber(t.phases[i - 1].at_s) + " s)");
     }
     check_scan(t.scan, "teach.scan");
+    for (std::size_t i = 0; i < t.gui_waypoints.size(); ++i) {
+      const GuiWaypoint& g = t.gui_waypoints[i];
+      const std::string p = "teach.gui_waypoints." + std::to_string(i);
+      c.Require(g.tool_W.empty() != g.q_rad.empty(), p + ".tool_W",
+                "give the goal either as tool_W [x_m, y_m, z_m, yaw_rad] or as q_rad (7 joint "
+                "angles), not both or neither");
+      c.Require(g.tool_W.empty() || g.tool_W.size() == 4, p + ".tool_W",
+                "expected [x_m, y_m, z_m, yaw_rad], got " + std::to_string(g.tool_W.size()) +
+                    " values");
+      c.Require(g.q_rad.empty() || g.q_rad.size() == 7, p + ".q_rad",
+                "expected 7 joint angles, got " + std::to_string(g.q_rad.size()));
+      c.Require(!g.phase.empty(), p + ".phase", "a phase name is required");
+      c.Require(t.phases.empty() || g.at_s >= t.phases.front().at_s - 1e-9, p + ".at_s",
+                "a crude move is recorded: it starts at or after the first phase mark (" +
+                    (t.phases.empty() ? std::string("none") : FormatNumber(t.phases.front().at_s)) +
+                    " s)");
+      if (i > 0) {
+        const GuiWaypoint& prev = t.gui_waypoints[i - 1];
+        c.Require(g.at_s >= prev.at_s + prev.duration_s - 1e-9, p + ".at_s",
+                  "a crude move starts after the previous one's duration (at " +
+                      FormatNumber(prev.at_s + prev.duration_s) + " s)");
+      }
+    }
   }
   if (s.replay.enabled) {
     const auto& r = s.replay;

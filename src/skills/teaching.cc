@@ -28,18 +28,19 @@ bool Teaching::IsObjectPhase(const std::string& phase) const {
 }
 
 void Teaching::Record(double t_s, const Transform& X_WT, double gripper_opening_m,
-                      const std::string& phase) {
+                      const std::string& phase, bool by_gui) {
+  TaughtWaypoint w;
   if (IsObjectPhase(phase)) {
     if (!has_object_) {
       throw InputError("teaching: phase '" + phase + "' is relative to '" + params_.object_frame +
                        "', whose pose is not known yet");
     }
-    motion_.Append(
-        TaughtMotion::Relative(t_s, params_.object_frame, X_WO_, X_WT, gripper_opening_m, phase));
+    w = TaughtMotion::Relative(t_s, params_.object_frame, X_WO_, X_WT, gripper_opening_m, phase);
   } else {
-    motion_.Append(
-        TaughtMotion::Relative(t_s, kWorldFrame, Transform{}, X_WT, gripper_opening_m, phase));
+    w = TaughtMotion::Relative(t_s, kWorldFrame, Transform{}, X_WT, gripper_opening_m, phase);
   }
+  w.by_gui = by_gui;
+  motion_.Append(w);
 }
 
 }  // namespace clever::skills

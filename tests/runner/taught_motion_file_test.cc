@@ -72,6 +72,43 @@ TEST_F(TaughtMotionFile, WhatIsWrittenReadsBackToTheSameMotion) {
   EXPECT_FALSE(fs::exists(path_ + ".tmp"));
 }
 
+TEST_F(TaughtMotionFile, TheGuisWaypointsAreMarkedAndTheLedOnesWrittenAsBefore) {
+  skills::TaughtMotion m = Motion();
+  skills::TaughtWaypoint w = m.waypoints().back();
+  w.t_s = 5.0;
+  w.phase = "transfer";
+  w.by_gui = true;
+  m.Append(w);
+  WriteTaughtMotionFile(path_, m, "gui and led");
+  std::ifstream in(path_);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // One `source:` line, the GUI's; the led waypoints carry none (the format of a led-only file
+  // is unchanged).
+  EXPECT_EQ(text.find("source:"), text.rfind("source:"));
+  EXPECT_THAT(text, HasSubstr("source: \"gui\""));
+  const skills::TaughtMotion back = ReadTaughtMotionFile(path_);
+  ASSERT_EQ(back.waypoints().size(), 4u);
+  EXPECT_FALSE(back.waypoints()[0].by_gui);
+  EXPECT_FALSE(back.waypoints()[2].by_gui);
+  EXPECT_TRUE(back.waypoints()[3].by_gui);
+}
+
+TEST_F(TaughtMotionFile, AFileOfTheShippedTeachingRunReadsAsLedOnly) {
+  const skills::TaughtMotion m =
+      ReadTaughtMotionFile(std::string(CLEVER_SOURCE_DIR) + "/scenarios/taught/cup.taught.yaml");
+  ASSERT_FALSE(m.empty());
+  for (const auto& w : m.waypoints()) EXPECT_FALSE(w.by_gui);
+}
+
+TEST_F(TaughtMotionFile, ASourceOtherThanGuiOrLedNamesItsKey) {
+  WriteText(
+      "format: clever-taught-motion\nversion: 1\nwaypoints:\n"
+      "  - {t_s: 0, frame: W, p_FT_m: [0, 0, 1], quat_FT_wxyz: [1, 0, 0, 0],\n"
+      "     gripper_opening_m: 0.05, phase: approach, source: mouse}\n");
+  EXPECT_THAT([&] { (void)ReadTaughtMotionFile(path_); },
+              ThrowsMessage<InputError>(HasSubstr("waypoints.0.source")));
+}
+
 TEST_F(TaughtMotionFile, AnEditedFileReadsWithFramesAndPhasesByName) {
   WriteText(
       "format: clever-taught-motion\nversion: 1\nwaypoints:\n"

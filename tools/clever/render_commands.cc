@@ -102,6 +102,63 @@ render::RecorderOptions MakeRecorderOptions(const scenario::RenderSettings& yaml
   return o;
 }
 
+/// The scan overlays asked for by the scenario's render: section and --overlay.
+struct ScanOverlayRequest {
+  bool scan = false;
+  bool model = false;
+  [[nodiscard]] bool any() const { return scan || model; }
+};
+
+ScanOverlayRequest ScanOverlaysOf(const scenario::RenderSettings& yaml,
+                                  const VideoCliOptions& cli) {
+  ScanOverlayRequest r{yaml.scan_points, yaml.localised_model};
+  for (const std::string& k : cli.overlay) {
+    if (k == "scan") {
+      r.scan = true;
+    } else if (k == "model") {
+      r.model = true;
+    } else {
+      throw InputError("--overlay", 0, "", "'" + k + "': expected scan or model");
+    }
+  }
+  return r;
+}
+
+/// The model overlay needs a replay (its localisation and model file).
+void CheckModelOverlay(const ScanOverlayRequest& r, const scenario::Scenario& s) {
+  if (r.model && !s.replay.enabled) {
+    throw InputError("--overlay", 0, "",
+                     "model: the run is not a replay (no replay: section, so no localisation); "
+                     "--overlay scan draws its scans");
+  }
+}
+
+/// The overlay of the run in `run_dir` for a scenario `s` as it was run.
+std::shared_ptr<const render::ScanOverlay> MakeScanOverlay(const ScanOverlayRequest& r,
+                                                           const scenario::Scenario& s,
+                                                           const std::string& run_dir) {
+  CheckModelOverlay(r, s);
+  render::ScanOverlaySources src;
+  src.run_dir = run_dir;
+  src.scan = r.scan;
+  if (r.model) src.model_cloud = s.replay.model_path;
+  return std::make_shared<const render::ScanOverlay>(src);
+}
+
+void PrintScanOverlay(const render::ScanOverlay& o, std::ostream& out) {
+  if (o.scans() > 0) {
+    out << "  overlay: " << o.scan_points_kept() << " of " << o.scan_points_read()
+        << " scan points of " << o.scans() << " scan(s), "
+        << (o.has_line_times() ? "each from when its line was taken"
+                               : "from the scan's end (its scan.json has no line times)")
+        << "\n";
+  }
+  if (o.has_model()) {
+    out << "  overlay: the model at the ICP pose from t = " << FormatQuantity(o.model_from_s(), "s")
+        << "\n";
+  }
+}
+
 std::string TimingText(const render::FrameTiming& t, double dt, double asked_fps) {
   std::string s = FormatQuantity(t.effective_fps(), "fps") + " (a frame every " +
                   std::to_string(t.period_ticks) + " ticks of " + FormatQuantity(dt * 1e3, "ms");
@@ -140,12 +197,22 @@ void PrintOutputs(const render::RunRecorder& rec, const render::RecorderOptions&
 
 class Recording {
  public:
-  Recording(const render::RecorderOptions& o, double dt)
-      : options(o), dt_s(dt), start(Clock::now()), recorder(o, dt) {}
+  /// Live: renders while the run goes on. Deferred (the scan overlays): renders `run_dir` after it.
+  Recording(const render::RecorderOptions& o, double dt, ScanOverlayRequest deferred = {},
+            std::string dir = "")
+      : options(o),
+        dt_s(dt),
+        start(Clock::now()),
+        deferred_overlays(deferred),
+        run_dir(std::move(dir)) {
+    if (!deferred.any()) recorder = std::make_unique<render::RunRecorder>(o, dt);
+  }
   render::RecorderOptions options;
   double dt_s;
   Clock::time_point start;
-  render::RunRecorder recorder;
+  ScanOverlayRequest deferred_overlays;
+  std::string run_dir;
+  std::unique_ptr<render::RunRecorder> recorder;  ///< null while deferred
 };
 
 void RecordingDeleter::operator()(Recording* r) const { delete r; }
@@ -172,6 +239,11 @@ void AddVideoOptions(CLI::App* command, VideoCliOptions* o, bool for_run) {
                    "switch an overlay off: arrows, preferred, trails, text (repeatable, or "
                    "comma-separated)")
       ->delimiter(',');
+  command
+      ->add_option("--overlay", o->overlay,
+                   "switch an overlay on: scan (the run's head scans, drawn as measured), model "
+                   "(a replay's object model at the ICP pose) (repeatable, or comma-separated)")
+      ->delimiter(',');
   command->add_option("--frames", o->frames_dir, "write PNG stills into this directory");
   command->add_option("--every", o->every_s, "with --frames: a still every SECONDS (default 1)");
 }
@@ -187,7 +259,8 @@ RecordingPtr AttachRecording(const VideoCliOptions& given, const scenario::Scena
   if (cli.video.empty() && cli.frames_dir.empty()) {
     if (!std::isnan(cli.every_s)) throw InputError("--every", 0, "", "needs --frames DIR");
     if (!std::isnan(cli.every_s) || !std::isnan(cli.fps) || !cli.size.empty() ||
-        !cli.camera.empty() || !cli.quality.empty() || !cli.no_overlay.empty()) {
+        !cli.camera.empty() || !cli.quality.empty() || !cli.no_overlay.empty() ||
+        !cli.overlay.empty()) {
       throw InputError("--video/--frames", 0, "",
                        "rendering options given without --video FILE or --frames DIR");
     }
@@ -201,8 +274,19 @@ RecordingPtr AttachRecording(const VideoCliOptions& given, const scenario::Scena
     const sim::CleverSim probe(s.model_path, s.timestep_s);  // the camera must exist before a run
     render::CheckCamera(probe.model(), o.render.camera);
   }
+  const ScanOverlayRequest overlays = ScanOverlaysOf(s.render, cli);
+  if (overlays.any()) {
+    // The scans exist only once the run has taken them: the video is made from the run's outputs
+    // after it (ReportRecording), and the run itself is the run without the overlay.
+    CheckModelOverlay(overlays, s);
+    if (!s.logging.state_file) {
+      throw InputError(s.source_file, 0, "logging.state_file",
+                       "false: the scan overlay's video is rendered from the run's state.bin");
+    }
+    return RecordingPtr(new Recording(o, s.timestep_s, overlays, options->out_dir));
+  }
   RecordingPtr rec(new Recording(o, s.timestep_s));
-  render::RunRecorder* r = &rec->recorder;
+  render::RunRecorder* r = rec->recorder.get();
   options->frame_period_ticks = r->callback_period_ticks();
   options->on_frame = [r](const runner::FrameContext& f) { r->OnFrame(f); };
   options->on_finish = [r](bool complete) { r->Finish(complete); };
@@ -211,15 +295,36 @@ RecordingPtr AttachRecording(const VideoCliOptions& given, const scenario::Scena
 
 int ReportRecording(const Recording& rec, const runner::RunResult& result, bool quiet,
                     int exit_code) {
+  std::unique_ptr<render::RunRecorder> deferred;
+  std::shared_ptr<const render::ScanOverlay> scan_overlay;
+  if (!rec.recorder) {
+    // The scan overlays: the run is over and its outputs are in place; render it from them.
+    try {
+      render::RecordedRun run(rec.run_dir);
+      render::RecorderOptions ro = rec.options;
+      scan_overlay = MakeScanOverlay(rec.deferred_overlays, run.scenario(), rec.run_dir);
+      ro.scan_overlay = scan_overlay;
+      render::CheckCamera(run.model(), ro.render.camera);
+      ro.video_period_ticks = render::ReplayVideoPeriodTicks(run, ro.fps);
+      deferred = std::make_unique<render::RunRecorder>(ro, rec.dt_s);
+      (void)render::Replay(&run, deferred.get());
+    } catch (const std::exception& e) {
+      std::cout << "  video: NOT written: rendering the run with its scan overlay: " << e.what()
+                << "\n";
+      return 1;
+    }
+  }
+  const render::RunRecorder& recorder = rec.recorder ? *rec.recorder : *deferred;
   const double wall = std::chrono::duration<double>(Clock::now() - rec.start).count();
-  const bool failed = !rec.recorder.error().empty();
+  const bool failed = !recorder.error().empty();
   if (quiet && !failed && result.passed) return exit_code;
-  PrintOutputs(rec.recorder, rec.options, rec.dt_s, std::cout);
+  PrintOutputs(recorder, rec.options, rec.dt_s, std::cout);
+  if (scan_overlay) PrintScanOverlay(*scan_overlay, std::cout);
   std::cout << "  with rendering: " << FormatQuantity(result.sim_time_s, "s") << " simulated in "
             << FormatQuantity(wall, "s") << " wall ("
             << FormatQuantity(wall > 0 ? result.sim_time_s / wall : 0.0, "x")
-            << " real time; rendering " << FormatQuantity(rec.recorder.render_seconds(), "s")
-            << ")\n";
+            << " real time; rendering " << FormatQuantity(recorder.render_seconds(), "s")
+            << (scan_overlay ? ", after the run from its state.bin" : "") << ")\n";
   return failed ? 1 : exit_code;
 }
 
@@ -279,6 +384,8 @@ int RunRenderCommand(const RenderCliOptions& o) {
   ro.audio_path = (std::filesystem::path(o.run_dir) / "audio.wav").string();
   render::CheckCamera(run.model(), ro.render.camera);
   ro.video_period_ticks = render::ReplayVideoPeriodTicks(run, ro.fps);
+  const ScanOverlayRequest overlays = ScanOverlaysOf(s.render, o.video);
+  if (overlays.any()) ro.scan_overlay = MakeScanOverlay(overlays, s, o.run_dir);
   render::RunRecorder rec(ro, s.timestep_s);
   const long states = render::Replay(&run, &rec);
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
@@ -286,6 +393,7 @@ int RunRenderCommand(const RenderCliOptions& o) {
             << ")" << (run.has_trajectory() ? "" : "; no trajectory: no controller overlays")
             << "\n";
   PrintOutputs(rec, ro, s.timestep_s, std::cout);
+  if (ro.scan_overlay) PrintScanOverlay(*ro.scan_overlay, std::cout);
   if (!ro.video_path.empty() &&
       std::abs(rec.video_timing().effective_fps() - ro.fps) > 1e-9 * ro.fps) {
     std::cout << "  note: the recording holds a state every " << run.state_period_ticks()

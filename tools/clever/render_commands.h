@@ -24,10 +24,12 @@ struct VideoCliOptions {
   std::string camera;
   std::string quality;
   std::vector<std::string> no_overlay;
+  /// Overlays switched on: scan (the run's head scans), model (the replay's model at the ICP pose).
+  std::vector<std::string> overlay;
   bool no_video = false;  ///< `run --no-video`: not even the scenario's output.video
 };
 
-/// Adds --video, --fps, --size, --camera, --quality, --no-overlay, --frames, --every; with
+/// Adds --video, --fps, --size, --camera, --quality, --no-overlay, --overlay, --frames, --every; with
 /// `for_run`, also --no-video.
 void AddVideoOptions(CLI::App* command, VideoCliOptions* options, bool for_run = false);
 
@@ -40,11 +42,15 @@ using RecordingPtr = std::unique_ptr<Recording, RecordingDeleter>;
 /// When --video or --frames was given, or the scenario's output.video asks for
 /// `options->out_dir`/video.mp4 (and not --no-video): checks the options against the scenario and
 /// its model (exits 2 through clever::InputError), starts the encoder and sets options->on_frame,
-/// frame_period_ticks and on_finish. Otherwise returns null and changes nothing.
+/// frame_period_ticks and on_finish. Otherwise returns null and changes nothing. With the scan or
+/// model overlay (--overlay, render.scan_points, render.localised_model) nothing is attached to the
+/// run: the video is made after it from its recorded state.bin and outputs (as `clever render`),
+/// so the run is the run without them.
 RecordingPtr AttachRecording(const VideoCliOptions& cli, const scenario::Scenario& s,
                              runner::RunOptions* options);
-/// After runner::Run: prints what was written (frames, effective fps, wall time against simulated
-/// time) and returns `exit_code`, or 1 when the video could not be written.
+/// After runner::Run: renders a deferred recording (the scan overlays) from the run's directory,
+/// prints what was written (frames, effective fps, wall time against simulated time) and returns
+/// `exit_code`, or 1 when the video could not be written.
 int ReportRecording(const Recording& recording, const runner::RunResult& result, bool quiet,
                     int exit_code);
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "clever/core/types.h"
 
@@ -29,6 +30,11 @@ struct ScanInfo {
   Pose2 platform_pose_W;                         ///< the same as x, y, yaw
   std::map<std::string, double> scanner;         ///< settings: name (with unit) -> value
   std::map<std::string, Transform> X_W_objects;  ///< body name -> true pose at the last line
+  /// Optional (scans of a run): when each line was taken, and how many of the cloud's points it
+  /// gave, in the cloud's order (the cloud is the lines' points one line after the other). Both
+  /// empty, or of one length with counts summing to `points`.
+  std::vector<double> line_t_s;
+  std::vector<std::uint64_t> line_points;
 };
 
 /// Written under `path + ".tmp"`, renamed onto `path` when complete.

@@ -2,6 +2,8 @@
 /// What is drawn on top of the MuJoCo scene: plain data in world coordinates (W), no MuJoCo types.
 #include <Eigen/Core>
 #include <array>
+#include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,16 @@ struct Marker {
   Rgba rgba{1.0f, 1.0f, 0.0f, 1.0f};
 };
 
+/// Points drawn as square dots of a fixed size in pixels, unlit, hidden behind the scene's
+/// surfaces unless on_top (e.g. a laser scan): the first `count` of `points_W`.
+struct PointSet {
+  std::shared_ptr<const std::vector<Eigen::Vector3f>> points_W;
+  std::size_t count = 0;
+  Rgba rgba{1.0f, 0.9f, 0.0f, 1.0f};
+  float size_px = 3.0f;
+  bool on_top = false;  ///< drawn over everything (no depth test), e.g. a model placed by ICP
+};
+
 /// A coloured swatch with its meaning, in the legend at the panel's foot.
 struct LegendEntry {
   std::string label;
@@ -43,6 +55,7 @@ struct Overlay {
   std::vector<Arrow> arrows;
   std::vector<Polyline> polylines;
   std::vector<Marker> markers;
+  std::vector<PointSet> point_sets;  ///< drawn after the scene, before the panels
   std::vector<std::string> text_lines;  ///< Top-left text panel, one entry a line.
   std::vector<LegendEntry> legend;      ///< Bottom-left, one swatch a line (with the text panel).
   /// A bar of this length with its label, bottom right, on the top camera only; 0: none.
@@ -55,6 +68,7 @@ struct Overlay {
   bool show_arrows = true;
   bool show_polylines = true;
   bool show_markers = true;
+  bool show_points = true;
   bool show_text = true;
 };
 

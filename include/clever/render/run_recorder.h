@@ -13,6 +13,7 @@
 #include "clever/render/floor_trail.h"
 #include "clever/render/overlay.h"
 #include "clever/render/png_writer.h"
+#include "clever/render/scan_overlay.h"
 #include "clever/render/scene_renderer.h"
 #include "clever/render/video_encoder.h"
 #include "clever/runner/runner.h"
@@ -62,7 +63,8 @@ struct FrameQuantities {
 /// The quantities of a live frame.
 FrameQuantities QuantitiesFrom(const runner::FrameContext& f);
 
-/// "hold", "guidance", "shunting", "calibration", "hand-over: wait" (10-17), or "mode N".
+/// "hold", "guidance", "shunting", "calibration", "teach: robot drives" (4), "replay" (5),
+/// "hand-over: wait" (10-17), or "mode N".
 std::string ModeName(int mode);
 
 struct OverlaySwitches {
@@ -123,6 +125,8 @@ struct RecorderOptions {
   /// A WAV of the run (the hand-over's audio.wav), muxed as the video's audio track at Finish()
   /// when the file exists then; "" for none.
   std::string audio_path;
+  /// The run's scan points (and the localised model) drawn as they were measured; null: none.
+  std::shared_ptr<const ScanOverlay> scan_overlay;
 };
 
 /// Owns the SceneRenderer (made at the first frame, from the model it is given) and the

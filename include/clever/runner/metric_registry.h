@@ -26,6 +26,7 @@ enum class MetricPresence {
   kGrasp,            ///< the scenario names a `grasp.object_body`
   kHandover,         ///< `handover.enabled: true`
   kTeach,            ///< `teach.enabled: true`
+  kTeachGui,         ///< `teach.enabled: true` with `teach.gui_waypoints`
   kReplay,           ///< `replay.enabled: true`
   kReplayTruth,      ///< `replay.truth_body` named
   kReplayContainer,  ///< `replay.container_body` named

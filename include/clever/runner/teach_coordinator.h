@@ -9,7 +9,12 @@
 ///      the controllers' force guidance has it, the operator leads the gripper;
 ///   3. from the first phase mark (teach.phases) to teach.end_s it records the tool's pose once per
 ///      control period (encoders and odometry through the arm's kinematic model, as the robot
-///      knows it) with the jaws' command of the scenario's gripper events and the phase.
+///      knows it) with the jaws' command of the scenario's gripper events and the phase;
+///   4. at each crude move of the GUI (teach.gui_waypoints) it takes the arm (guidance off), drives
+///      it in joint space to the goal (skills/gui_move.h: one bridge goal per period, at most
+///      arm_bridge.qd_max_radps per joint; a tool_W goal solved by IK at the move's start), checks
+///      at the end how far the TCP is from the goal, and gives the arm back to the guidance; its
+///      waypoints are recorded in the move's phase and marked as the GUI's.
 /// At the end of the run WriteOutputs puts the taught motion (taught.yaml), the model (model.ply)
 /// and, with teach.truth_body, the model frame's true pose in that body (model.truth.yaml, for the
 /// replay's localisation error only) into the run's directory.
@@ -21,6 +26,7 @@
 #include "clever/perception/object_model.h"
 #include "clever/runner/skill.h"
 #include "clever/sim/clever_sim.h"
+#include "clever/skills/gui_move.h"
 #include "clever/skills/teaching.h"
 
 namespace clever::runner {
@@ -54,9 +60,12 @@ class TeachCoordinator final : public Skill {
   [[nodiscard]] const skills::Teaching& teaching() const { return teaching_; }
 
  private:
-  enum class Stage { kWaiting, kToScanPose, kScanning, kBack, kLeading };
+  enum class Stage { kWaiting, kToScanPose, kScanning, kBack, kLeading, kGui };
   [[nodiscard]] ArmVector StepTowards(const ArmVector& goal, const ArmVector& target) const;
   [[nodiscard]] Transform ToolPose_W(const ControlInput& in) const;
+  [[nodiscard]] Transform ToolPoseAt_W(const ArmVector& q, const Pose2& p_W) const;
+  /// The GUI move `gui_next_` from the bridge's goal now; "" or why it cannot be made.
+  [[nodiscard]] std::string StartGuiMove(const ControlInput& in);
 
   scenario::TeachSettings ts_;
   double dt_s_;
@@ -77,6 +86,15 @@ class TeachCoordinator final : public Skill {
   double scan_done_s_ = -1.0;
   double leading_from_s_ = -1.0;
   double pending_scan_t_s_ = 0.0;
+  // The crude moves of the GUI: the next one due, the one under way, how far it has got.
+  double qd_max_radps_;
+  std::size_t gui_next_ = 0;
+  std::optional<skills::GuiMove> gui_move_;
+  Transform X_WT_gui_goal_;
+  int gui_period_ = 0;
+  int gui_done_ = 0;
+  double gui_max_error_m_ = 0.0;
+  double gui_max_joint_step_rad_ = 0.0;
 };
 
 }  // namespace clever::runner

@@ -283,6 +283,10 @@ struct RenderSettings {
   bool preferred_point = true;
   bool trails = true;      ///< platform reference point and TCP on the floor
   bool text_panel = true;  ///< time, mode, kappa, velocities
+  /// The run's head scans, drawn as they were measured (off by default; --overlay scan).
+  bool scan_points = false;
+  /// The replay's object model at the ICP pose (off by default; --overlay model).
+  bool localised_model = false;
 };
 
 /// What `clever run` makes besides the trajectory and summary (the command line overrides it:
@@ -338,6 +342,20 @@ struct PhaseMark {
   std::string phase;  ///< approach, grasp, lift, transfer, place, retract ...
 };
 
+/// A crude move of the paper's GUI (teach.gui_waypoints): the robot drives the arm through the 4 Hz
+/// bridge to a goal (a TCP pose in W, or joint angles) while the force guidance is off; the
+/// operator's lead does the fine moves between them. Exactly one of tool_W and q_rad is given.
+struct GuiWaypoint {
+  double at_s = 0.0;        ///< the move starts at the first control tick at or after this
+  double duration_s = 3.0;  ///< goal reached after this (longer if a joint's speed limit needs it)
+  /// [x_m, y_m, z_m, yaw_rad]: the TCP in W, its tilt kept from the move's start, its yaw
+  /// (ToolYaw_rad) set; solved by IK at the move's start from the arm's posture then.
+  std::vector<double> tool_W;
+  std::vector<double> q_rad;  ///< or the goal as 7 joint angles
+  std::string phase;          ///< the phase the move's waypoints are recorded in
+  double tolerance_m = 0.01;  ///< reached: the TCP this close to the goal at the move's end
+};
+
 /// Teaching by compliant motion (paper section 5, skills/teaching.h): the robot scans the object,
 /// cuts its model out of the scan, then records the tool's path while the operator leads it.
 struct TeachSettings {
@@ -355,6 +373,9 @@ struct TeachSettings {
   /// The object's MJCF body: the model frame's pose in it is kept beside the model (ground truth
   /// for the replay's localisation error, never used by the robot). Empty: none kept.
   std::string truth_body;
+  /// The crude moves by GUI, in time order, each before the next starts; the guidance is off
+  /// during each, and its waypoints are marked `source: gui` in taught.yaml.
+  std::vector<GuiWaypoint> gui_waypoints;
 };
 
 /// Replay of a taught motion where the object stands now (skills/replay.h): scan, recognise and

@@ -594,6 +594,10 @@ void VisitFields(V& v, RenderSettings& s) {
   v.Field("preferred_point", s.preferred_point, "", "draw the preferred point");
   v.Field("trails", s.trails, "", "draw trails of the platform reference point and the TCP");
   v.Field("text_panel", s.text_panel, "", "draw time, mode, kappa and velocities");
+  v.Field("scan_points", s.scan_points, "",
+          "draw the run's head scans (scan.ply) as they were measured (render/scan_overlay.h)");
+  v.Field("localised_model", s.localised_model, "",
+          "draw the object's model where the replay's ICP put it (localisation.yaml)");
 }
 
 template <class V>
@@ -649,6 +653,21 @@ void VisitFields(V& v, PhaseMark& s) {
 }
 
 template <class V>
+void VisitFields(V& v, GuiWaypoint& s) {
+  v.Field("at_s", s.at_s, "s", "the crude move starts at the first control tick at or after this",
+          NonNegative());
+  v.Field("duration_s", s.duration_s, "s",
+          "it reaches its goal after this (longer if a joint's speed limit needs it)",
+          Range(0.25, 600));
+  v.Field("tool_W", s.tool_W, "",
+          "goal TCP in W: [x_m, y_m, z_m, yaw_rad], tilt kept (or give q_rad)", Range(-100, 100));
+  v.Field("q_rad", s.q_rad, "rad", "goal as 7 joint angles (or give tool_W)", Range(-10, 10));
+  v.Field("phase", s.phase, "", "the phase its waypoints are recorded in");
+  v.Field("tolerance_m", s.tolerance_m, "m", "reached: the TCP this close to the goal at the end",
+          Range(1e-4, 0.5));
+}
+
+template <class V>
 void VisitFields(V& v, TeachSettings& s) {
   v.Field("enabled", s.enabled, "", "teach a motion by compliant guidance (skills/teaching.h)");
   v.Field("start_s", s.start_s, "s", "the scan starts at the first control tick at or after this",
@@ -663,6 +682,8 @@ void VisitFields(V& v, TeachSettings& s) {
   v.Field("end_s", s.end_s, "s", "recording stops here; 0: at the end of the run", NonNegative());
   v.Field("truth_body", s.truth_body, "",
           "the object's MJCF body: the model frame's true pose in it is kept beside the model");
+  v.Field("gui_waypoints", s.gui_waypoints, "",
+          "crude moves by GUI (guidance off), joined to the led fine moves");
 }
 
 template <class V>

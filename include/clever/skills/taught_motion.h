@@ -25,6 +25,8 @@ struct TaughtWaypoint {
   Transform X_FT;                  ///< the TCP's pose in F
   double gripper_opening_m = 0.0;  ///< commanded per-finger opening, >= 0
   std::string phase;  ///< what the worker was doing: approach, grasp, lift, transfer, place ...
+  /// Taught by a crude move of the GUI (the robot drove, guidance off), not by leading the arm.
+  bool by_gui = false;
 };
 
 /// A waypoint placed in the world: where the TCP goes now.

@@ -32,10 +32,11 @@ class Teaching {
   [[nodiscard]] const Transform& X_WO() const { return X_WO_; }
 
   /// One waypoint: the tool at X_WT, `t_s` after the recording began, the jaws commanded to
-  /// `gripper_opening_m`, in `phase`. clever::InputError for an object phase before
-  /// SetObjectPose, or what TaughtMotion::Append refuses.
-  void Record(double t_s, const Transform& X_WT, double gripper_opening_m,
-              const std::string& phase);
+  /// `gripper_opening_m`, in `phase`, by a crude move of the GUI when `by_gui` (else led).
+  /// clever::InputError for an object phase before SetObjectPose, or what TaughtMotion::Append
+  /// refuses.
+  void Record(double t_s, const Transform& X_WT, double gripper_opening_m, const std::string& phase,
+              bool by_gui = false);
 
   [[nodiscard]] bool IsObjectPhase(const std::string& phase) const;
   [[nodiscard]] const TaughtMotion& motion() const { return motion_; }

@@ -1,0 +1,47 @@
+# Replay of the fetch-and-place taught the paper's way (teach_cup_gui.yaml: the crude moves by GUI
+# waypoints, the fine grasp and place by leading), with the cup moved and turned as in replay_cup.yaml:
+# 4 cm further, 5 cm to the left, turned 30 degrees. The taught file holds both kinds of waypoint (the
+# GUI's marked `source: gui`); the replay performs them alike, the grasp and lift where the cup is now,
+# the rest in W. The taught file comes from `clever run scenarios/teach_cup_gui.yaml` (taught.yaml
+# copied to scenarios/taught/cup_gui.taught.yaml; its model.ply and model.truth.yaml are byte for byte
+# teach_cup's, scenarios/taught/cup.ply and cup.truth.yaml: the same scan).
+description: replay the fetch-and-place taught by GUI and leading with the cup moved 6.4 cm and turned 30 degrees
+model: ../models/scenes/teach_station.xml
+duration_s: 90
+seed: 43
+initial:
+  arm_q_rad: [1.15295, 0.355435, 0.570372, 1.46767, -0.192763, 1.37469, 0.161615]
+  gripper_opening_m: 0.05
+  objects:
+    - {body: cup_2, x_m: 0.64, y_m: 0.13, yaw_deg: 210}
+sensors:
+  ft: {bias_force_N: [3, -2, 4], bias_torque_Nm: [0.1, -0.05, 0.02], noise_force_N: 0.5, noise_torque_Nm: 0.02}
+control:
+  mode: hold
+  platform: {enabled: false}
+replay:
+  enabled: true
+  start_s: 0.5
+  taught_file: taught/cup_gui.taught.yaml
+  model_file: taught/cup.ply
+  guess: [0.60, 0.08, 0.755, 0]  # where the cup was taught
+  scan: {tilt_start_deg: 28, tilt_end_deg: 45, tilt_step_deg: 0.1, resolution_deg: 0.25, field_of_view_deg: 100}
+  joint_speed_radps: 0.4
+  # Recognition thresholds of this station (docs/teaching.md): above the same cup's largest errors over
+  # the 16 placements of the calibration sweep (point-to-point 4.2e-5, surface 1.27e-5 m^2), below the
+  # workpiece's smallest surface error (2.5e-5 m^2).
+  max_mse_m2: 6.0e-5
+  max_surface_mse_m2: 1.5e-5
+  truth_body: cup_2
+  container_body: container
+  container_inside_m: [0.145, 0.115, 0.12]
+grasp: {object_body: cup_2}
+logging: {state_rate_hz: 30}
+expect:
+  - {metric: replay_recognised, op: near, value: 1, tolerance: 0}
+  - {metric: replay_done, op: near, value: 1, tolerance: 0}
+  - {metric: localisation_position_error_m, op: lt, value: 0.005}
+  - {metric: localisation_angle_error_deg, op: lt, value: 2}
+  - {metric: object_in_container, op: near, value: 1, tolerance: 0}
+  - {metric: object_upright, op: near, value: 1, tolerance: 0}
+  - {metric: object_dropped, op: near, value: 0, tolerance: 0}
