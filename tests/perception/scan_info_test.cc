@@ -96,5 +96,33 @@ TEST(ScanInfoTest, UnknownMissingOrMistypedKeysAreErrorsNamingTheKey) {
               ThrowsMessage<InputError>(HasSubstr(path + ": not JSON")));
 }
 
+TEST(ScanInfoTest, TheLinesTimesAndCountsRoundTripAndASidecarWithoutThemStillReads) {
+  const std::string path = TempPath("scan.json");
+  ScanInfo a = Example();
+  a.line_t_s = {0.527, 1.2, 2.431};
+  a.line_points = {5000, 7000, 345};  // 12345 in all, as `points`
+  WriteScanInfo(path, a);
+  const ScanInfo b = ReadScanInfo(path);
+  EXPECT_EQ(b.line_t_s, a.line_t_s);
+  EXPECT_EQ(b.line_points, a.line_points);
+  WriteScanInfo(path, Example());  // as `clever scan` and earlier runs write it
+  EXPECT_THAT(ReadText(path), ::testing::Not(HasSubstr("line_t_s")));
+  EXPECT_TRUE(ReadScanInfo(path).line_t_s.empty());
+}
+
+TEST(ScanInfoTest, LineCountsThatDoNotAddUpOrLineTimesAloneAreErrors) {
+  const std::string path = TempPath("scan.json");
+  ScanInfo a = Example();
+  a.line_t_s = {0.527, 2.431};
+  a.line_points = {5000, 7000};
+  WriteScanInfo(path, a);
+  EXPECT_THAT([&] { (void)ReadScanInfo(path); },
+              ThrowsMessage<InputError>(HasSubstr("line_points: the counts sum to 12000")));
+  a.line_points = {12345};
+  WriteScanInfo(path, a);
+  EXPECT_THAT([&] { (void)ReadScanInfo(path); },
+              ThrowsMessage<InputError>(HasSubstr("line_points: expected an array of counts")));
+}
+
 }  // namespace
 }  // namespace clever::perception
