@@ -2,7 +2,10 @@
 // settings and in the same run, for Draft and High quality, then with H.264 encoding through
 // ffmpeg.
 //
-//   render_bench [--frames N] [--width W --height H] [--model PATH] [--still DIR]
+//   render_bench [--frames N] [--width W --height H] [--model PATH] [--still DIR] [--points P]
+//
+// --points P also times the pipeline with P overlay points (a laser scan's, render/point_drawing.h:
+// a grid of them on the floor ahead of the camera's body, 1 cm apart), in the same alternation.
 //
 // --still DIR also writes the first Draft and High frames of each camera as PNGs there (to look
 // at).
@@ -36,6 +39,7 @@ using clever::render::CameraMode;
 using clever::render::Marker;
 using clever::render::Overlay;
 using clever::render::PngWriter;
+using clever::render::PointSet;
 using clever::render::Polyline;
 using clever::render::Quality;
 using clever::render::QualityName;
@@ -123,6 +127,22 @@ Overlay MakeOverlay(const mjData* d, int base) {
   return o;
 }
 
+/// `n` points on the floor and a table-high plane ahead of `p`, 1 cm apart: as a scan lies.
+PointSet MakePoints(const Eigen::Vector3d& p, int n) {
+  auto points = std::make_shared<std::vector<Eigen::Vector3f>>();
+  const int side = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(n))));
+  for (int i = 0; i < n; ++i) {
+    const double x = 0.4 + 0.01 * (i % side), y = -0.5 * side * 0.01 + 0.01 * (i / side);
+    points->emplace_back(static_cast<float>(p.x() + x), static_cast<float>(p.y() + y),
+                         i % 2 == 0 ? 0.0f : 0.75f);
+  }
+  PointSet set;
+  set.count = points->size();
+  set.points_W = points;
+  set.size_px = 2.0f;
+  return set;
+}
+
 double Fps(int frames, Clock::time_point start) {
   return frames / std::chrono::duration<double>(Clock::now() - start).count();
 }
@@ -130,7 +150,7 @@ double Fps(int frames, Clock::time_point start) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int frames = 60, width = 640, height = 480;
+  int frames = 60, width = 640, height = 480, points = 0;
   std::string still_dir;
   std::string model_path = std::string(CLEVER_SOURCE_DIR) + "/models/clever.xml";
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -145,10 +165,12 @@ int main(int argc, char** argv) {
       model_path = argv[i + 1];
     else if (a == "--still")
       still_dir = argv[i + 1];
+    else if (a == "--points")
+      points = std::atoi(argv[i + 1]);
     else {
       std::fprintf(stderr,
                    "usage: render_bench [--frames N] [--width W] [--height H] [--model PATH] "
-                   "[--still DIR]\n");
+                   "[--still DIR] [--points P]\n");
       return 2;
     }
   }
@@ -164,6 +186,13 @@ int main(int argc, char** argv) {
               model->ngeom, width, height, base >= 0 ? "follow 'base'" : "top", load.c_str(),
               std::thread::hardware_concurrency());
   const Overlay overlay = MakeOverlay(data.get(), base);
+  Overlay with_points = overlay;
+  if (points > 0) {
+    const Eigen::Vector3d p = base >= 0 ? Eigen::Vector3d(data->xpos[3 * base],
+                                                          data->xpos[3 * base + 1], 0.0)
+                                        : Eigen::Vector3d::Zero();
+    with_points.point_sets.push_back(MakePoints(p, points));
+  }
   std::vector<std::uint8_t> rgb;
 
   for (Quality q : {Quality::kDraft, Quality::kHigh, Quality::kBest}) {
@@ -187,7 +216,7 @@ int main(int argc, char** argv) {
 
     // Bare and pipeline frames alternate, so a machine shared with other work slows both alike.
     const int n = q == Quality::kDraft ? frames : std::max(1, frames / 3);
-    Clock::duration bare_time{}, pipeline_time{};
+    Clock::duration bare_time{}, pipeline_time{}, points_time{};
     for (int i = 0; i < n; ++i) {
       auto t0 = Clock::now();
       renderer.RenderLastSceneOnly(&rgb);
@@ -196,9 +225,18 @@ int main(int argc, char** argv) {
       auto t2 = Clock::now();
       bare_time += t1 - t0;
       pipeline_time += t2 - t1;
+      if (points > 0) {
+        renderer.Render(data.get(), with_points, &rgb);
+        points_time += Clock::now() - t2;
+      }
     }
     const double bare = n / std::chrono::duration<double>(bare_time).count();
     const double pipeline = n / std::chrono::duration<double>(pipeline_time).count();
+    if (points > 0) {
+      const double with = n / std::chrono::duration<double>(points_time).count();
+      std::printf("%-5s %3d frames: pipeline %7.1f fps, with %d points %7.1f fps (+%.2f ms a frame)\n",
+                  QualityName(q).c_str(), n, pipeline, points, with, 1e3 / with - 1e3 / pipeline);
+    }
 
     const std::string video =
         (std::filesystem::temp_directory_path() / "clever_render_bench.mp4").string();

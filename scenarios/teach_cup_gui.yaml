@@ -121,7 +121,9 @@ expect:
   - {metric: teach_model_points, op: gt, value: 300}       # measured 557
   - {metric: teach_waypoints, op: gt, value: 100}          # one per control period
   - {metric: teach_gui_moves_done, op: near, value: 3, tolerance: 0}
-  - {metric: teach_gui_max_error_m, op: lt, value: 0.01}   # the GUI's goals reached within 1 cm
+  # every GUI goal reached within its tolerance_m (1 cm) one control period after its last goal
+  - {metric: teach_gui_moves_off_goal, op: near, value: 0, tolerance: 0}
+  - {metric: teach_gui_max_error_m, op: lt, value: 0.00015}  # measured 0.0154 mm (10 times)
   - {metric: object_holds, op: near, value: 1, tolerance: 0}
   - {metric: object_dropped, op: near, value: 0, tolerance: 0}
   # the cup put down inside the container (its inside: x 0.415-0.705 m, y -0.415..-0.185 m, floor 0.76 m)

@@ -1,8 +1,12 @@
 #include "clever/render/point_drawing.h"
 
+#define GL_GLEXT_PROTOTYPES 1  // glBindBuffer (OpenGL 1.5), which OSMesa exports
 #include <GL/gl.h>
+#include <GL/glext.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <vector>
 
 namespace clever::render {
 
@@ -74,9 +78,28 @@ void DrawOverlayPoints(const Overlay& overlay, const mjvScene& scene, const mjrR
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_TRUE);
   const auto lift = static_cast<float>(kPointLift_m);
+  // One vertex array a set, lifted towards this frame's eye: a single draw call, not a call a
+  // point.
+  std::vector<Eigen::Vector3f> lifted;
+  glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
+  glDisableClientState(GL_NORMAL_ARRAY);
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  // Client memory, not a buffer object MuJoCo may have left bound (its skins use them).
+  GLint bound_buffer = 0;
+  glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &bound_buffer);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
   for (const PointSet& set : overlay.point_sets) {
     if (!set.points_W || set.count == 0) continue;
     const std::size_t n = std::min(set.count, set.points_W->size());
+    lifted.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector3f& p = (*set.points_W)[i];
+      const Eigen::Vector3f to_eye = eye - p;
+      const float d = to_eye.norm();
+      lifted[i] = d > lift ? Eigen::Vector3f(p + lift / d * to_eye) : p;
+    }
     if (set.on_top) {
       glDisable(GL_DEPTH_TEST);
     } else {
@@ -84,16 +107,11 @@ void DrawOverlayPoints(const Overlay& overlay, const mjvScene& scene, const mjrR
     }
     glPointSize(set.size_px);
     glColor4f(set.rgba[0], set.rgba[1], set.rgba[2], 1.0f);
-    glBegin(GL_POINTS);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Eigen::Vector3f& p = (*set.points_W)[i];
-      const Eigen::Vector3f to_eye = eye - p;
-      const float d = to_eye.norm();
-      const Eigen::Vector3f q = d > lift ? Eigen::Vector3f(p + lift / d * to_eye) : p;
-      glVertex3f(q.x(), q.y(), q.z());
-    }
-    glEnd();
+    glVertexPointer(3, GL_FLOAT, static_cast<GLsizei>(sizeof(Eigen::Vector3f)), lifted.data());
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n));
   }
+  glBindBuffer(GL_ARRAY_BUFFER, static_cast<GLuint>(bound_buffer));
+  glPopClientAttrib();
   glMatrixMode(GL_MODELVIEW);
   glPopMatrix();
   glMatrixMode(GL_PROJECTION);

@@ -353,8 +353,8 @@ void RunRecorder::AddState(const mjModel* m, const mjData* d, const FrameQuantit
   const auto t0 = std::chrono::steady_clock::now();
   Overlay overlay = overlay_->Build(d, q);
   if (options_.scan_overlay) {
-    // Dots of 3 px at 640 px wide, one more per 640 px.
-    const float size_px = 2.0f + static_cast<float>(std::max(1, options_.render.width / 640));
+    // Dots of 2 px at 640 px wide, one more per 640 px.
+    const float size_px = 1.0f + static_cast<float>(std::max(1, options_.render.width / 640));
     options_.scan_overlay->AddTo(q.t_s, options_.overlays.text, size_px, &overlay);
   }
   renderer_->Render(d, overlay, &rgb_);

@@ -400,6 +400,8 @@ const Entry kAfter[] = {
      "largest distance of the TCP (encoders, odometry) from a GUI move's goal one control period "
      "after its last goal",
      P::kTeachGui},
+    {"teach_gui_moves_off_goal", "count",
+     "GUI moves that ended farther from their goal than their `tolerance_m`", P::kTeachGui},
     {"teach_gui_max_joint_speed_radps", "rad/s",
      "largest joint speed the GUI moves commanded (goal change per control period)", P::kTeachGui},
     {"teach_gui_waypoints", "count", "recorded waypoints marked `source: gui` in taught.yaml",

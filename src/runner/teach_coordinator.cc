@@ -155,6 +155,7 @@ SkillStatus TeachCoordinator::BeginPeriod(const ControlInput& in, SkillHost& /*h
   if (stage_ == Stage::kGui && gui_period_ > gui_move_->periods()) {
     const double error_m = (ToolPose_W(in).p - X_WT_gui_goal_.p).norm();
     gui_max_error_m_ = std::max(gui_max_error_m_, error_m);
+    if (error_m > ts_.gui_waypoints[gui_next_].tolerance_m) ++gui_off_goal_;
     ++gui_done_;
     ++gui_next_;
     gui_move_.reset();
@@ -258,6 +259,7 @@ void TeachCoordinator::AddMetrics(std::map<std::string, double>& metrics) {
     metrics["teach_gui_moves_done"] = gui_done_;
     metrics["teach_gui_moves_missing"] = static_cast<double>(ts_.gui_waypoints.size()) - gui_done_;
     metrics["teach_gui_max_error_m"] = gui_max_error_m_;
+    metrics["teach_gui_moves_off_goal"] = gui_off_goal_;
     metrics["teach_gui_max_joint_speed_radps"] =
         gui_max_joint_step_rad_ / (static_cast<double>(control_ticks_) * dt_s_);
     metrics["teach_gui_waypoints"] = static_cast<double>(by_gui);

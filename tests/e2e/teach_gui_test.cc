@@ -73,6 +73,7 @@ TEST_F(TeachGuiCli, TheRunReachesItsGuiGoalsAndReproducesTheShippedTaughtFile) {
   const nlohmann::json& m = summary["metrics"];
   EXPECT_EQ(m["teach_gui_moves_done"].get<double>(), 3.0);
   EXPECT_EQ(m["teach_gui_moves_missing"].get<double>(), 0.0);
+  EXPECT_EQ(m["teach_gui_moves_off_goal"].get<double>(), 0.0);
   EXPECT_LT(m["teach_gui_max_error_m"].get<double>(), 0.01);
   // Within the joint speed limit of the bridge (arm_bridge.qd_max_radps, 1 rad/s by default).
   EXPECT_LE(m["teach_gui_max_joint_speed_radps"].get<double>(), 1.0 + 1e-9);

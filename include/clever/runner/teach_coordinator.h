@@ -93,6 +93,7 @@ class TeachCoordinator final : public Skill {
   Transform X_WT_gui_goal_;
   int gui_period_ = 0;
   int gui_done_ = 0;
+  int gui_off_goal_ = 0;  ///< moves that ended farther from their goal than their tolerance_m
   double gui_max_error_m_ = 0.0;
   double gui_max_joint_step_rad_ = 0.0;
 };
