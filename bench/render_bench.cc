@@ -188,9 +188,9 @@ int main(int argc, char** argv) {
   const Overlay overlay = MakeOverlay(data.get(), base);
   Overlay with_points = overlay;
   if (points > 0) {
-    const Eigen::Vector3d p = base >= 0 ? Eigen::Vector3d(data->xpos[3 * base],
-                                                          data->xpos[3 * base + 1], 0.0)
-                                        : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d p =
+        base >= 0 ? Eigen::Vector3d(data->xpos[3 * base], data->xpos[3 * base + 1], 0.0)
+                  : Eigen::Vector3d::Zero();
     with_points.point_sets.push_back(MakePoints(p, points));
   }
   std::vector<std::uint8_t> rgb;
@@ -234,8 +234,9 @@ int main(int argc, char** argv) {
     const double pipeline = n / std::chrono::duration<double>(pipeline_time).count();
     if (points > 0) {
       const double with = n / std::chrono::duration<double>(points_time).count();
-      std::printf("%-5s %3d frames: pipeline %7.1f fps, with %d points %7.1f fps (+%.2f ms a frame)\n",
-                  QualityName(q).c_str(), n, pipeline, points, with, 1e3 / with - 1e3 / pipeline);
+      std::printf(
+          "%-5s %3d frames: pipeline %7.1f fps, with %d points %7.1f fps (+%.2f ms a frame)\n",
+          QualityName(q).c_str(), n, pipeline, points, with, 1e3 / with - 1e3 / pipeline);
     }
 
     const std::string video =

@@ -183,8 +183,8 @@ ScanInfo ReadScanInfo(const std::string& path) {
     const json& n = j["line_points"];
     if (!t.is_array()) r.Fail("line_t_s", "expected an array of times");
     if (!n.is_array() || n.size() != t.size()) {
-      r.Fail("line_points", "expected an array of counts, one per line_t_s (" +
-                                std::to_string(t.size()) + ")");
+      r.Fail("line_points",
+             "expected an array of counts, one per line_t_s (" + std::to_string(t.size()) + ")");
     }
     std::uint64_t sum = 0;
     for (std::size_t i = 0; i < t.size(); ++i) {

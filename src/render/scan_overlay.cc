@@ -75,9 +75,9 @@ ScanOverlay::ScanOverlay(const ScanOverlaySources& src) {
         }
       }
       if (i != total) {
-        throw InputError(sidecar.string(), 0, "line_points",
-                         "the lines' counts do not match the cloud's " + std::to_string(total) +
-                             " points");
+        throw InputError(
+            sidecar.string(), 0, "line_points",
+            "the lines' counts do not match the cloud's " + std::to_string(total) + " points");
       }
     } else {
       line_times_ = false;
@@ -131,8 +131,7 @@ void ScanOverlay::AddTo(double t_s, bool legend, float size_px, Overlay* overlay
     overlay->point_sets.push_back(set);
   }
   if (!legend) return;
-  if (!scans_.empty() && shown > 0)
-    overlay->legend.push_back({"laser scan points", kScanColour});
+  if (!scans_.empty() && shown > 0) overlay->legend.push_back({"laser scan points", kScanColour});
   if (model_shown) {
     overlay->legend.push_back(
         {model_recognised_ ? "model at the ICP pose" : "model at the ICP pose (not recognised)",

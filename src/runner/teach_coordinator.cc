@@ -5,10 +5,10 @@
 #include <filesystem>
 #include <sstream>
 
+#include "clever/control/dls_ik.h"
 #include "clever/core/error.h"
 #include "clever/core/file_io.h"
 #include "clever/core/number_format.h"
-#include "clever/control/dls_ik.h"
 #include "clever/perception/ply_io.h"
 #include "clever/runner/taught_motion_file.h"
 #include "clever/sim/arm_chain.h"
@@ -121,8 +121,8 @@ std::string TeachCoordinator::StartGuiMove(const ControlInput& in) {
     const control::DlsIk::Result r = ik.Solve(X_PT, Eigen::VectorXd(q0));
     if (r.position_error_m > 1e-3 || r.orientation_error_rad > 0.01) {
       std::ostringstream why;
-      why << key << ": the goal (" << FormatNumber(g.tool_W[0]) << ", "
-          << FormatNumber(g.tool_W[1]) << ", " << FormatNumber(g.tool_W[2])
+      why << key << ": the goal (" << FormatNumber(g.tool_W[0]) << ", " << FormatNumber(g.tool_W[1])
+          << ", " << FormatNumber(g.tool_W[2])
           << ") m is out of the arm's reach from its posture at t = " << FormatNumber(in.t_s)
           << " s (IK ends " << FormatQuantity(r.position_error_m, "m") << " and "
           << FormatQuantity(r.orientation_error_rad, "rad") << " from it)";
@@ -283,10 +283,9 @@ void TeachCoordinator::WriteOutputs(const std::string& dir,
   comment << (ts_.gui_waypoints.empty()
                   ? "Taught by compliant motion in "
                   : "Taught by crude moves of the GUI (source: gui) and compliant motion in ")
-          << fs::path(scenario_file).filename().string()
-          << ". Frame '" << ts_.object_frame << "': the model's frame O (model.ply), found at ("
-          << FormatNumber(p.x()) << ", " << FormatNumber(p.y()) << ", " << FormatNumber(p.z())
-          << ") m in W when taught.";
+          << fs::path(scenario_file).filename().string() << ". Frame '" << ts_.object_frame
+          << "': the model's frame O (model.ply), found at (" << FormatNumber(p.x()) << ", "
+          << FormatNumber(p.y()) << ", " << FormatNumber(p.z()) << ") m in W when taught.";
   WriteTaughtMotionFile((fs::path(dir) / "taught.yaml").string(), teaching_.motion(),
                         comment.str());
   perception::WritePly((fs::path(dir) / "model.ply").string(), model_->model_O);

@@ -163,9 +163,9 @@ void CheckScenario(const Scenario& s, const YAML::Node& root, const SourceInfo& 
       c.Require(g.tool_W.empty() != g.q_rad.empty(), p + ".tool_W",
                 "give the goal either as tool_W [x_m, y_m, z_m, yaw_rad] or as q_rad (7 joint "
                 "angles), not both or neither");
-      c.Require(g.tool_W.empty() || g.tool_W.size() == 4, p + ".tool_W",
-                "expected [x_m, y_m, z_m, yaw_rad], got " + std::to_string(g.tool_W.size()) +
-                    " values");
+      c.Require(
+          g.tool_W.empty() || g.tool_W.size() == 4, p + ".tool_W",
+          "expected [x_m, y_m, z_m, yaw_rad], got " + std::to_string(g.tool_W.size()) + " values");
       c.Require(g.q_rad.empty() || g.q_rad.size() == 7, p + ".q_rad",
                 "expected 7 joint angles, got " + std::to_string(g.q_rad.size()));
       c.Require(!g.phase.empty(), p + ".phase", "a phase name is required");

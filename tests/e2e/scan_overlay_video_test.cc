@@ -42,9 +42,9 @@ TEST_F(ScanOverlayCli, TheRunsOutputsAreTheSameWithAndWithoutTheOverlay) {
   const fs::path plain = dir_ / "plain", drawn = dir_ / "drawn";
   const auto a = RunClever(kTeachShort + "--no-video --out " + plain.string());
   ASSERT_EQ(a.exit_code, 0) << a.output;
-  const auto b = RunClever(kTeachShort + "--out " + drawn.string() + " --video " +
-                           (drawn / "video.mp4").string() +
-                           " --overlay scan --fps 5 --size 320x240");
+  const auto b =
+      RunClever(kTeachShort + "--out " + drawn.string() + " --video " +
+                (drawn / "video.mp4").string() + " --overlay scan --fps 5 --size 320x240");
   ASSERT_EQ(b.exit_code, 0) << b.output;
   EXPECT_NE(b.output.find("overlay: 33928 of 67855 scan points of 1 scan(s), each from when its "
                           "line was taken"),
@@ -79,12 +79,12 @@ TEST_F(ScanOverlayCli, RenderDrawsARunsScanAndRefusesOverlaysItCannotHave) {
   EXPECT_NE(r.output.find("overlay: 33928 of 67855 scan points"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(Out("frames/frame_00001.png")));
   // A teaching run localises nothing: no model at an ICP pose.
-  const auto m = RunClever("render " + run.string() + " --frames " + Out("frames_m") +
-                           " --overlay model");
+  const auto m =
+      RunClever("render " + run.string() + " --frames " + Out("frames_m") + " --overlay model");
   EXPECT_EQ(m.exit_code, 2) << m.output;
   EXPECT_NE(m.output.find("model: the run is not a replay"), std::string::npos) << m.output;
-  const auto bad = RunClever("render " + run.string() + " --frames " + Out("frames_b") +
-                             " --overlay scans");
+  const auto bad =
+      RunClever("render " + run.string() + " --frames " + Out("frames_b") + " --overlay scans");
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_NE(bad.output.find("'scans': expected scan or model"), std::string::npos) << bad.output;
 }
@@ -95,8 +95,8 @@ TEST_F(ScanOverlayCli, ARunWithoutAHeadScanSaysSo) {
                            " --set duration_s=0.5 --no-expect --no-plot --no-video --quiet --out " +
                            run.string());
   ASSERT_EQ(a.exit_code, 0) << a.output;
-  const auto r = RunClever("render " + run.string() + " --frames " + Out("frames") +
-                           " --overlay scan");
+  const auto r =
+      RunClever("render " + run.string() + " --frames " + Out("frames") + " --overlay scan");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("scan.json: missing: the run took no head scan"), std::string::npos)
       << r.output;

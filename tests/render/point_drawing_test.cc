@@ -1,7 +1,8 @@
-// Point sets of the overlay (the laser scan, the model at the ICP pose) are drawn where their points
-// project, in their colour, behind the scene's surfaces unless on top, and not at all when off.
-// The top camera makes the expected pixels plain: it looks straight down on the point it is
-// centred on (the image's centre), world x to the right and y up, at TopPixelsPerMetre on the floor.
+// Point sets of the overlay (the laser scan, the model at the ICP pose) are drawn where their
+// points project, in their colour, behind the scene's surfaces unless on top, and not at all when
+// off. The top camera makes the expected pixels plain: it looks straight down on the point it is
+// centred on (the image's centre), world x to the right and y up, at TopPixelsPerMetre on the
+// floor.
 #include "clever/render/point_drawing.h"
 
 #include <gtest/gtest.h>

@@ -129,8 +129,9 @@ TEST_F(ScanOverlayRun, TheModelIsPlacedAtTheLocalisedPoseFromTheScansEndOverTheS
 }
 
 TEST_F(ScanOverlayRun, ARunWithoutAScanOrALocalisationIsAnErrorNamingTheFile) {
-  EXPECT_THAT([&] { ScanOverlay o(Sources()); },
-              ThrowsMessage<InputError>(HasSubstr("scan.json: missing: the run took no head scan")));
+  EXPECT_THAT(
+      [&] { ScanOverlay o(Sources()); },
+      ThrowsMessage<InputError>(HasSubstr("scan.json: missing: the run took no head scan")));
   WriteScan(true);
   ScanOverlaySources s = Sources();
   s.model_cloud = (dir_ / "model.ply").string();

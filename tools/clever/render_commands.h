@@ -29,8 +29,8 @@ struct VideoCliOptions {
   bool no_video = false;  ///< `run --no-video`: not even the scenario's output.video
 };
 
-/// Adds --video, --fps, --size, --camera, --quality, --no-overlay, --overlay, --frames, --every; with
-/// `for_run`, also --no-video.
+/// Adds --video, --fps, --size, --camera, --quality, --no-overlay, --overlay, --frames, --every;
+/// with `for_run`, also --no-video.
 void AddVideoOptions(CLI::App* command, VideoCliOptions* options, bool for_run = false);
 
 class Recording;

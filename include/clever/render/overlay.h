@@ -55,7 +55,7 @@ struct Overlay {
   std::vector<Arrow> arrows;
   std::vector<Polyline> polylines;
   std::vector<Marker> markers;
-  std::vector<PointSet> point_sets;  ///< drawn after the scene, before the panels
+  std::vector<PointSet> point_sets;     ///< drawn after the scene, before the panels
   std::vector<std::string> text_lines;  ///< Top-left text panel, one entry a line.
   std::vector<LegendEntry> legend;      ///< Bottom-left, one swatch a line (with the text panel).
   /// A bar of this length with its label, bottom right, on the top camera only; 0: none.

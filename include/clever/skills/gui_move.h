@@ -1,7 +1,7 @@
 #pragma once
-/// A crude move of the paper's GUI (section 5: the worker moved the arm coarsely through a GUI, then
-/// taught the fine moves by leading it): the arm driven in joint space from q_start to q_goal as
-/// goals of the 4 Hz position-mode bridge, one goal per control period on the straight line
+/// A crude move of the paper's GUI (section 5: the worker moved the arm coarsely through a GUI,
+/// then taught the fine moves by leading it): the arm driven in joint space from q_start to q_goal
+/// as goals of the 4 Hz position-mode bridge, one goal per control period on the straight line
 /// between them, reached after `duration_s` or, when a joint's speed limit needs more, after as
 /// many periods as the fastest joint needs at that limit. MuJoCo-free.
 #include <Eigen/Core>
