@@ -131,8 +131,10 @@ Overlay MakeOverlay(const mjData* d, int base) {
 PointSet MakePoints(const Eigen::Vector3d& p, int n) {
   auto points = std::make_shared<std::vector<Eigen::Vector3f>>();
   const int side = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(n))));
+  points->reserve(static_cast<std::size_t>(std::max(0, n)));
   for (int i = 0; i < n; ++i) {
-    const double x = 0.4 + 0.01 * (i % side), y = -0.5 * side * 0.01 + 0.01 * (i / side);
+    const int column = i % side, row = i / side;  // a grid, row by row
+    const double x = 0.4 + 0.01 * column, y = -0.5 * side * 0.01 + 0.01 * row;
     points->emplace_back(static_cast<float>(p.x() + x), static_cast<float>(p.y() + y),
                          i % 2 == 0 ? 0.0f : 0.75f);
   }

@@ -36,8 +36,8 @@ class ScanOverlayRun : public ::testing::Test {
 
   /// Six points in three lines of 2, 3 and 1 points, taken at 1, 2 and 3 s.
   void WriteScan(bool with_line_times) const {
-    std::vector<Eigen::Vector3d> p;
-    for (int i = 0; i < 6; ++i) p.emplace_back(0.1 * i, 0.0, 0.75);
+    std::vector<Eigen::Vector3d> p(6);
+    for (int i = 0; i < 6; ++i) p[static_cast<std::size_t>(i)] = {0.1 * i, 0.0, 0.75};
     perception::WritePly((dir_ / "scan.ply").string(), perception::PointCloud("W", p));
     perception::ScanInfo info;
     info.cloud_file = "scan.ply";

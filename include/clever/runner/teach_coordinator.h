@@ -84,7 +84,6 @@ class TeachCoordinator final : public Skill {
   std::optional<Transform> X_WB_at_scan_;
   std::string failure_;
   double scan_done_s_ = -1.0;
-  double leading_from_s_ = -1.0;
   double pending_scan_t_s_ = 0.0;
   // The crude moves of the GUI: the next one due, the one under way, how far it has got.
   double qd_max_radps_;
