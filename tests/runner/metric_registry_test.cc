@@ -240,6 +240,8 @@ std::vector<ProbeRun> ProbeRuns() {
       {kSource + "/scenarios/teach_cup.yaml",
        {"duration_s=11.5", "teach.phases=[{at_s: 11, phase: approach}]", "expect=[]"}},
       {kSource + "/scenarios/replay_cup.yaml", {"duration_s=11", "expect=[]"}},
+      // The teaching with the GUI's crude moves into its first one (it starts at 11 s).
+      {kSource + "/scenarios/teach_cup_gui.yaml", {"duration_s=11.5", "expect=[]"}},
   };
 }
 
