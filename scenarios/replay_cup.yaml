@@ -32,6 +32,15 @@ replay:
   # workpiece's smallest surface error (2.5e-5 m^2).
   max_mse_m2: 6.0e-5
   max_surface_mse_m2: 1.5e-5
+  # The heading from the scan's free space: of the fits at the cup, those that put the fewest model
+  # points where the laser saw through (the half-shell model fits the wall at many headings, the
+  # handle decides); docs/teaching.md has the measurements that set it.
+  free_space: true
+  free_space_tolerance: 0.01
+  # The cup is grasped from the side that meets the arm as taught, its handle kept within 30
+  # degrees of its taught side of the jaws or of the opposite one (docs/teaching.md).
+  grasp_about_axis: true
+  max_feature_turn_deg: 30
   truth_body: cup_2
   container_body: container
   container_inside_m: [0.145, 0.115, 0.12]

@@ -27,6 +27,11 @@ void LocaliserParams::Validate() const {
   if (yaw_hypotheses < 1 || yaw_hypotheses > 360)
     throw InputError("localiser: yaw_hypotheses = " + std::to_string(yaw_hypotheses) +
                      " (expected 1 to 360)");
+  if (!(std::isfinite(free_space_tolerance) && free_space_tolerance >= 0.0 &&
+        free_space_tolerance <= 1.0))
+    throw InputError("localiser: free_space_tolerance = " + std::to_string(free_space_tolerance) +
+                     " (expected 0 to 1)");
+  free_space.Validate();
   clusters.Validate();
   icp.Validate();
   recognition.Validate();
@@ -82,6 +87,10 @@ Localisation Localiser::Localise(const PointCloud& model_O, const PointCloud& sc
   }
   const KdTree tree(scene);
   Icp icp(params_.icp);
+  // The rays of the whole scan (the table and what lies beyond the region of interest included:
+  // a ray that passed the object's place returned from there).
+  std::optional<FreeSpace> free_space;
+  if (params_.use_free_space) free_space.emplace(scan, viewpoint_S, params_.free_space);
 
   // Starting positions: the guess's, or the clusters' centroids near it, nearest first.
   std::vector<Eigen::Vector3d> positions;
@@ -112,14 +121,45 @@ Localisation Localiser::Localise(const PointCloud& model_O, const PointCloud& sc
   auto cost = [](const Recognition& r) {
     return r.icp.surface_mse_m2 >= 0.0 ? r.icp.surface_mse_m2 : r.icp.mse_m2;
   };
-  auto better = [&cost](const Recognition& a, const Recognition& b) {  // a better than b
+  auto better = [&cost](const LocalisationHypothesis& ha,
+                        const LocalisationHypothesis& hb) {  // a better than b
+    const Recognition& a = ha.recognition;
+    const Recognition& b = hb.recognition;
     if (a.recognised() != b.recognised()) return a.recognised();
     if (a.icp.usable() != b.icp.usable()) return a.icp.usable();
     return cost(a) < cost(b);
   };
-  std::optional<Recognition> best_overall;
-  for (const Eigen::Vector3d& c : positions) {
-    std::optional<Recognition> best_here;
+  // With free space, at a position where a hypothesis is recognised (the object there is the
+  // model's): of the fits that only the MSE thresholds kept from being recognised, and the
+  // recognised ones, those with the fewest points in the free space (within the tolerance), the
+  // one with the lowest cost. Its errors are reported; the recognition is the position's.
+  auto free_space_choice = [&](const std::vector<LocalisationHypothesis>& here)
+      -> std::optional<LocalisationHypothesis> {
+    const bool recognised_here = std::any_of(
+        here.begin(), here.end(), [](const auto& h) { return h.recognition.recognised(); });
+    if (!recognised_here) return std::nullopt;
+    auto fits = [](const LocalisationHypothesis& h) {
+      const RecognitionStatus s = h.recognition.status;
+      return h.free_space_fraction >= 0.0 &&
+             (s == RecognitionStatus::kRecognised || s == RecognitionStatus::kMseAboveThreshold ||
+              s == RecognitionStatus::kSurfaceMseAboveThreshold);
+    };
+    double fewest = 1.0;
+    for (const auto& h : here)
+      if (fits(h)) fewest = std::min(fewest, h.free_space_fraction);
+    std::optional<LocalisationHypothesis> chosen;
+    for (const auto& h : here) {
+      if (!fits(h) || h.free_space_fraction > fewest + params_.free_space_tolerance) continue;
+      if (!chosen || cost(h.recognition) < cost(chosen->recognition)) chosen = h;
+    }
+    if (chosen) chosen->recognition.status = RecognitionStatus::kRecognised;
+    return chosen;
+  };
+  std::optional<LocalisationHypothesis> best_overall;
+  for (std::size_t pi = 0; pi < positions.size(); ++pi) {
+    const Eigen::Vector3d& c = positions[pi];
+    std::optional<LocalisationHypothesis> best_here;
+    std::vector<LocalisationHypothesis> here;
     for (int k = 0; k < params_.yaw_hypotheses; ++k) {
       Transform X = X_SO_guess;
       const double turn = 2.0 * kPi * k / params_.yaw_hypotheses;
@@ -144,16 +184,30 @@ Localisation Localiser::Localise(const PointCloud& model_O, const PointCloud& sc
         r = Recognise(icp.Align(tree, model_O, X), params_.recognition);
       }
       ++out.hypotheses;
-      if (!best_here || better(r, *best_here)) best_here = r;
+      LocalisationHypothesis h;
+      h.X_SO_start = X;
+      h.recognition = r;
+      h.position = pi;
+      if (free_space && r.icp.usable())
+        h.free_space_fraction = free_space->Score(model_O, r.icp.X_SM).fraction();
+      out.tried.push_back(h);
+      here.push_back(h);
+      if (!best_here || better(h, *best_here)) best_here = h;
     }
     if (!best_here) continue;
+    if (free_space) {
+      if (auto chosen = free_space_choice(here)) best_here = chosen;
+    }
     if (!best_overall || better(*best_here, *best_overall)) best_overall = *best_here;
-    if (best_here->recognised()) {
+    if (best_here->recognition.recognised()) {
       best_overall = *best_here;
       break;  // the nearest position with a recognised hypothesis
     }
   }
-  if (best_overall) out.recognition = *best_overall;
+  if (best_overall) {
+    out.recognition = best_overall->recognition;
+    out.free_space_fraction = best_overall->free_space_fraction;
+  }
   return out;
 }
 

@@ -415,6 +415,15 @@ const Entry kAfter[] = {
      P::kReplay},
     {"replay_icp_inlier_fraction", "1", "model points with a kept match", P::kReplay},
     {"replay_icp_hypotheses", "count", "ICP alignments tried (positions x headings)", P::kReplay},
+    {"replay_free_space_fraction", "",
+     "of the chosen hypothesis's model points, the fraction in the scan's free space (-1: not "
+     "computed, replay.free_space off)",
+     P::kReplay},
+    {"replay_grasp_turn_deg", "deg",
+     "the turn of the object's part of the motion about the object's axis "
+     "(replay.grasp_about_axis; "
+     "0: none)",
+     P::kReplay},
     {"localisation_position_error_m", "m",
      "distance of the localised model frame from its true pose at the scan (-1: none)",
      P::kReplayTruth},

@@ -50,6 +50,10 @@ skills::ReplayParams ParamsOf(const scenario::Scenario& s, const skills::TaughtM
   p.localiser.recognition.max_mse_m2 = r.max_mse_m2;
   p.localiser.recognition.max_surface_mse_m2 = r.max_surface_mse_m2;
   p.localiser.recognition.min_inlier_fraction = r.min_inlier_fraction;
+  p.localiser.use_free_space = r.free_space;
+  p.localiser.free_space_tolerance = r.free_space_tolerance;
+  p.grasp_about_axis = r.grasp_about_axis;
+  p.max_feature_turn_deg = r.max_feature_turn_deg;
   p.localiser.seed = s.seed;
   return p;
 }
@@ -175,7 +179,13 @@ SkillStatus ReplayCoordinator::EndPeriod(const ControlInput& in, bool has_arm, S
 
 void ReplayCoordinator::OnHeadScan(const HeadScan& scan, const Pose2& p_W) {
   scan_taken_ = true;
-  replay_.OnScan(scan.cloud_P, scan.viewpoint_P, p_W);
+  // The rays of the free space start where the scanner was: the mean of its first and last
+  // line's positions is within half its travel during the sweep of every line's (the first's
+  // alone is what orients the normals, and stays so without free space).
+  const Eigen::Vector3d viewpoint_P =
+      rs_.free_space ? Eigen::Vector3d(0.5 * (scan.X_PL_first.p + scan.X_PL_last.p))
+                     : scan.viewpoint_P;
+  replay_.OnScan(scan.cloud_P, viewpoint_P, p_W);
 }
 
 void ReplayCoordinator::WriteOutputs(const std::string& dir) const {
@@ -211,6 +221,8 @@ void ReplayCoordinator::AddMetrics(std::map<std::string, double>& m) {
   m["replay_icp_surface_mse_m2"] = loc ? loc->recognition.icp.surface_mse_m2 : -1.0;
   m["replay_icp_inlier_fraction"] = loc ? loc->recognition.icp.inlier_fraction : 0.0;
   m["replay_icp_hypotheses"] = loc ? loc->hypotheses : 0.0;
+  m["replay_free_space_fraction"] = loc ? loc->free_space_fraction : -1.0;
+  m["replay_grasp_turn_deg"] = replay_.grasp_turn_rad() / kDeg;
   if (loc && X_BO_ && X_WB_at_scan_) {
     const Transform X_WO_true = *X_WB_at_scan_ * *X_BO_;
     const Transform& X_WO = loc->X_SO();

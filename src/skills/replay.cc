@@ -69,6 +69,9 @@ void ReplayParams::Validate() const {
   require(std::isfinite(min_drive_m) && std::isfinite(max_drive_m) && min_drive_m <= 0.0 &&
               max_drive_m >= 0.0,
           "min_drive_m, max_drive_m", "min <= 0 <= max");
+  require(std::isfinite(max_feature_turn_deg) && max_feature_turn_deg >= 0.0 &&
+              max_feature_turn_deg <= 90.0,
+          "max_feature_turn_deg", "0 to 90");
   localiser.Validate();
 }
 
@@ -88,10 +91,12 @@ Replay::Replay(const ReplayParams& params, TaughtMotion motion, control::SerialC
     }
   }
   if (chain_.num_joints() != 7) throw InputError("replay: the arm chain must have 7 joints");
-  if (params_.move_platform && (!motion_.taught_platform_pose() ||
-                                motion_.taught_frame_poses().count(params_.object_frame) == 0)) {
+  if ((params_.move_platform || params_.grasp_about_axis) &&
+      (!motion_.taught_platform_pose() ||
+       motion_.taught_frame_poses().count(params_.object_frame) == 0)) {
     throw InputError(
-        "replay: move_platform needs the motion's taught platform pose and the pose of '" +
+        "replay: move_platform and grasp_about_axis need the motion's taught platform pose and "
+        "the pose of '" +
         params_.object_frame + "' when taught");
   }
 }
@@ -105,6 +110,20 @@ double Replay::DriveFor(double t_s) const {
   }
   return frame == kWorldFrame ? 0.0 : object_drive_m_;
 }
+
+double Replay::GraspYaw(double yaw_found_rad, double yaw_arm_rad, double max_feature_turn_rad) {
+  // The feature's turn from its taught place in the grasp, folded over half a turn (the jaws
+  // are symmetric): within the bound the arm's heading is kept, beyond it the heading is turned
+  // back toward the object's until the feature is at the bound.
+  const double e = WrapAngle(yaw_found_rad - yaw_arm_rad);
+  const double folded = std::abs(e) <= 0.5 * kPi ? e : WrapAngle(e - std::copysign(kPi, e));
+  if (std::abs(folded) <= max_feature_turn_rad) return WrapAngle(yaw_arm_rad);
+  return WrapAngle(yaw_arm_rad + std::copysign(std::abs(folded) - max_feature_turn_rad, folded));
+}
+
+namespace {
+double YawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+}  // namespace
 
 Transform Replay::PlatformPose(const Pose2& p_W) {
   Transform X;
@@ -176,6 +195,43 @@ void Replay::OnScan(const perception::PointCloud& cloud_P, const Eigen::Vector3d
       if (std::abs(object_drive_m_) < 0.01) object_drive_m_ = 0.0;  // within the arm's reach
     }
   }
+  X_WO_motion_ = X_WO_;
+  grasp_turn_rad_ = 0.0;
+  if (params_.grasp_about_axis) {
+    // The heading at which the object meets the arm as taught: its taught heading relative to
+    // the platform, turned by how much farther round the arm's first joint it stands now (after
+    // the drive, which keeps the heading); the arm turns at its first joint, the rest as taught.
+    const Eigen::Vector3d j1_P = chain_.FirstJointOrigin();
+    const Pose2 p_taught = *motion_.taught_platform_pose();
+    const Transform X_WP_taught = PlatformPose(p_taught);
+    const Transform& X_WO_taught = motion_.taught_frame_poses().at(params_.object_frame);
+    const Eigen::Vector3d p_PO_taught = X_WP_taught.inverse() * X_WO_taught.p;
+    Eigen::Vector3d p_PO_there = X_WP.inverse() * X_WO_.p;
+    p_PO_there.x() -= object_drive_m_;
+    const double bearing_taught =
+        std::atan2(p_PO_taught.y() - j1_P.y(), p_PO_taught.x() - j1_P.x());
+    const double bearing_there = std::atan2(p_PO_there.y() - j1_P.y(), p_PO_there.x() - j1_P.x());
+    const double yaw_arm =
+        p_W.phi_rad + (YawOf(X_WO_taught.R) - p_taught.phi_rad) + (bearing_there - bearing_taught);
+    const double yaw_found = YawOf(X_WO_.R);
+    const double yaw = GraspYaw(yaw_found, yaw_arm, params_.max_feature_turn_deg * kPi / 180.0);
+    grasp_turn_rad_ = WrapAngle(yaw - yaw_found);
+    // About the object's axis: the tool's place in the object's frame when the jaws closed.
+    Eigen::Vector3d axis_O = Eigen::Vector3d::Zero();
+    double opening = -1.0;
+    for (const TaughtWaypoint& w : motion_.waypoints()) {
+      if (w.frame == params_.object_frame && opening >= 0.0 && w.gripper_opening_m < opening) {
+        axis_O = w.X_FT.p;
+        break;
+      }
+      opening = w.gripper_opening_m;
+    }
+    const Eigen::Vector3d axis_W = X_WO_ * Eigen::Vector3d(axis_O.x(), axis_O.y(), 0.0);
+    const Eigen::Matrix3d turn =
+        Eigen::AngleAxisd(grasp_turn_rad_, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    X_WO_motion_.R = turn * X_WO_.R;
+    X_WO_motion_.p = axis_W + turn * (X_WO_.p - axis_W);
+  }
   phase_ = ReplayPhase::kToStart;
 }
 
@@ -211,7 +267,7 @@ Replay::Output Replay::Step(const Input& in) {
       break;
     }
     case ReplayPhase::kToStart: {
-      const FramePoses frames{{params_.object_frame, X_WO_}};
+      const FramePoses frames{{params_.object_frame, X_WO_motion_}};
       const WorldWaypoint first = motion_.At(0.0, frames);
       const double max_step = params_.joint_speed_radps * params_.control_period_s;
       const auto r = Solve(first.X_WT, in.p_W, goal_, max_step);
@@ -236,7 +292,7 @@ Replay::Output Replay::Step(const Input& in) {
       // The motion's clock advances one period when the arm's goal reached the next point of the
       // path; where it could not (a jump between frames: the object-relative part placed where
       // the object is now, the W part where it was), the clock waits while the IK catches up.
-      const FramePoses frames{{params_.object_frame, X_WO_}};
+      const FramePoses frames{{params_.object_frame, X_WO_motion_}};
       const double t_next = std::min(follow_t_s_ + params_.control_period_s, motion_.duration_s());
       if (params_.move_platform && p_start_known_) {
         const double heading = p_start_W_.phi_rad;

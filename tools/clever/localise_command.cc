@@ -30,6 +30,8 @@ Transform ParseGuess(const std::string& text) {
   return X;
 }
 
+double YawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+
 }  // namespace
 
 Command AddLocaliseCommand(CLI::App* app) {
@@ -75,6 +77,13 @@ Command AddLocaliseCommand(CLI::App* app) {
                 "align only the model points whose normals face the scanner");
   cmd->add_flag("--keep-height", o->keep_height,
                 "keep the guess's height (upright only): fit x, y and yaw");
+  cmd->add_option("--free-space", o->free_space,
+                  "count each hypothesis's model points in the scan's free space (the scanner at "
+                  "the mean of its first and last line's positions); the pose is chosen among the "
+                  "fits with at most this fraction more than the fewest (perception/localiser.h)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_flag("--list-hypotheses", o->list_hypotheses,
+                "print every ICP run of the search: start, pose found, errors, free space");
   return {cmd, [o] { return RunLocalise(*o); }};
 }
 
@@ -91,7 +100,8 @@ int RunLocalise(const LocaliseOptions& o) {
                      " points (expected at least 10 for a model)");
   }
   const perception::PointCloud scan = perception::ReadCloudFile(o.scan);
-  const Eigen::Vector3d viewpoint = ScanViewpoint(o.scan);
+  const Eigen::Vector3d viewpoint =
+      o.free_space >= 0.0 ? ScanViewpointMid(o.scan) : ScanViewpoint(o.scan);
 
   perception::LocaliserParams lp;
   lp.roi_half_size_m = o.roi_half_size_m;
@@ -105,6 +115,8 @@ int RunLocalise(const LocaliseOptions& o) {
   lp.yaw_hypotheses = o.yaw_hypotheses;
   lp.visible_only = o.visible_only;
   lp.icp.keep_height = o.keep_height;
+  lp.use_free_space = o.free_space >= 0.0;
+  if (lp.use_free_space) lp.free_space_tolerance = o.free_space;
   if (o.keep_height && o.six_dof) throw InputError("--keep-height: only without --six-dof");
   const perception::Localisation loc =
       perception::Localiser(lp).Localise(model_O, scan, viewpoint, X_SO_guess);
@@ -134,6 +146,20 @@ int RunLocalise(const LocaliseOptions& o) {
   if (lp.search_radius_m > 0.0 || lp.yaw_hypotheses > 1)
     std::printf("hypotheses: %d alignments from %zu starting positions\n", loc.hypotheses,
                 loc.positions);
+  if (loc.free_space_fraction >= 0.0)
+    std::printf("free space: %.4f of the model's points (tolerance %.4f)\n",
+                loc.free_space_fraction, lp.free_space_tolerance);
+  if (o.list_hypotheses) {
+    for (const perception::LocalisationHypothesis& h : loc.tried) {
+      const perception::IcpResult& hr = h.recognition.icp;
+      std::printf(
+          "hypothesis: position %zu start yaw %.2f deg -> p = %.5f %.5f m yaw %.2f deg, mse %.4g, "
+          "surface mse %.4g, inliers %.3f, free space %.4f, %s\n",
+          h.position, YawOf(h.X_SO_start.R) / kDeg, hr.X_SM.p.x(), hr.X_SM.p.y(),
+          YawOf(hr.X_SM.R) / kDeg, hr.mse_m2, hr.surface_mse_m2, hr.inlier_fraction,
+          h.free_space_fraction, perception::ToString(h.recognition.status));
+    }
+  }
   std::printf("recognised: %s (%s)\n", rec.recognised() ? "yes" : "no",
               perception::ToString(rec.status));
   return rec.recognised() ? 0 : 1;

@@ -29,6 +29,8 @@ struct LocaliseOptions {
   int yaw_hypotheses = 1;        // headings per starting position
   bool visible_only = false;     // align the model's side facing the scanner only
   bool keep_height = false;      // the guess's height kept (x, y, yaw fitted)
+  double free_space = -1.0;      // >= 0: free space on, hypotheses within this of the fewest
+  bool list_hypotheses = false;  // print every ICP run of the search
 };
 
 /// Adds the subcommand with options of its own.

@@ -16,4 +16,13 @@ inline Eigen::Vector3d ScanViewpoint(const std::string& scan_path) {
   return perception::ReadScanInfo(sidecar).X_W_scanner_first.p;
 }
 
+/// The sidecar's scanner positions at the first and the last line, averaged (the rays' origin to
+/// within half the scanner's travel during the sweep); without a sidecar, 10 m above the origin.
+inline Eigen::Vector3d ScanViewpointMid(const std::string& scan_path) {
+  const std::string sidecar = std::filesystem::path(scan_path).replace_extension(".json").string();
+  if (!std::filesystem::exists(sidecar)) return Eigen::Vector3d(0.0, 0.0, 10.0);
+  const perception::ScanInfo info = perception::ReadScanInfo(sidecar);
+  return 0.5 * (info.X_W_scanner_first.p + info.X_W_scanner_last.p);
+}
+
 }  // namespace clever::cli

@@ -7,8 +7,10 @@
 /// it (the paper's Figure 11). MuJoCo-free: clouds in, a pose out.
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "clever/core/types.h"
+#include "clever/perception/free_space.h"
 #include "clever/perception/grid_clusters.h"
 #include "clever/perception/icp.h"
 #include "clever/perception/point_cloud.h"
@@ -41,6 +43,18 @@ struct LocaliserParams {
   /// aligns only the model points whose normals face the scanner at its starting pose, then once
   /// more those facing it at the pose found (the recognition's errors are of that second set).
   bool visible_only = false;
+  /// A hypothesis may fit the surface the scan saw and still put model points where the scan saw
+  /// through (free_space.h): a cup's half-shell model fits the cup's wall at many headings, only
+  /// its handle decides, and a handle turned into the free space beside or in front of the cup is
+  /// wrong. With this set, each hypothesis's model points (all of them, of either side) in the
+  /// scan's free space are counted at the pose found. At a position where a hypothesis is
+  /// recognised the object is recognised, and its pose is chosen among the fits that are
+  /// recognised or failed only an MSE threshold (not the inliers): of those with the fewest points
+  /// in the free space (up to free_space_tolerance more), the lowest cost. The errors reported are
+  /// that fit's (they may exceed a threshold that another hypothesis of the position met).
+  bool use_free_space = false;
+  FreeSpaceParams free_space;
+  double free_space_tolerance = 0.01;
   IcpParams icp;
   RecognitionParams recognition;
   std::uint64_t seed = 1;  ///< RANSAC's (the table plane)
@@ -48,10 +62,20 @@ struct LocaliserParams {
   void Validate() const;
 };
 
+/// One ICP run of the search: where it started and what it found.
+struct LocalisationHypothesis {
+  Transform X_SO_start;
+  Recognition recognition;
+  double free_space_fraction = -1.0;  ///< -1: not computed (use_free_space off)
+  std::size_t position = 0;           ///< index of the starting position
+};
+
 struct Localisation {
-  Recognition recognition;       ///< its icp.X_SM is the model frame's pose in the scan's frame
-  std::size_t points_near = 0;   ///< scan points in the cube
-  std::size_t points_scene = 0;  ///< ... after the table plane
+  Recognition recognition;  ///< its icp.X_SM is the model frame's pose in the scan's frame
+  double free_space_fraction = -1.0;          ///< the chosen hypothesis's (-1: not computed)
+  std::vector<LocalisationHypothesis> tried;  ///< every ICP run, in the order made
+  std::size_t points_near = 0;                ///< scan points in the cube
+  std::size_t points_scene = 0;               ///< ... after the table plane
   bool table_removed = false;
   int hypotheses = 0;         ///< ICP runs made
   std::size_t positions = 0;  ///< starting positions tried (clusters, or the guess's)

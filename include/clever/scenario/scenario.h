@@ -380,6 +380,15 @@ struct ReplaySettings {
   double max_mse_m2 = 3e-5;       ///< recognition (perception/recognition.h)
   double max_surface_mse_m2 = 9e-6;
   double min_inlier_fraction = 0.5;
+  /// The pose among the fits with the fewest model points in the scan's free space
+  /// (perception/localiser.h), within this tolerance.
+  bool free_space = false;
+  double free_space_tolerance = 0.01;
+  /// The object's part of the motion turned about the object's axis to meet the arm as taught,
+  /// its feature (a handle) kept within max_feature_turn_deg of its taught side or the opposite
+  /// (skills/replay.h).
+  bool grasp_about_axis = false;
+  double max_feature_turn_deg = 30.0;
   double joint_speed_radps = 0.4;  ///< of the move to the motion's first waypoint
   /// The platform drives along its heading to bring the object where it was taught relative to
   /// the arm (skills/replay.h), at most platform_speed_mps.

@@ -697,6 +697,17 @@ void VisitFields(V& v, ReplaySettings& s) {
           Range(1e-9, 1));
   v.Field("min_inlier_fraction", s.min_inlier_fraction, "", "... and this inlier fraction",
           Range(0, 1));
+  v.Field("free_space", s.free_space, "",
+          "the pose among the fits with the fewest model points in the scan's free space "
+          "(perception/localiser.h)");
+  v.Field("free_space_tolerance", s.free_space_tolerance, "",
+          "... up to this fraction of the model's points more than the fewest", Range(0, 1));
+  v.Field("grasp_about_axis", s.grasp_about_axis, "",
+          "turn the object's part of the motion about the object's axis to meet the arm as taught "
+          "(skills/replay.h)");
+  v.Field("max_feature_turn_deg", s.max_feature_turn_deg, "deg",
+          "... the object's feature (a handle) at most this from its taught side or the opposite",
+          Range(0, 90));
   v.Field("joint_speed_radps", s.joint_speed_radps, "rad/s",
           "speed of the move to the motion's first waypoint", Range(0.01, 1));
   v.Field("move_platform", s.move_platform, "",

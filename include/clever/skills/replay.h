@@ -77,6 +77,16 @@ struct ReplayParams {
   double platform_tolerance_m = 0.003;  ///< there when this close
   double min_drive_m = -0.15;           ///< the drive's bounds along the heading
   double max_drive_m = 0.5;
+  /// An object that is a body of revolution but for one feature the jaws must keep clear of (a
+  /// cup and its handle) can be grasped from any side but the feature's. With this set the
+  /// object's part of the motion is turned about the object's axis (the taught grasp's centre:
+  /// where the tool stood when the jaws closed) so that it meets the arm as it was taught (the
+  /// object's heading relative to the line from the arm's first joint as then), but no further
+  /// than leaves the feature within max_feature_turn_deg of where it was in the taught grasp or of
+  /// the opposite side (the jaws are symmetric). Without it the part is placed as the object
+  /// was found.
+  bool grasp_about_axis = false;
+  double max_feature_turn_deg = 30.0;
   /// clever::InputError naming the field.
   void Validate() const;
 };
@@ -121,6 +131,15 @@ class Replay {
     return localisation_;
   }
   [[nodiscard]] const Transform& X_WO() const { return X_WO_; }
+  /// Where the object's part of the motion is placed: X_WO, turned about the object's axis with
+  /// grasp_about_axis (by grasp_turn_rad()).
+  [[nodiscard]] const Transform& X_WO_motion() const { return X_WO_motion_; }
+  [[nodiscard]] double grasp_turn_rad() const { return grasp_turn_rad_; }
+  /// The turn of grasp_about_axis: the heading (W) at which the object's part of the motion is
+  /// placed, from the object's heading found (yaw_found_rad), the heading that would meet the arm
+  /// as taught (yaw_arm_rad) and the bound on the feature's turn (folded over half a turn).
+  [[nodiscard]] static double GraspYaw(double yaw_found_rad, double yaw_arm_rad,
+                                       double max_feature_turn_rad);
   /// The largest IK residual of a period the clock waited in, and the time waited in all.
   [[nodiscard]] double max_tracking_error_m() const { return max_tracking_error_m_; }
   [[nodiscard]] double waited_s() const { return waited_s_; }
@@ -153,6 +172,8 @@ class Replay {
   bool scan_requested_ = false;
   std::optional<perception::Localisation> localisation_;
   Transform X_WO_;
+  Transform X_WO_motion_;
+  double grasp_turn_rad_ = 0.0;
   double follow_start_s_ = -1.0;
   double done_s_ = -1.0;
   double follow_t_s_ = 0.0;
