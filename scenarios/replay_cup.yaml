@@ -27,6 +27,10 @@ replay:
   guess: [0.60, 0.08, 0.755, 0]  # where the cup was taught
   scan: {tilt_start_deg: 28, tilt_end_deg: 45, tilt_step_deg: 0.1, resolution_deg: 0.25, field_of_view_deg: 100}
   joint_speed_radps: 0.4
+  # The drive toward the cup at most 0.18 m: further in, the arm's shoulder (the j2 module, 0.078 m
+  # from the first joint's axis at the table top's height, the first joint 0.12 m ahead of P) meets
+  # the table's near edge (x 0.40 m) with 2 cm to spare at 0.182 m (docs/teaching.md).
+  max_drive_m: 0.18
   # Recognition thresholds of this station (docs/teaching.md): above the same cup's largest errors over
   # the 16 placements of the calibration sweep (point-to-point 4.2e-5, surface 1.27e-5 m^2), below the
   # workpiece's smallest surface error (2.5e-5 m^2).

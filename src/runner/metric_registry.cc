@@ -424,6 +424,11 @@ const Entry kAfter[] = {
      "(replay.grasp_about_axis; "
      "0: none)",
      P::kReplay},
+    {"replay_grasp_obstacle_points", "count",
+     "scan points within replay.finger_clearance_m of the open fingers at the grasp heading "
+     "nearest "
+     "the arm's (0: clear, or unchecked)",
+     P::kReplay},
     {"localisation_position_error_m", "m",
      "distance of the localised model frame from its true pose at the scan (-1: none)",
      P::kReplayTruth},

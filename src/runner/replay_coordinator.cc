@@ -36,6 +36,8 @@ skills::ReplayParams ParamsOf(const scenario::Scenario& s, const skills::TaughtM
   p.max_wait_s = r.max_wait_s;
   p.move_platform = r.move_platform;
   p.platform_speed_mps = r.platform_speed_mps;
+  p.min_drive_m = r.min_drive_m;
+  p.max_drive_m = r.max_drive_m;
   for (const std::string& f : motion.frames()) {
     if (f != skills::kWorldFrame) p.object_frame = f;
   }
@@ -54,6 +56,7 @@ skills::ReplayParams ParamsOf(const scenario::Scenario& s, const skills::TaughtM
   p.localiser.free_space_tolerance = r.free_space_tolerance;
   p.grasp_about_axis = r.grasp_about_axis;
   p.max_feature_turn_deg = r.max_feature_turn_deg;
+  p.finger_clearance_m = r.finger_clearance_m;
   p.localiser.seed = s.seed;
   return p;
 }
@@ -223,6 +226,7 @@ void ReplayCoordinator::AddMetrics(std::map<std::string, double>& m) {
   m["replay_icp_hypotheses"] = loc ? loc->hypotheses : 0.0;
   m["replay_free_space_fraction"] = loc ? loc->free_space_fraction : -1.0;
   m["replay_grasp_turn_deg"] = replay_.grasp_turn_rad() / kDeg;
+  m["replay_grasp_obstacle_points"] = replay_.grasp_obstacle_points();
   if (loc && X_BO_ && X_WB_at_scan_) {
     const Transform X_WO_true = *X_WB_at_scan_ * *X_BO_;
     const Transform& X_WO = loc->X_SO();

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <utility>
+#include <vector>
 
 #include "clever/core/error.h"
 
@@ -69,6 +70,12 @@ void ReplayParams::Validate() const {
   require(std::isfinite(min_drive_m) && std::isfinite(max_drive_m) && min_drive_m <= 0.0 &&
               max_drive_m >= 0.0,
           "min_drive_m, max_drive_m", "min <= 0 <= max");
+  require(std::isfinite(finger_clearance_m) && finger_clearance_m >= 0.0, "finger_clearance_m",
+          ">= 0");
+  require(std::isfinite(finger_offset_m) && finger_offset_m >= 0.0, "finger_offset_m", ">= 0");
+  require(
+      std::isfinite(grasp_yaw_step_deg) && grasp_yaw_step_deg > 0.0 && grasp_yaw_step_deg <= 90.0,
+      "grasp_yaw_step_deg", "> 0 and <= 90");
   require(std::isfinite(max_feature_turn_deg) && max_feature_turn_deg >= 0.0 &&
               max_feature_turn_deg <= 90.0,
           "max_feature_turn_deg", "0 to 90");
@@ -121,8 +128,37 @@ double Replay::GraspYaw(double yaw_found_rad, double yaw_arm_rad, double max_fea
   return WrapAngle(yaw_arm_rad + std::copysign(std::abs(folded) - max_feature_turn_rad, folded));
 }
 
+double Replay::ClearGraspYaw(double yaw_found_rad, double yaw_arm_rad, double max_feature_turn_rad,
+                             double step_rad, const std::function<bool(double)>& clear) {
+  const double nearest = GraspYaw(yaw_found_rad, yaw_arm_rad, max_feature_turn_rad);
+  if (clear(nearest)) return nearest;
+  auto within_bound = [&](double yaw) {
+    const double e = WrapAngle(yaw_found_rad - yaw);
+    const double folded = std::abs(e) <= 0.5 * kPi ? e : WrapAngle(e - std::copysign(kPi, e));
+    return std::abs(folded) <= max_feature_turn_rad + 1e-9;
+  };
+  const int steps = static_cast<int>(std::ceil(kPi / step_rad));
+  for (int k = 1; k <= steps; ++k) {
+    for (const double sign : {1.0, -1.0}) {
+      const double yaw = WrapAngle(yaw_arm_rad + sign * k * step_rad);
+      if (within_bound(yaw) && clear(yaw)) return yaw;
+    }
+  }
+  return nearest;
+}
+
 namespace {
 double YawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+
+// The object's frame turned by `turn_rad` about the vertical through axis_W.
+Transform TurnedAbout(const Transform& X_WO, const Eigen::Vector3d& axis_W, double turn_rad) {
+  const Eigen::Matrix3d turn =
+      Eigen::AngleAxisd(turn_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  Transform X;
+  X.R = turn * X_WO.R;
+  X.p = axis_W + turn * (X_WO.p - axis_W);
+  return X;
+}
 }  // namespace
 
 Transform Replay::PlatformPose(const Pose2& p_W) {
@@ -214,23 +250,64 @@ void Replay::OnScan(const perception::PointCloud& cloud_P, const Eigen::Vector3d
     const double yaw_arm =
         p_W.phi_rad + (YawOf(X_WO_taught.R) - p_taught.phi_rad) + (bearing_there - bearing_taught);
     const double yaw_found = YawOf(X_WO_.R);
-    const double yaw = GraspYaw(yaw_found, yaw_arm, params_.max_feature_turn_deg * kPi / 180.0);
-    grasp_turn_rad_ = WrapAngle(yaw - yaw_found);
-    // About the object's axis: the tool's place in the object's frame when the jaws closed.
+    // About the object's axis: the tool's place in the object's frame when the jaws closed, and
+    // the jaws' opening just before.
     Eigen::Vector3d axis_O = Eigen::Vector3d::Zero();
+    Transform X_OT_grasp;
     double opening = -1.0;
+    double open_m = 0.0;
     for (const TaughtWaypoint& w : motion_.waypoints()) {
       if (w.frame == params_.object_frame && opening >= 0.0 && w.gripper_opening_m < opening) {
         axis_O = w.X_FT.p;
+        X_OT_grasp = w.X_FT;
+        open_m = opening;
         break;
       }
       opening = w.gripper_opening_m;
     }
     const Eigen::Vector3d axis_W = X_WO_ * Eigen::Vector3d(axis_O.x(), axis_O.y(), 0.0);
-    const Eigen::Matrix3d turn =
-        Eigen::AngleAxisd(grasp_turn_rad_, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    X_WO_motion_.R = turn * X_WO_.R;
-    X_WO_motion_.p = axis_W + turn * (X_WO_.p - axis_W);
+    std::vector<Eigen::Vector3d> obstacles_W;
+    if (params_.finger_clearance_m > 0.0) {
+      // The object's body: within its model's median distance from the axis (its wall), and 1 cm.
+      std::vector<double> r_model;
+      for (const Eigen::Vector3d& p : model_O_.points())
+        r_model.push_back((p - axis_O).head<2>().norm());
+      std::nth_element(r_model.begin(), r_model.begin() + r_model.size() / 2, r_model.end());
+      const double r_body = r_model[r_model.size() / 2] + 0.01;
+      const double reach = 0.05 + open_m + params_.finger_offset_m + params_.finger_clearance_m +
+                           X_OT_grasp.p.head<2>().norm();
+      for (const Eigen::Vector3d& p : cloud_W.points()) {
+        const double above = p.z() - X_WO_.p.z();
+        const double r = (p - axis_W).head<2>().norm();
+        if (above > 0.01 && above < 0.3 && r > r_body && r < reach) obstacles_W.push_back(p);
+      }
+    }
+    // The scan points within the clearance of the two open fingers at the grasp, the part placed
+    // at `yaw`.
+    auto obstacle_points = [&](double yaw) {
+      const Transform X_WT = TurnedAbout(X_WO_, axis_W, WrapAngle(yaw - yaw_found)) * X_OT_grasp;
+      Eigen::Vector3d jaw_W = X_WT.R.col(1);  // the jaws close along the tool's y
+      jaw_W.z() = 0.0;
+      if (jaw_W.norm() < 1e-6) return 0;
+      jaw_W.normalize();
+      int n = 0;
+      for (const double side : {1.0, -1.0}) {
+        const Eigen::Vector3d finger_W = X_WT.p + side * (open_m + params_.finger_offset_m) * jaw_W;
+        for (const Eigen::Vector3d& p : obstacles_W)
+          if ((p - finger_W).head<2>().norm() <= params_.finger_clearance_m) ++n;
+      }
+      return n;
+    };
+    const double bound = params_.max_feature_turn_deg * kPi / 180.0;
+    double yaw = GraspYaw(yaw_found, yaw_arm, bound);
+    grasp_obstacle_points_ = 0;
+    if (params_.finger_clearance_m > 0.0) {
+      grasp_obstacle_points_ = obstacle_points(yaw);
+      yaw = ClearGraspYaw(yaw_found, yaw_arm, bound, params_.grasp_yaw_step_deg * kPi / 180.0,
+                          [&](double y) { return obstacle_points(y) == 0; });
+    }
+    grasp_turn_rad_ = WrapAngle(yaw - yaw_found);
+    X_WO_motion_ = TurnedAbout(X_WO_, axis_W, grasp_turn_rad_);
   }
   phase_ = ReplayPhase::kToStart;
 }

@@ -1,7 +1,8 @@
 // The heading at which the object's part of the motion is placed with grasp_about_axis: the
 // arm's (the object meeting the arm as taught) while the object's feature stays within the bound
 // of its taught place in the grasp or of the opposite side; beyond, turned back toward the
-// object's heading until the feature is at the bound. Expected values by hand, 30 degree bound.
+// object's heading until the feature is at the bound; with an obstacle test, the nearest heading
+// within the bound that passes it. Expected values by hand, 30 degree bound.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -48,6 +49,28 @@ TEST(ReplayGraspYaw, TheFeatureOnTheOppositeSideIsAsGoodAsOnItsTaughtSide) {
 TEST(ReplayGraspYaw, ABoundOfZeroPlacesThePartAsTheObjectWasFoundOrHalfATurnFromIt) {
   EXPECT_NEAR(Replay::GraspYaw(40.0 * kDeg, 0.0, 0.0) / kDeg, 40.0, 1e-9);
   EXPECT_NEAR(Replay::GraspYaw(150.0 * kDeg, 0.0, 0.0) / kDeg, -30.0, 1e-9);
+}
+
+TEST(ReplayClearGraspYaw, AClearNearestHeadingIsGraspYawsOwn) {
+  const auto all_clear = [](double) { return true; };
+  EXPECT_NEAR(Replay::ClearGraspYaw(57.0 * kDeg, 0.0, kBound, 5.0 * kDeg, all_clear) / kDeg, 27.0,
+              1e-9);
+}
+
+TEST(ReplayClearGraspYaw, AnObstacleThereGivesTheNearestClearHeadingWithinTheBound) {
+  // Found at 0, the arm at 0: headings -30 to 30 keep the feature within the bound (and 150 to
+  // 210). Everything from -12 to +22 degrees blocked: 5 degree steps from 0 reach -15 first.
+  const auto blocked = [](double yaw) { return yaw < -12.0 * kDeg || yaw > 22.0 * kDeg; };
+  EXPECT_NEAR(Replay::ClearGraspYaw(0.0, 0.0, kBound, 5.0 * kDeg, blocked) / kDeg, -15.0, 1e-9);
+  // Blocked from -40 to 40: none within -30..30; the opposite side, 150 to 210, is: 5 degree steps
+  // reach 150 (and -150) at the 30th; +150 comes first.
+  const auto wide = [](double yaw) { return std::abs(yaw) > 40.0 * kDeg; };
+  EXPECT_NEAR(Replay::ClearGraspYaw(0.0, 0.0, kBound, 5.0 * kDeg, wide) / kDeg, 150.0, 1e-9);
+}
+
+TEST(ReplayClearGraspYaw, NothingClearFallsBackToGraspYaw) {
+  const auto none = [](double) { return false; };
+  EXPECT_NEAR(Replay::ClearGraspYaw(57.0 * kDeg, 0.0, kBound, 5.0 * kDeg, none) / kDeg, 27.0, 1e-9);
 }
 
 }  // namespace

@@ -389,11 +389,16 @@ struct ReplaySettings {
   /// (skills/replay.h).
   bool grasp_about_axis = false;
   double max_feature_turn_deg = 30.0;
+  /// ... and the open fingers this far clear of other scan points at the grasp (0: unchecked).
+  double finger_clearance_m = 0.0;
   double joint_speed_radps = 0.4;  ///< of the move to the motion's first waypoint
   /// The platform drives along its heading to bring the object where it was taught relative to
   /// the arm (skills/replay.h), at most platform_speed_mps.
   bool move_platform = true;
   double platform_speed_mps = 0.15;
+  /// The drive's bounds along the heading (skills/replay.h): what the station leaves the platform.
+  double min_drive_m = -0.15;
+  double max_drive_m = 0.5;
   /// The motion's clock advances only when the IK came within this of the path (skills/replay.h),
   /// waiting at most max_wait_s at a time.
   double max_tracking_error_m = 0.002;

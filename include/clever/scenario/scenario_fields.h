@@ -708,12 +708,21 @@ void VisitFields(V& v, ReplaySettings& s) {
   v.Field("max_feature_turn_deg", s.max_feature_turn_deg, "deg",
           "... the object's feature (a handle) at most this from its taught side or the opposite",
           Range(0, 90));
+  v.Field(
+      "finger_clearance_m", s.finger_clearance_m, "m",
+      "... and the open fingers this far clear of other scan points at the grasp (0: unchecked)",
+      Range(0, 0.1));
   v.Field("joint_speed_radps", s.joint_speed_radps, "rad/s",
           "speed of the move to the motion's first waypoint", Range(0.01, 1));
   v.Field("move_platform", s.move_platform, "",
           "drive along the heading to bring the object where it was taught relative to the arm");
   v.Field("platform_speed_mps", s.platform_speed_mps, "m/s", "the platform's speed, at most",
           Range(0.01, 1));
+  v.Field("min_drive_m", s.min_drive_m, "m", "the drive along the heading at least (<= 0)",
+          Range(-2, 0));
+  v.Field("max_drive_m", s.max_drive_m, "m",
+          "the drive along the heading at most (>= 0): what the station leaves the platform",
+          Range(0, 2));
   v.Field("max_tracking_error_m", s.max_tracking_error_m, "m",
           "the motion's clock advances only when the IK comes within this of the path",
           Range(0.0001, 0.1));

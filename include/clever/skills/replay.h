@@ -24,6 +24,7 @@
 ///   done          the motion's end held; failed: the arm held where it is, jaws as they were
 /// The tool poses are taken in P through the odometry.
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -87,6 +88,14 @@ struct ReplayParams {
   /// was found.
   bool grasp_about_axis = false;
   double max_feature_turn_deg = 30.0;
+  /// ... and the jaws kept clear of what else the scan saw there: of those headings, the nearest
+  /// to the arm's at which no scan point above the object's floor (other than the object's own
+  /// body, within its model's radius of the axis) lies within finger_clearance_m of where either
+  /// open finger comes down at the grasp (finger_offset_m beyond the jaws' opening from the tool).
+  /// 0: no such check.
+  double finger_clearance_m = 0.0;
+  double finger_offset_m = 0.006;   ///< half a finger's thickness (the PG 70's: 12 mm)
+  double grasp_yaw_step_deg = 5.0;  ///< the headings tried, this far apart
   /// clever::InputError naming the field.
   void Validate() const;
 };
@@ -140,6 +149,15 @@ class Replay {
   /// as taught (yaw_arm_rad) and the bound on the feature's turn (folded over half a turn).
   [[nodiscard]] static double GraspYaw(double yaw_found_rad, double yaw_arm_rad,
                                        double max_feature_turn_rad);
+  /// GraspYaw's heading when `clear` accepts it; else the nearest to yaw_arm_rad of the headings
+  /// step_rad apart from it that keep the feature within the bound and that `clear` accepts; none:
+  /// GraspYaw's heading.
+  [[nodiscard]] static double ClearGraspYaw(double yaw_found_rad, double yaw_arm_rad,
+                                            double max_feature_turn_rad, double step_rad,
+                                            const std::function<bool(double)>& clear);
+  /// Scan points that kept the jaws from the heading nearest the arm's (grasp_about_axis with
+  /// finger_clearance_m; 0 when that heading was clear).
+  [[nodiscard]] int grasp_obstacle_points() const { return grasp_obstacle_points_; }
   /// The largest IK residual of a period the clock waited in, and the time waited in all.
   [[nodiscard]] double max_tracking_error_m() const { return max_tracking_error_m_; }
   [[nodiscard]] double waited_s() const { return waited_s_; }
@@ -174,6 +192,7 @@ class Replay {
   Transform X_WO_;
   Transform X_WO_motion_;
   double grasp_turn_rad_ = 0.0;
+  int grasp_obstacle_points_ = 0;
   double follow_start_s_ = -1.0;
   double done_s_ = -1.0;
   double follow_t_s_ = 0.0;
