@@ -52,6 +52,39 @@ PointCloud FacingViewpoint(const PointCloud& model_O, const Transform& X_SO,
   return model_O.Select(keep);
 }
 
+// The surface MSE, or the point-to-point MSE without normals.
+double Cost(const Recognition& r) {
+  return r.icp.surface_mse_m2 >= 0.0 ? r.icp.surface_mse_m2 : r.icp.mse_m2;
+}
+
+// With free space, at a position where a hypothesis is recognised (the object there is the
+// model's): of the fits that only the MSE thresholds kept from being recognised, and the
+// recognised ones, those with the fewest points in the free space (within `tolerance`), the one
+// with the lowest cost. Its errors are reported; the recognition is the position's. None
+// recognised there: nullopt.
+std::optional<LocalisationHypothesis> ChooseByFreeSpace(
+    const std::vector<LocalisationHypothesis>& here, double tolerance) {
+  const bool recognised_here = std::any_of(
+      here.begin(), here.end(), [](const auto& h) { return h.recognition.recognised(); });
+  if (!recognised_here) return std::nullopt;
+  auto fits = [](const LocalisationHypothesis& h) {
+    const RecognitionStatus s = h.recognition.status;
+    return h.free_space_fraction >= 0.0 &&
+           (s == RecognitionStatus::kRecognised || s == RecognitionStatus::kMseAboveThreshold ||
+            s == RecognitionStatus::kSurfaceMseAboveThreshold);
+  };
+  double fewest = 1.0;
+  for (const auto& h : here)
+    if (fits(h)) fewest = std::min(fewest, h.free_space_fraction);
+  std::optional<LocalisationHypothesis> chosen;
+  for (const auto& h : here) {
+    if (!fits(h) || h.free_space_fraction > fewest + tolerance) continue;
+    if (!chosen || Cost(h.recognition) < Cost(chosen->recognition)) chosen = h;
+  }
+  if (chosen) chosen->recognition.status = RecognitionStatus::kRecognised;
+  return chosen;
+}
+
 }  // namespace
 
 Localiser::Localiser(const LocaliserParams& params) : params_(params) { params_.Validate(); }
@@ -118,42 +151,13 @@ Localisation Localiser::Localise(const PointCloud& model_O, const PointCloud& sc
   // surface MSE does not count where the two scans' samples fall along the surface, which differs
   // from one heading to the next; measured on the teaching station's scans (docs/teaching.md) it
   // picked the heading nearest the truth where the point-to-point MSE picked a wrong one.
-  auto cost = [](const Recognition& r) {
-    return r.icp.surface_mse_m2 >= 0.0 ? r.icp.surface_mse_m2 : r.icp.mse_m2;
-  };
-  auto better = [&cost](const LocalisationHypothesis& ha,
-                        const LocalisationHypothesis& hb) {  // a better than b
+  auto better = [](const LocalisationHypothesis& ha,
+                   const LocalisationHypothesis& hb) {  // a better than b
     const Recognition& a = ha.recognition;
     const Recognition& b = hb.recognition;
     if (a.recognised() != b.recognised()) return a.recognised();
     if (a.icp.usable() != b.icp.usable()) return a.icp.usable();
-    return cost(a) < cost(b);
-  };
-  // With free space, at a position where a hypothesis is recognised (the object there is the
-  // model's): of the fits that only the MSE thresholds kept from being recognised, and the
-  // recognised ones, those with the fewest points in the free space (within the tolerance), the
-  // one with the lowest cost. Its errors are reported; the recognition is the position's.
-  auto free_space_choice = [&](const std::vector<LocalisationHypothesis>& here)
-      -> std::optional<LocalisationHypothesis> {
-    const bool recognised_here = std::any_of(
-        here.begin(), here.end(), [](const auto& h) { return h.recognition.recognised(); });
-    if (!recognised_here) return std::nullopt;
-    auto fits = [](const LocalisationHypothesis& h) {
-      const RecognitionStatus s = h.recognition.status;
-      return h.free_space_fraction >= 0.0 &&
-             (s == RecognitionStatus::kRecognised || s == RecognitionStatus::kMseAboveThreshold ||
-              s == RecognitionStatus::kSurfaceMseAboveThreshold);
-    };
-    double fewest = 1.0;
-    for (const auto& h : here)
-      if (fits(h)) fewest = std::min(fewest, h.free_space_fraction);
-    std::optional<LocalisationHypothesis> chosen;
-    for (const auto& h : here) {
-      if (!fits(h) || h.free_space_fraction > fewest + params_.free_space_tolerance) continue;
-      if (!chosen || cost(h.recognition) < cost(chosen->recognition)) chosen = h;
-    }
-    if (chosen) chosen->recognition.status = RecognitionStatus::kRecognised;
-    return chosen;
+    return Cost(a) < Cost(b);
   };
   std::optional<LocalisationHypothesis> best_overall;
   for (std::size_t pi = 0; pi < positions.size(); ++pi) {
@@ -196,7 +200,7 @@ Localisation Localiser::Localise(const PointCloud& model_O, const PointCloud& sc
     }
     if (!best_here) continue;
     if (free_space) {
-      if (auto chosen = free_space_choice(here)) best_here = chosen;
+      if (auto chosen = ChooseByFreeSpace(here, params_.free_space_tolerance)) best_here = chosen;
     }
     if (!best_overall || better(*best_here, *best_overall)) best_overall = *best_here;
     if (best_here->recognition.recognised()) {

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <utility>
 #include <vector>
 
@@ -272,8 +273,10 @@ void Replay::OnScan(const perception::PointCloud& cloud_P, const Eigen::Vector3d
       std::vector<double> r_model;
       for (const Eigen::Vector3d& p : model_O_.points())
         r_model.push_back((p - axis_O).head<2>().norm());
-      std::nth_element(r_model.begin(), r_model.begin() + r_model.size() / 2, r_model.end());
-      const double r_body = r_model[r_model.size() / 2] + 0.01;
+      const std::size_t half = r_model.size() / 2;
+      std::nth_element(r_model.begin(), r_model.begin() + static_cast<std::ptrdiff_t>(half),
+                       r_model.end());
+      const double r_body = r_model[half] + 0.01;
       const double reach = 0.05 + open_m + params_.finger_offset_m + params_.finger_clearance_m +
                            X_OT_grasp.p.head<2>().norm();
       for (const Eigen::Vector3d& p : cloud_W.points()) {
