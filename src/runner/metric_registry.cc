@@ -415,7 +415,7 @@ const Entry kAfter[] = {
      P::kReplay},
     {"replay_icp_inlier_fraction", "1", "model points with a kept match", P::kReplay},
     {"replay_icp_hypotheses", "count", "ICP alignments tried (positions x headings)", P::kReplay},
-    {"replay_free_space_fraction", "",
+    {"replay_free_space_fraction", "1",
      "of the chosen hypothesis's model points, the fraction in the scan's free space (-1: not "
      "computed, replay.free_space off)",
      P::kReplay},
