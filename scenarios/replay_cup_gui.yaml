@@ -27,11 +27,24 @@ replay:
   guess: [0.60, 0.08, 0.755, 0]  # where the cup was taught
   scan: {tilt_start_deg: 28, tilt_end_deg: 45, tilt_step_deg: 0.1, resolution_deg: 0.25, field_of_view_deg: 100}
   joint_speed_radps: 0.4
+  # The drive toward the cup at most 0.18 m: further in, the arm's shoulder (the j2 module, 0.078 m
+  # from the first joint's axis at the table top's height, the first joint 0.12 m ahead of P) meets
+  # the table's near edge (x 0.40 m) with 2 cm to spare at 0.182 m (docs/teaching.md).
+  max_drive_m: 0.18
   # Recognition thresholds of this station (docs/teaching.md): above the same cup's largest errors over
   # the 16 placements of the calibration sweep (point-to-point 4.2e-5, surface 1.27e-5 m^2), below the
   # workpiece's smallest surface error (2.5e-5 m^2).
   max_mse_m2: 6.0e-5
   max_surface_mse_m2: 1.5e-5
+  # The heading from the scan's free space: of the fits at the cup, those that put the fewest model
+  # points where the laser saw through (the half-shell model fits the wall at many headings, the
+  # handle decides); docs/teaching.md has the measurements that set it.
+  free_space: true
+  free_space_tolerance: 0.01
+  # The cup is grasped from the side that meets the arm as taught, its handle kept within 30
+  # degrees of its taught side of the jaws or of the opposite one (docs/teaching.md).
+  grasp_about_axis: true
+  max_feature_turn_deg: 30
   truth_body: cup_2
   container_body: container
   container_inside_m: [0.145, 0.115, 0.12]
