@@ -5,8 +5,9 @@
   Robot at the world origin facing +x. Table 0.6 m (x) x 1.0 m (y), top 0.75 m high, x from 0.40 to 1.00 m:
   its top overhangs the chassis front (0.45 m, laser to 0.55 m, chassis top 0.52 m below the top's 0.73 m
   underside) and its legs stand beside the chassis (|y| = 0.475 m > 0.26 m), so the arm reaches cups from
-  above (gripper pointing down) 0.45-0.75 m ahead of P and the platform can drive up to 0.6 m further in
-  before the mast (x = -0.33 m) meets the table's edge.
+  above (gripper pointing down) 0.45-0.75 m ahead of P. Driving in, the arm's shoulder (the j2 module)
+  meets the table's near edge after 0.20 m (the mast, x = -0.33 m, only after 0.6 m): replay.max_drive_m
+  0.18 in scenarios/replay_cup.yaml.
   Cups as parts/table_with_cups.xml (80 mm diameter, 100 mm high, 0.3 kg, body origin at the centre of the
   bottom, handle along the body's +x); here each has the gripper's switched hold (three connects, as
   grasp_workpiece.xml). Container: open tote 300 x 240 x 120 mm outside, static.
