@@ -11,6 +11,7 @@
 #include "clever/core/data_root.h"
 #include "clever/core/error.h"
 #include "clever/scenario/scenario_loader.h"
+#include "clever/scenario/yaml_reader.h"
 
 namespace clever::render {
 namespace fs = std::filesystem;
@@ -67,9 +68,12 @@ std::string FindModel(const fs::path& run_dir, const std::string& resolved_yaml,
   const std::string scenario_file = summary.value("scenario_file", "");
   std::string relative;
   try {
-    relative = YAML::LoadFile(resolved_yaml)["model"].as<std::string>("");
+    const YAML::Node y = scenario::LoadYamlFile(resolved_yaml);  // bounded, file and line in errors
+    if (y.IsMap() && y["model"].IsScalar()) relative = y["model"].Scalar();
+  } catch (const InputError&) {
+    throw;
   } catch (const std::exception& e) {
-    throw InputError(resolved_yaml, 0, "", std::string("cannot read: ") + e.what());
+    throw InputError(resolved_yaml, 0, "model", std::string("cannot read: ") + e.what());
   }
   if (!relative.empty()) {
     const fs::path p = fs::path(relative).is_absolute()

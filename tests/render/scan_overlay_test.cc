@@ -139,5 +139,34 @@ TEST_F(ScanOverlayRun, ARunWithoutAScanOrALocalisationIsAnErrorNamingTheFile) {
               ThrowsMessage<InputError>(HasSubstr("localisation.yaml: missing")));
 }
 
+// localisation.yaml is read as every input is: a directory, a pose of the wrong kind, numbers that
+// are not finite, a quaternion of no length or a recognised flag that is not true/false are refused
+// naming the file and the key (not drawn as garbage, not a raw library error).
+TEST_F(ScanOverlayRun, ABadLocalisationIsAnErrorNamingTheFileAndTheKey) {
+  WriteScan(true);
+  perception::WritePly((dir_ / "model.ply").string(),
+                       perception::PointCloud("O", {Eigen::Vector3d(0.0, 0.0, 0.1)}));
+  ScanOverlaySources s = Sources();
+  s.scan = false;
+  s.model_cloud = (dir_ / "model.ply").string();
+  const auto refused = [&](const std::string& text, const std::string& says) {
+    fs::remove_all(dir_ / "localisation.yaml");
+    std::ofstream(dir_ / "localisation.yaml") << text;
+    EXPECT_THAT([&] { ScanOverlay o(s); }, ThrowsMessage<InputError>(HasSubstr(says))) << text;
+  };
+  const std::string q = "quat_WO_wxyz: [1, 0, 0, 0]\n";
+  refused("recognised: true\np_WO_m: [1, 2]\n" + q, "p_WO_m");
+  refused("recognised: true\np_WO_m: {x: 1}\n" + q, "p_WO_m");
+  refused("recognised: true\np_WO_m: [1, .nan, 0]\n" + q, "finite numbers");
+  refused("recognised: true\np_WO_m: [1, 2, 3]\nquat_WO_wxyz: [0, 0, 0, 0]\n", "no length");
+  refused("recognised: maybe\np_WO_m: [1, 2, 3]\n" + q, "recognised");
+  refused("[1, 2, 3]\n", "p_WO_m");
+  refused(", x\n", "localisation.yaml");  // the line that stalls yaml-cpp 0.7
+  fs::remove_all(dir_ / "localisation.yaml");
+  fs::create_directories(dir_ / "localisation.yaml");
+  EXPECT_THAT([&] { ScanOverlay o(s); },
+              ThrowsMessage<InputError>(HasSubstr("not a regular file")));
+}
+
 }  // namespace
 }  // namespace clever::render
