@@ -10,6 +10,7 @@
 
 #include "clever/core/data_root.h"
 #include "clever/core/error.h"
+#include "clever/core/file_io.h"
 #include "clever/scenario/scenario_loader.h"
 #include "clever/scenario/yaml_reader.h"
 
@@ -31,14 +32,14 @@ std::string FindModel(const fs::path& run_dir, const std::string& resolved_yaml,
     return fs::absolute(given).string();
   }
   const fs::path summary_path = run_dir / "summary.json";
-  std::ifstream in(summary_path);
-  if (!in) {
+  if (!fs::exists(summary_path)) {
     throw InputError(summary_path.string(), 0, "",
                      "missing: is " + run_dir.string() + " the output directory of `clever run`?");
   }
+  const std::string text = ReadFileBounded(summary_path.string(), kMaxTextInputBytes);
   nlohmann::json summary;
   try {
-    in >> summary;
+    summary = nlohmann::json::parse(text);
   } catch (const std::exception& e) {
     throw InputError(summary_path.string(), 0, "", std::string("not valid JSON: ") + e.what());
   }

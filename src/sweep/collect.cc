@@ -20,10 +20,9 @@ using Json = nlohmann::ordered_json;
 namespace {
 
 Json ReadJson(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) throw InputError(p.string(), 0, "", "cannot open the file");
+  const std::string text = ReadFileBounded(p.string(), kMaxTextInputBytes);  // regular, bounded
   try {
-    return Json::parse(in);
+    return Json::parse(text);
   } catch (const Json::parse_error& e) {
     throw InputError(p.string(), 0, "", std::string("malformed JSON: ") + e.what());
   }

@@ -114,6 +114,32 @@ TEST_F(RenderCli, RenderOfACorruptStateFileExitsTwoNamingTheFrameAndLeavesNoVide
   EXPECT_FALSE(fs::exists(Out("replay.partial.mp4")));
 }
 
+// The run directory's own files are input too: a summary.json that is a directory, or a
+// scenario.resolved.yaml that stalls yaml-cpp, is exit 2 naming the file, and no video.
+TEST_F(RenderCli, RenderOfARunWhoseSummaryOrResolvedScenarioIsNotAFileExitsTwoNamingIt) {
+  ASSERT_EQ(RunClever("run " + kShort + " --out " + Out("run")).exit_code, 0);
+  const fs::path summary = dir_ / "run" / "summary.json";
+  const std::string kept = ::clever::test::ReadFile(summary);
+  fs::remove(summary);
+  fs::create_directories(summary);
+  auto r = RunClever("render " + Out("run") + " --video " + Out("a.mp4") + " --size 320x240");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("summary.json: not a regular file"));
+  EXPECT_FALSE(fs::exists(Out("a.mp4")));
+
+  fs::remove_all(summary);
+  std::string no_model = kept;
+  const std::size_t at = no_model.find("\"model\"");
+  ASSERT_NE(at, std::string::npos);
+  no_model.replace(at, 7, "\"unused\"");  // so that render looks into the resolved scenario
+  std::ofstream(summary) << no_model;
+  std::ofstream(dir_ / "run" / "scenario.resolved.yaml", std::ios::trunc) << ", x\n";
+  r = RunClever("render " + Out("run") + " --video " + Out("b.mp4") + " --size 320x240");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("scenario.resolved.yaml"));
+  EXPECT_FALSE(fs::exists(Out("b.mp4")));
+}
+
 TEST_F(RenderCli, RenderFindsTheModelFromAnotherWorkingDirectory) {
   // Run from the source tree with a relative scenario path: summary.json's model is relative to
   // it. Replayed from /, the model is found under the source root the binary was built from.
