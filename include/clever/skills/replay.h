@@ -174,8 +174,8 @@ class Replay {
   [[nodiscard]] ReplayArm StepTowards(const ReplayArm& from, const ReplayArm& to) const;
   void Fail(ReplayFailure why, double t_s);
   /// The IK toward X_WT from q_from, each joint at most max_step_rad.
-  control::DlsIk::Result Solve(const Transform& X_WT, const Pose2& p_W, const ReplayArm& q_from,
-                               double max_step_rad) const;
+  [[nodiscard]] control::DlsIk::Result Solve(const Transform& X_WT, const Pose2& p_W,
+                                             const ReplayArm& q_from, double max_step_rad) const;
 
   ReplayParams params_;
   TaughtMotion motion_;
