@@ -28,6 +28,15 @@ std::string ReadFileBounded(const std::string& path, std::size_t max_bytes) {
   return bytes;
 }
 
+std::string RegularFileProblem(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (status.type() == std::filesystem::file_type::not_found) return "does not exist";
+  if (ec) return "cannot be accessed: " + ec.message();
+  if (!std::filesystem::is_regular_file(status)) return "is not a regular file";
+  return "";
+}
+
 void WriteFileAtomically(const std::string& path, const std::string& bytes) {
   WriteTemporary(path, bytes);
   CommitTemporary(path);

@@ -241,15 +241,15 @@ Scenario LoadScenarioNode(YAML::Node root, const std::string& path, const fs::pa
   const fs::path model = fs::path(s.model);
   s.model_path =
       model.is_absolute() ? model.string() : (base_dir / model).lexically_normal().string();
-  if (!fs::exists(s.model_path)) {
-    reader.Fail(NodeAt(root, "model"), "model", "model file '" + s.model_path + "' does not exist");
+  if (const std::string why = RegularFileProblem(s.model_path); !why.empty()) {
+    reader.Fail(NodeAt(root, "model"), "model", "model file '" + s.model_path + "' " + why);
   }
   auto resolve = [&](const std::string& file, const std::string& key) {
     const fs::path f(file);
     std::string resolved =
         f.is_absolute() ? f.string() : (base_dir / f).lexically_normal().string();
-    if (!fs::is_regular_file(resolved))
-      reader.Fail(NodeAt(root, key), key, "file '" + resolved + "' does not exist");
+    if (const std::string why = RegularFileProblem(resolved); !why.empty())
+      reader.Fail(NodeAt(root, key), key, "file '" + resolved + "' " + why);
     return resolved;
   };
   for (std::size_t i = 0; i < s.operator_.segments.size(); ++i) {

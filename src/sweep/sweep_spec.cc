@@ -128,8 +128,8 @@ SweepSpec LoadSweepSpec(const std::string& path) {
   s.base_path = base.is_absolute()
                     ? base.string()
                     : (fs::path(path).parent_path() / base).lexically_normal().string();
-  if (!fs::exists(s.base_path))
-    reader.Fail(root["base"], "base", "base scenario '" + s.base_path + "' does not exist");
+  if (const std::string why = RegularFileProblem(s.base_path); !why.empty())
+    reader.Fail(root["base"], "base", "base scenario '" + s.base_path + "' " + why);
   return s;
 }
 

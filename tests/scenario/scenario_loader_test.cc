@@ -130,6 +130,22 @@ TEST_F(ScenarioFile, AKeyThatIsAMapInASetValueIsAnErrorNamingTheSet) {
   EXPECT_THAT(msg, HasSubstr("a key must be a plain name"));
 }
 
+// Found by fuzz_set and fuzz_scenario (the CI dry run's million-input runs): a path component
+// longer than the file system allows made std::filesystem::exists throw (ENAMETOOLONG), which
+// escaped the loader as a library error. Now it is bad input naming the key.
+TEST_F(ScenarioFile, AModelOrTimelinePathTooLongForTheFileSystemIsAnErrorNamingTheKey) {
+  const std::string name(300, 'x');
+  std::string msg = ErrorOf("duration_s: 2\n", {"model=" + name});
+  EXPECT_THAT(msg, HasSubstr("model"));
+  EXPECT_THAT(msg, HasSubstr("cannot be accessed"));
+  msg = ErrorOf("duration_s: 2\n",
+                {"operator.segments=[{start_s: 0, duration_s: 1, frame: world, shape: recorded, "
+                 "file: " +
+                 name + "}]"});
+  EXPECT_THAT(msg, HasSubstr("operator.segments.0.file"));
+  EXPECT_THAT(msg, HasSubstr("cannot be accessed"));
+}
+
 TEST_F(ScenarioFile, AnAliasBombStopsWithAnErrorInsteadOfExpanding) {
   // Seven levels of ten aliases each: 10^7 values once expanded.
   std::string body = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";

@@ -15,6 +15,11 @@ inline constexpr std::size_t kMaxTextInputBytes = std::size_t{16} << 20;
 /// file (a directory, a device, a pipe), cannot be read or is larger than max_bytes.
 std::string ReadFileBounded(const std::string& path, std::size_t max_bytes);
 
+/// "" when `path` names an existing regular file (symbolic links followed); else why not, for a
+/// message: "does not exist", "is not a regular file", or the system's reason (a name longer than
+/// the file system allows: "File name too long"). Never throws for a hostile path.
+std::string RegularFileProblem(const std::string& path);
+
 /// Writes `bytes` to `path + ".tmp"`, flushes, renames it onto `path`; clever::RunError on failure
 /// (the temporary file is removed, `path` left as it was).
 void WriteFileAtomically(const std::string& path, const std::string& bytes);
