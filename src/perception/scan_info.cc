@@ -1,6 +1,7 @@
 #include "clever/perception/scan_info.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -127,8 +128,20 @@ ScanInfo ReadScanInfo(const std::string& path) {
   const Reader r(path);
   json j;
   try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
+    // Nested at most kMaxDepth deep (a sidecar is 4: X_W_objects.cup.p_m[0]): the messages below
+    // show a value with json::dump, which recurses, and 100,000 '[' (a 200 kB file) overflowed
+    // the stack.
+    constexpr int kMaxDepth = 16;
+    j = json::parse(text, [&](int depth, json::parse_event_t, json&) {
+      if (depth > kMaxDepth) {
+        throw InputError(path + ": nested deeper than " + std::to_string(kMaxDepth) +
+                         " levels (a scan sidecar has 4)");
+      }
+      return true;
+    });
+  } catch (const json::exception& e) {
+    // Every error of the parser's: malformed text (parse_error) and numbers beyond a double's range
+    // (out_of_range 406, "number overflow": 1e400).
     throw InputError(path + ": not JSON: " + e.what());
   }
   // The lines' times and counts are optional (sidecars of `clever scan` and of runs before them
@@ -193,6 +206,11 @@ ScanInfo ReadScanInfo(const std::string& path) {
       if (i > 0 && info.line_t_s[i] < info.line_t_s[i - 1])
         r.Fail("line_t_s" + k, "times out of order");
       info.line_points.push_back(r.Unsigned(n[i], "line_points" + k));
+      // Summed without wrapping around: counts whose sum passes 2^64 are not `points`.
+      if (info.line_points.back() > info.points - std::min(sum, info.points)) {
+        r.Fail("line_points" + k, "the counts up to here sum to more than points (" +
+                                      std::to_string(info.points) + ")");
+      }
       sum += info.line_points.back();
     }
     if (sum != info.points) {

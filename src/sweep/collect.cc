@@ -23,7 +23,7 @@ Json ReadJson(const fs::path& p) {
   const std::string text = ReadFileBounded(p.string(), kMaxTextInputBytes);  // regular, bounded
   try {
     return Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, and out_of_range for 1e400
     throw InputError(p.string(), 0, "", std::string("malformed JSON: ") + e.what());
   }
 }

@@ -124,5 +124,59 @@ TEST(ScanInfoTest, LineCountsThatDoNotAddUpOrLineTimesAloneAreErrors) {
               ThrowsMessage<InputError>(HasSubstr("line_points: expected an array of counts")));
 }
 
+// Found by fuzz_scan_info: a number beyond a double's range (1e400) made nlohmann::json throw its
+// out_of_range error, not a parse_error, which escaped the reader as a library error. Every error
+// of the parser's is now bad input naming the file.
+TEST(ScanInfoTest, ANumberBeyondADoublesRangeIsAnErrorNamingTheFile) {
+  const std::string path = TempPath("scan.json");
+  WriteScanInfo(path, Example());
+  std::string text = ReadText(path);
+  const std::string from = "\"t_last_line_s\": 2.431";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "\"t_last_line_s\": 1e400");
+  std::ofstream(path) << text;
+  EXPECT_THAT([&] { (void)ReadScanInfo(path); },
+              ThrowsMessage<InputError>(HasSubstr(path + ": not JSON: ")));
+  std::ofstream(path, std::ios::trunc) << "[-1e999]";
+  EXPECT_THAT([&] { (void)ReadScanInfo(path); },
+              ThrowsMessage<InputError>(HasSubstr(path + ": not JSON: ")));
+}
+
+// Counts that sum past 2^64 wrapped around to `points` and read (2^64 - 1 and 12346 "summed" to
+// 12345): the counts are summed without wrapping, and one that passes `points` is refused at its
+// key.
+TEST(ScanInfoTest, LineCountsWhoseSumWrapsAroundAreAnErrorNamingTheCount) {
+  const std::string path = TempPath("scan.json");
+  ScanInfo a = Example();
+  a.line_t_s = {0.527, 2.431};
+  a.line_points = {18446744073709551615u, 12346};
+  WriteScanInfo(path, a);
+  EXPECT_THAT([&] { (void)ReadScanInfo(path); },
+              ThrowsMessage<InputError>(HasSubstr(
+                  "line_points[0]: the counts up to here sum to more than points (12345)")));
+  a.line_points = {12345, 18446744073709551615u};
+  WriteScanInfo(path, a);
+  EXPECT_THAT([&] { (void)ReadScanInfo(path); },
+              ThrowsMessage<InputError>(HasSubstr("line_points[1]: the counts up to here")));
+}
+
+// A value nested 100,000 deep (a 200 kB file) crashed the reader: the message that names the
+// mistyped key shows the value with json::dump, which recursed until the stack overflowed. Values
+// nested deeper than a sidecar ever is are refused while parsing.
+TEST(ScanInfoTest, AValueNestedTooDeepIsAnErrorNamingTheFile) {
+  const std::string path = TempPath("scan.json");
+  WriteScanInfo(path, Example());
+  std::string text = ReadText(path);
+  const std::string from = "\"seed\": 7";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(),
+               "\"seed\": " + std::string(100000, '[') + std::string(100000, ']'));
+  std::ofstream(path, std::ios::trunc) << text;
+  EXPECT_THAT([&] { (void)ReadScanInfo(path); },
+              ThrowsMessage<InputError>(HasSubstr(path + ": nested deeper than 16 levels")));
+  WriteScanInfo(path, Example());  // its own 4 levels read
+  EXPECT_EQ(ReadScanInfo(path).X_W_objects.size(), 1u);
+}
+
 }  // namespace
 }  // namespace clever::perception
