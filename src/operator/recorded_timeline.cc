@@ -1,6 +1,5 @@
 #include "clever/operator/recorded_timeline.h"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -45,10 +44,12 @@ std::string Trimmed(const std::string& s) {
 double ParseField(const std::string& text, const std::string& path, int line, int column) {
   const std::string t = Trimmed(text);
   if (t.empty()) Fail(path, line, column, "empty field, expected a number");
-  errno = 0;
   char* end = nullptr;
+  // strtod's ERANGE is not looked at: a number too large for a double reads as infinite (refused
+  // below), one too small reads as the nearest double, a subnormal or zero (as the writer's 17
+  // digits of a subnormal must read back; glibc flags those with ERANGE too).
   const double v = std::strtod(t.c_str(), &end);
-  if (end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(v))
+  if (end != t.c_str() + t.size() || !std::isfinite(v))
     Fail(path, line, column, "'" + t + "' is not a finite number");
   return v;
 }
@@ -92,6 +93,11 @@ RecordedTimeline ParseRecordedTimeline(const std::string& text, const std::strin
       v[i] = ParseField(fields[static_cast<std::size_t>(i)], path, line, i + 1);
     row.t_s = v[0];
     if (row.t_s < 0) Fail(path, line, 1, "negative time " + Trimmed(fields[0]));
+    if (row.t_s > kMaxRecordedTime_s) {
+      Fail(path, line, 1,
+           "time " + Trimmed(fields[0]) + " s is beyond the " + Format17(kMaxRecordedTime_s) +
+               " s every scenario time is bounded to");
+    }
     if (!out.rows.empty() && !(row.t_s > out.rows.back().t_s)) {
       Fail(path, line, 1,
            "time " + Trimmed(fields[0]) + " s is not after the previous row's " +

@@ -258,7 +258,9 @@ Scenario LoadScenarioNode(YAML::Node root, const std::string& path, const fs::pa
     const std::string key = "operator.segments." + std::to_string(i) + ".file";
     if (seg.file.empty()) reader.Fail(NodeAt(root, key), key, "name the operator timeline file");
     seg.file_path = resolve(seg.file, key);
-    seg.recorded = op::ReadRecordedTimeline(seg.file_path);  // InputError: file, line, column
+    // InputError: file, line, column; its times bounded as every scenario time is.
+    static_assert(op::kMaxRecordedTime_s == kMaxTimeMagnitude_s);
+    seg.recorded = op::ReadRecordedTimeline(seg.file_path);
   }
   if (s.replay.enabled) {
     s.replay.taught_path = resolve(s.replay.taught_file, "replay.taught_file");

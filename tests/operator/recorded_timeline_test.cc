@@ -83,6 +83,36 @@ TEST(RecordedTimeline, FormatThenParseGivesBackTheSameDoubles) {
   }
 }
 
+// A subnormal wrench component (a hand's force decaying towards zero, 1e-310 N) was written with 17
+// digits and then refused on reading ("not a finite number": strtod flags an underflow with ERANGE
+// though the double is exact). Numbers too small for a double read as the nearest one; too large
+// ones are still refused.
+TEST(RecordedTimeline,
+     ASubnormalNumberReadsBackAsWrittenAndAnOverflowingOneIsAnErrorNamingTheColumn) {
+  std::vector<RecordedRow> rows(1);
+  rows[0].wrench_W = MakeWrench(1e-310, -4.9406564584124654e-324, 2.2250738585072009e-308, 0, 0, 0);
+  const RecordedTimeline back = ParseRecordedTimeline(FormatRecordedTimeline(rows), "x.csv");
+  ASSERT_EQ(back.rows.size(), 1u);
+  EXPECT_EQ(back.rows[0].wrench_W.force_N, rows[0].wrench_W.force_N);
+  EXPECT_EQ(
+      ParseRecordedTimeline(kHeader + "0,1e-400,0,0,0,0,0\n", "t.csv").rows[0].wrench_W.force_N.x(),
+      0.0);
+  EXPECT_EQ(ParseError(kHeader + "0,1,2,3,0,1e400,0\n"),
+            "t.csv:2: column 6: '1e400' is not a finite number");
+}
+
+// A time beyond the range of ticks (1e300 s: round(t / dt) does not fit an int64, llround gave
+// INT64_MIN) put its row at a negative tick: the wrench applied from the segment's start instead
+// of never. Row times are bounded as every scenario time is (1e6 s, core/ticks.h).
+TEST(RecordedTimeline, ATimeBeyondTheBoundOfScenarioTimesIsAnErrorNamingTheLine) {
+  EXPECT_EQ(ParseRecordedTimeline(kHeader + "1e6,5,0,0,0,0,0\n", "t.csv").rows.size(), 1u);
+  EXPECT_EQ(ParseError(kHeader + "0,0,0,0,0,0,0\n1e300,5,0,0,0,0,0\n"),
+            "t.csv:3: column 1: time 1e300 s is beyond the 1000000 s every scenario time is "
+            "bounded to");
+  EXPECT_NE(ParseError(kHeader + "1000000.0001,5,0,0,0,0,0\n").find("t.csv:2: column 1: time"),
+            std::string::npos);
+}
+
 TEST(TimelineRecorder, KeepsARowOnlyWhereTheWrenchChanges) {
   TimelineRecorder rec(0.001);
   const Wrench zero;

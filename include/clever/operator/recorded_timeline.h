@@ -15,6 +15,10 @@
 
 namespace clever::op {
 
+/// The latest time a row may have: scenario::kMaxTimeMagnitude_s, the bound of every time of a
+/// scenario, so that its tick fits an int64 (core/ticks.h).
+inline constexpr double kMaxRecordedTime_s = 1e6;
+
 /// The header line of the file (without its newline).
 inline constexpr const char* kRecordedTimelineHeader = "t_s,fx_N,fy_N,fz_N,mx_Nm,my_Nm,mz_Nm";
 
@@ -32,7 +36,8 @@ struct RecordedTimeline {
 
 /// Reads `path` with clever::ReadFileBounded. Throws clever::InputError naming the file, line and
 /// column (the 1-based field) for a missing or wrong header, a row without 7 fields, a field that
-/// is not a finite number, a negative time, or a time not after the previous row's.
+/// is not a finite number, a negative time or one above kMaxRecordedTime_s, or a time not after
+/// the previous row's.
 RecordedTimeline ReadRecordedTimeline(const std::string& path);
 /// Parses `text` as the content of file `path` (the same checks).
 RecordedTimeline ParseRecordedTimeline(const std::string& text, const std::string& path);
