@@ -1,7 +1,5 @@
 #include "clever/render/scan_overlay.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -10,60 +8,10 @@
 #include "clever/core/error.h"
 #include "clever/perception/cloud_file.h"
 #include "clever/perception/scan_info.h"
-#include "clever/scenario/yaml_reader.h"
+#include "clever/runner/localisation_file.h"
 
 namespace clever::render {
 namespace fs = std::filesystem;
-
-namespace {
-
-/// localisation.yaml's X_WO and whether it was recognised. Read as every input is (a regular file,
-/// bounded, yaml-cpp's stall guarded: scenario::LoadYamlFile); a pose that is not three and four
-/// finite numbers, or a quaternion of no length, is refused with the key and its line.
-Transform ReadLocalisation(const std::string& path, bool* recognised) {
-  if (!fs::exists(path)) {
-    throw InputError(path, 0, "",
-                     "missing: the model is drawn where the replay's ICP put it (a replay run "
-                     "writes localisation.yaml)");
-  }
-  const YAML::Node y = scenario::LoadYamlFile(path);
-  const auto numbers = [&](const char* key, std::size_t n) {
-    const YAML::Node v = y.IsMap() ? y[key] : YAML::Node();
-    const int line = v.IsDefined() ? v.Mark().line + 1 : 0;
-    std::vector<double> out;
-    try {
-      if (v.IsSequence()) out = v.as<std::vector<double>>();
-    } catch (const YAML::Exception&) {
-      out.clear();
-    }
-    const bool finite =
-        std::all_of(out.begin(), out.end(), [](double x) { return std::isfinite(x); });
-    if (out.size() != n || !finite) {
-      throw InputError(path, line, key,
-                       "expected a list of " + std::to_string(n) + " finite numbers");
-    }
-    return out;
-  };
-  const std::vector<double> p = numbers("p_WO_m", 3);
-  const std::vector<double> q = numbers("quat_WO_wxyz", 4);
-  const Eigen::Quaterniond quat(q[0], q[1], q[2], q[3]);
-  if (!(quat.norm() > 1e-9)) {
-    throw InputError(path, y["quat_WO_wxyz"].Mark().line + 1, "quat_WO_wxyz",
-                     "a quaternion of no length is no rotation");
-  }
-  const YAML::Node r = y["recognised"];
-  if (!r.IsScalar() || (r.Scalar() != "true" && r.Scalar() != "false")) {
-    throw InputError(path, r.IsDefined() ? r.Mark().line + 1 : 0, "recognised",
-                     "expected true or false");
-  }
-  *recognised = r.Scalar() == "true";
-  Transform X;
-  X.p = Eigen::Vector3d(p[0], p[1], p[2]);
-  X.R = quat.normalized().toRotationMatrix();
-  return X;
-}
-
-}  // namespace
 
 ScanOverlay::ScanOverlay(const ScanOverlaySources& src) {
   const fs::path dir(src.run_dir);
@@ -118,8 +66,10 @@ ScanOverlay::ScanOverlay(const ScanOverlaySources& src) {
     scans_.push_back(std::move(tp));
   }
   if (!src.model_cloud.empty()) {
-    const Transform X_WO =
-        ReadLocalisation((dir / "localisation.yaml").string(), &model_recognised_);
+    const runner::LocalisationRecord loc =
+        runner::ReadLocalisationFile((dir / "localisation.yaml").string());
+    model_recognised_ = loc.recognised;
+    const Transform& X_WO = loc.X_WO;
     const perception::PointCloud model_O = perception::ReadCloudFile(src.model_cloud);
     model_ = std::make_shared<std::vector<Eigen::Vector3f>>();
     model_->reserve(model_O.size());

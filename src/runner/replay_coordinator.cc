@@ -6,12 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <sstream>
 
 #include "clever/core/error.h"
 #include "clever/core/file_io.h"
 #include "clever/perception/cloud_file.h"
 #include "clever/perception/ply_io.h"
+#include "clever/runner/localisation_file.h"
 #include "clever/runner/taught_motion_file.h"
 #include "clever/scenario/yaml_reader.h"
 #include "clever/sim/arm_chain.h"
@@ -194,20 +194,15 @@ void ReplayCoordinator::OnHeadScan(const HeadScan& scan, const Pose2& p_W) {
 void ReplayCoordinator::WriteOutputs(const std::string& dir) const {
   const auto& loc = replay_.localisation();
   if (!loc) return;
-  const Transform& X = loc->X_SO();
-  const Eigen::Quaterniond q(X.R);
-  std::ostringstream o;
-  o.precision(17);
-  o << "# The object's model frame as the replay found it in its scan (scan.ply, frame W).\n"
-    << "recognised: " << (loc->recognised() ? "true" : "false") << "\n"
-    << "status: " << perception::ToString(loc->recognition.status) << "\n"
-    << "p_WO_m: [" << X.p.x() << ", " << X.p.y() << ", " << X.p.z() << "]\n"
-    << "quat_WO_wxyz: [" << q.w() << ", " << q.x() << ", " << q.y() << ", " << q.z() << "]\n"
-    << "mse_m2: " << loc->recognition.icp.mse_m2 << "\n"
-    << "surface_mse_m2: " << loc->recognition.icp.surface_mse_m2 << "\n"
-    << "inlier_fraction: " << loc->recognition.icp.inlier_fraction << "\n"
-    << "hypotheses: " << loc->hypotheses << "\n";
-  WriteFileAtomically((fs::path(dir) / "localisation.yaml").string(), o.str());
+  LocalisationRecord record;
+  record.recognised = loc->recognised();
+  record.status = perception::ToString(loc->recognition.status);
+  record.X_WO = loc->X_SO();  // the scan is in W
+  record.mse_m2 = loc->recognition.icp.mse_m2;
+  record.surface_mse_m2 = loc->recognition.icp.surface_mse_m2;
+  record.inlier_fraction = loc->recognition.icp.inlier_fraction;
+  record.hypotheses = loc->hypotheses;
+  WriteLocalisationFile((fs::path(dir) / "localisation.yaml").string(), record);
 }
 
 void ReplayCoordinator::AddMetrics(std::map<std::string, double>& m) {
