@@ -25,3 +25,9 @@ clever_add_fuzzer(fuzz_state DEPS clever::sim)
 clever_add_fuzzer(fuzz_taught SOURCES ${PROJECT_SOURCE_DIR}/src/runner/taught_motion_file.cc
                   ${PROJECT_SOURCE_DIR}/src/runner/trajectory_log.cc DEPS clever::scenario clever::skills)
 clever_add_fuzzer(fuzz_cloud DEPS clever::perception)
+# The recorded operator timeline (operator: core only), the scan sidecar (perception) and the
+# localisation file (runner/localisation_file.cc alone: yaml-cpp through the scenario layer).
+clever_add_fuzzer(fuzz_timeline DEPS clever::operator)
+clever_add_fuzzer(fuzz_scan_info DEPS clever::perception)
+clever_add_fuzzer(fuzz_localisation SOURCES ${PROJECT_SOURCE_DIR}/src/runner/localisation_file.cc
+                  DEPS clever::scenario)
