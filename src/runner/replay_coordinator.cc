@@ -197,7 +197,7 @@ void ReplayCoordinator::WriteOutputs(const std::string& dir) const {
   LocalisationRecord record;
   record.recognised = loc->recognised();
   record.status = perception::ToString(loc->recognition.status);
-  record.X_WO = loc->X_SO();  // the scan is in W
+  record.X_WO = loc->X_SO();
   record.mse_m2 = loc->recognition.icp.mse_m2;
   record.surface_mse_m2 = loc->recognition.icp.surface_mse_m2;
   record.inlier_fraction = loc->recognition.icp.inlier_fraction;
