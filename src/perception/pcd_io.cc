@@ -261,7 +261,10 @@ Header ReadHeader(const std::string& bytes, const Fail& fail, const std::string&
   const std::vector<std::string> points_word = expect_key("POINTS", nullptr);
   if (points_word.size() != 1) fail("POINTS takes one integer");
   const long long n_points = ParseInt(points_word[0], fail, "POINTS");
-  if (w < 0 || hgt < 0 || n_points < 0 || w * hgt != n_points) {
+  // The product checked for overflow (a HEIGHT of 2^63 - 1 wrapped it: found by fuzz_cloud).
+  long long w_times_h = 0;
+  if (w < 0 || hgt < 0 || n_points < 0 || __builtin_mul_overflow(w, hgt, &w_times_h) ||
+      w_times_h != n_points) {
     fail("WIDTH " + width[0] + " x HEIGHT " + height[0] + " is not POINTS " + points_word[0]);
   }
   const std::vector<std::string> data = expect_key("DATA", nullptr);

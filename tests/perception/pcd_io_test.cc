@@ -109,5 +109,19 @@ TEST(PcdIoTest, BadFilesAreRejectedNamingTheFileAndWhatWasExpected) {
   EXPECT_THROW((void)ReadPcd(TempPath("missing.pcd")), InputError);
 }
 
+// Found by fuzz_cloud (seed 1, a million inputs): WIDTH x HEIGHT overflowed a long long (undefined
+// behaviour, caught by UBSan) before it was compared with POINTS.
+TEST(PcdIoTest, AWidthTimesHeightBeyondTheIntegerRangeIsAnErrorNamingBoth) {
+  const std::string path = TempPath("huge.pcd");
+  const std::string head = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
+  for (const char* wh :
+       {"WIDTH 2\nHEIGHT 9223372036854775807\n", "WIDTH 4294967296\nHEIGHT 4294967296\n"}) {
+    WriteText(path, head + wh + "POINTS 2\nDATA ascii\n0 0 0\n1 2 3\n");
+    EXPECT_THAT([&] { (void)ReadPcd(path); },
+                ThrowsMessage<InputError>(HasSubstr("is not POINTS 2")))
+        << wh;
+  }
+}
+
 }  // namespace
 }  // namespace clever::perception
