@@ -31,6 +31,14 @@ void LocaliserParams::Validate() const {
         free_space_tolerance <= 1.0))
     throw InputError("localiser: free_space_tolerance = " + std::to_string(free_space_tolerance) +
                      " (expected 0 to 1)");
+  if (!(std::isfinite(max_above_model_fraction) && max_above_model_fraction >= 0.0 &&
+        max_above_model_fraction <= 1.0))
+    throw InputError("localiser: max_above_model_fraction = " +
+                     std::to_string(max_above_model_fraction) + " (expected 0 to 1)");
+  if (check_above_model && !icp.upright)
+    throw InputError(
+        "localiser: check_above_model needs an upright fit (the scan's z axis up; icp.upright)");
+  above_model.Validate();
   free_space.Validate();
   clusters.Validate();
   icp.Validate();
@@ -192,6 +200,14 @@ Localisation Localiser::Localise(const PointCloud& model_O, const PointCloud& sc
       h.X_SO_start = X;
       h.recognition = r;
       h.position = pi;
+      if (params_.check_above_model && r.icp.usable()) {
+        h.above_model_fraction =
+            ScoreAboveModel(model_O, r.icp.X_SM, scene, params_.above_model).fraction();
+        // Above the model: not the model's object, whatever the errors (nor a candidate of the
+        // choice by free space below, which takes fits that missed only an MSE threshold).
+        if (h.above_model_fraction > params_.max_above_model_fraction)
+          h.recognition.status = RecognitionStatus::kSceneAboveModel;
+      }
       if (free_space && r.icp.usable())
         h.free_space_fraction = free_space->Score(model_O, r.icp.X_SM).fraction();
       out.tried.push_back(h);
@@ -211,6 +227,7 @@ Localisation Localiser::Localise(const PointCloud& model_O, const PointCloud& sc
   if (best_overall) {
     out.recognition = best_overall->recognition;
     out.free_space_fraction = best_overall->free_space_fraction;
+    out.above_model_fraction = best_overall->above_model_fraction;
   }
   return out;
 }

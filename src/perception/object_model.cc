@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "clever/core/error.h"
 #include "clever/core/rng.h"
@@ -17,6 +19,9 @@ void ObjectModelParams::Validate() const {
   if (!(std::isfinite(plane_threshold_m) && plane_threshold_m > 0.0))
     throw InputError("object model: plane_threshold_m = " + std::to_string(plane_threshold_m) +
                      " (expected > 0)");
+  if (!(std::isfinite(table_slab_m) && table_slab_m > 0.0))
+    throw InputError("object model: table_slab_m = " + std::to_string(table_slab_m) +
+                     " (expected > 0)");
   if (!(std::isfinite(voxel_m) && voxel_m >= 0.0))
     throw InputError("object model: voxel_m = " + std::to_string(voxel_m) + " (expected >= 0)");
 }
@@ -28,14 +33,23 @@ ObjectModel MakeObjectModel(const PointCloud& scan, const Eigen::Vector3d& viewp
   PointCloud cut = Crop(scan, params.box);
   out.points_in_box = cut.size();
   if (params.remove_plane && !cut.empty()) {
+    // The slab over the box's floor (heights in the box's frame), where the table's plane is.
+    const Transform X_BF = params.box.X_FB.inverse();
+    const double slab_top_m = params.box.min_B_m.z() + params.table_slab_m;
+    std::vector<std::size_t> low;
+    std::vector<std::size_t> high;
+    for (std::size_t i = 0; i < cut.size(); ++i)
+      ((X_BF * cut.points()[i]).z() < slab_top_m ? low : high).push_back(i);
     TableRemovalParams tp;
     tp.plane.distance_threshold_m = params.plane_threshold_m;
     tp.plane.viewpoint = viewpoint_F;
     Rng rng(params.seed, "ransac");
-    TableRemoval t = RemoveTablePlane(cut, tp, rng);
+    TableRemoval t = RemoveTablePlane(cut.Select(low), tp, rng);
     out.table_removed = t.removed;
     out.table_points = t.table_points;
-    cut = std::move(t.foreground);
+    PointCloud kept = std::move(t.foreground);
+    kept.Append(cut.Select(high));
+    cut = std::move(kept);
   }
   if (params.voxel_m > 0.0) cut = VoxelDownsample(cut, params.voxel_m);
   NormalEstimationParams np;

@@ -34,6 +34,8 @@ const char* ToString(RecognitionStatus status) {
       return "surface_mse_above_threshold";
     case RecognitionStatus::kTooFewInliers:
       return "too_few_inliers";
+    case RecognitionStatus::kSceneAboveModel:
+      return "scene_above_model";
     case RecognitionStatus::kAlignmentFailed:
       return "alignment_failed";
   }

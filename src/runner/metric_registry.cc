@@ -433,6 +433,10 @@ const Entry kAfter[] = {
      "of the chosen hypothesis's model points, the fraction in the scan's free space (-1: not "
      "computed, replay.free_space off)",
      P::kReplay},
+    {"replay_above_model_fraction", "1",
+     "of the scan's points over the chosen hypothesis's model, the fraction above its top (-1: "
+     "not computed, replay.above_model off)",
+     P::kReplay},
     {"replay_grasp_turn_deg", "deg",
      "the turn of the object's part of the motion about the object's axis "
      "(replay.grasp_about_axis; "

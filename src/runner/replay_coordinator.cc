@@ -54,6 +54,8 @@ skills::ReplayParams ParamsOf(const scenario::Scenario& s, const skills::TaughtM
   p.localiser.recognition.min_inlier_fraction = r.min_inlier_fraction;
   p.localiser.use_free_space = r.free_space;
   p.localiser.free_space_tolerance = r.free_space_tolerance;
+  p.localiser.check_above_model = r.above_model;
+  p.localiser.max_above_model_fraction = r.max_above_model_fraction;
   p.grasp_about_axis = r.grasp_about_axis;
   p.max_feature_turn_deg = r.max_feature_turn_deg;
   p.finger_clearance_m = r.finger_clearance_m;
@@ -118,7 +120,9 @@ std::optional<Transform> ReadTruthOf(const scenario::Scenario& s) {
   if (!fs::is_regular_file(sidecar))
     throw InputError(s.source_file, 0, "replay.truth_body",
                      "the model's truth sidecar '" + sidecar + "' does not exist");
-  return ReadTruth(sidecar, s.replay.truth_body);
+  // Another object of the same make: the model frame sits in it as in the one the sidecar names.
+  return ReadTruth(sidecar, s.replay.truth_sidecar_body.empty() ? s.replay.truth_body
+                                                                : s.replay.truth_sidecar_body);
 }
 
 }  // namespace
@@ -220,6 +224,7 @@ void ReplayCoordinator::AddMetrics(std::map<std::string, double>& m) {
   m["replay_icp_inlier_fraction"] = loc ? loc->recognition.icp.inlier_fraction : 0.0;
   m["replay_icp_hypotheses"] = loc ? loc->hypotheses : 0.0;
   m["replay_free_space_fraction"] = loc ? loc->free_space_fraction : -1.0;
+  m["replay_above_model_fraction"] = loc ? loc->above_model_fraction : -1.0;
   m["replay_grasp_turn_deg"] = replay_.grasp_turn_rad() / kDeg;
   m["replay_grasp_obstacle_points"] = replay_.grasp_obstacle_points();
   if (loc && X_BO_ && X_WB_at_scan_) {

@@ -93,4 +93,24 @@ TEST_F(TeachReplayCli, WhichCupIsFoundDependsOnTheGuessAndTheWorkpieceIsRejected
   EXPECT_EQ(r.exit_code, 1) << r.output;  // not recognised
 }
 
+TEST_F(TeachReplayCli, TheCupOneAndAHalfTimesLargerIsRejectedByTheScanAboveTheModel) {
+  ASSERT_EQ(teach_->exit_code, 0) << teach_->output;
+  const nlohmann::json info = nlohmann::json::parse(ReadFile(*teach_dir_ / "scan.json"));
+  const auto& p = info["X_W_objects"]["cup_large"]["p_m"];
+  // The station's settings (scenarios/replay_cup.yaml), a guess 2 cm off.
+  std::string args = "localise " + Source("scenarios/taught/cup.ply") + " " +
+                     (*teach_dir_ / "scan.ply").string() + " --guess " +
+                     std::to_string(static_cast<double>(p[0]) - 0.02) + "," +
+                     std::to_string(static_cast<double>(p[1])) + ",0.755,0" +
+                     " --search-radius 0.15 --yaw-hypotheses 12 --visible-only --keep-height"
+                     " --threshold 6e-5 --surface-threshold 1.5e-5 --free-space 0";
+  const auto errors_only = RunClever(args);
+  // Its errors are those of the small cup (the model lies on its wall) ...
+  EXPECT_EQ(errors_only.exit_code, 0) << errors_only.output;
+  // ... but its upper wall stands above the model.
+  const auto checked = RunClever(args + " --above-model 0.02");
+  EXPECT_EQ(checked.exit_code, 1) << checked.output;
+  EXPECT_NE(checked.output.find("scene_above_model"), std::string::npos) << checked.output;
+}
+
 }  // namespace

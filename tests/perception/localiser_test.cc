@@ -91,6 +91,37 @@ TEST_F(LocaliserOnThreeCups, NothingNearTheGuessIsNotRecognised) {
   EXPECT_FALSE(loc.recognised());
 }
 
+TEST(LocaliserAboveModel, ACupOneAndAHalfTimesLargerThatTheErrorsLetThroughIsNotRecognised) {
+  CupShape large;
+  large.radius_m *= 1.5;
+  large.height_m *= 1.5;
+  large.handle_radius_m *= 1.5;
+  large.handle_thickness_m *= 1.5;
+  const testing::CupScene small = MakeCupScene(7);
+  const testing::CupScene big = MakeCupScene(7, large);
+  LocaliserParams p = SearchingParams();
+  p.icp.keep_height = true;
+  p.recognition.max_mse_m2 = 1e-3;  // errors alone let anything cup-like through
+  p.recognition.max_surface_mse_m2 = 1e-3;
+  const Transform guess = Offset(small.table.X_WO[1], 0.02, 0.0, 10 * kDeg);
+  const Localisation errors_only =
+      Localiser(p).Localise(small.model_O, big.table.scene_W, big.table.p_scanner_W, guess);
+  ASSERT_TRUE(errors_only.recognised()) << ToString(errors_only.recognition.status);
+  EXPECT_LT(errors_only.above_model_fraction, 0.0);  // not computed
+  p.check_above_model = true;
+  p.max_above_model_fraction = 0.02;
+  const Localisation checked =
+      Localiser(p).Localise(small.model_O, big.table.scene_W, big.table.p_scanner_W, guess);
+  EXPECT_FALSE(checked.recognised());
+  EXPECT_EQ(checked.recognition.status, RecognitionStatus::kSceneAboveModel);
+  EXPECT_GT(checked.above_model_fraction, 0.1);
+  // The model's own cup is still recognised, nothing of it above the model.
+  const Localisation same =
+      Localiser(p).Localise(small.model_O, small.table.scene_W, small.table.p_scanner_W, guess);
+  ASSERT_TRUE(same.recognised()) << ToString(same.recognition.status);
+  EXPECT_LE(same.above_model_fraction, 0.02);
+}
+
 TEST(LocaliserParams, RefuseBadSearchSettings) {
   LocaliserParams p;
   p.yaw_hypotheses = 0;
@@ -101,6 +132,13 @@ TEST(LocaliserParams, RefuseBadSearchSettings) {
   p = LocaliserParams{};
   p.icp.upright = false;
   p.icp.keep_height = true;
+  EXPECT_THROW(Localiser{p}, InputError);
+  p = LocaliserParams{};
+  p.icp.upright = false;
+  p.check_above_model = true;  // needs the scan's z up
+  EXPECT_THROW(Localiser{p}, InputError);
+  p = LocaliserParams{};
+  p.max_above_model_fraction = 1.5;
   EXPECT_THROW(Localiser{p}, InputError);
 }
 

@@ -82,6 +82,11 @@ Command AddLocaliseCommand(CLI::App* app) {
                   "the mean of its first and last line's positions); the pose is chosen among the "
                   "fits with at most this fraction more than the fewest (perception/localiser.h)")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--above-model", o->above_model,
+                  "not recognised when more than this fraction of the scan's points over the model "
+                  "at the pose found rise above its top (an object of its shape but taller; "
+                  "upright only, perception/above_model.h)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--list-hypotheses", o->list_hypotheses,
                 "print every ICP run of the search: start, pose found, errors, free space");
   return {cmd, [o] { return RunLocalise(*o); }};
@@ -117,6 +122,9 @@ int RunLocalise(const LocaliseOptions& o) {
   lp.icp.keep_height = o.keep_height;
   lp.use_free_space = o.free_space >= 0.0;
   if (lp.use_free_space) lp.free_space_tolerance = o.free_space;
+  lp.check_above_model = o.above_model >= 0.0;
+  if (lp.check_above_model) lp.max_above_model_fraction = o.above_model;
+  if (lp.check_above_model && o.six_dof) throw InputError("--above-model: only without --six-dof");
   if (o.keep_height && o.six_dof) throw InputError("--keep-height: only without --six-dof");
   const perception::Localisation loc =
       perception::Localiser(lp).Localise(model_O, scan, viewpoint, X_SO_guess);
@@ -149,15 +157,19 @@ int RunLocalise(const LocaliseOptions& o) {
   if (loc.free_space_fraction >= 0.0)
     std::printf("free space: %.4f of the model's points (tolerance %.4f)\n",
                 loc.free_space_fraction, lp.free_space_tolerance);
+  if (loc.above_model_fraction >= 0.0)
+    std::printf("above the model: %.4f of the scan's points over it (at most %.4f)\n",
+                loc.above_model_fraction, lp.max_above_model_fraction);
   if (o.list_hypotheses) {
     for (const perception::LocalisationHypothesis& h : loc.tried) {
       const perception::IcpResult& hr = h.recognition.icp;
       std::printf(
           "hypothesis: position %zu start yaw %.2f deg -> p = %.5f %.5f m yaw %.2f deg, mse %.4g, "
-          "surface mse %.4g, inliers %.3f, free space %.4f, %s\n",
+          "surface mse %.4g, inliers %.3f, free space %.4f, above %.4f, %s\n",
           h.position, YawOf(h.X_SO_start.R) / kDeg, hr.X_SM.p.x(), hr.X_SM.p.y(),
           YawOf(hr.X_SM.R) / kDeg, hr.mse_m2, hr.surface_mse_m2, hr.inlier_fraction,
-          h.free_space_fraction, perception::ToString(h.recognition.status));
+          h.free_space_fraction, h.above_model_fraction,
+          perception::ToString(h.recognition.status));
     }
   }
   std::printf("recognised: %s (%s)\n", rec.recognised() ? "yes" : "no",

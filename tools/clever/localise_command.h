@@ -30,6 +30,7 @@ struct LocaliseOptions {
   bool visible_only = false;     // align the model's side facing the scanner only
   bool keep_height = false;      // the guess's height kept (x, y, yaw fitted)
   double free_space = -1.0;      // >= 0: free space on, hypotheses within this of the fewest
+  double above_model = -1.0;     // >= 0: the above-model check on, at most this fraction above
   bool list_hypotheses = false;  // print every ICP run of the search
 };
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "clever/core/types.h"
+#include "clever/perception/above_model.h"
 #include "clever/perception/free_space.h"
 #include "clever/perception/grid_clusters.h"
 #include "clever/perception/icp.h"
@@ -55,6 +56,14 @@ struct LocaliserParams {
   bool use_free_space = false;
   FreeSpaceParams free_space;
   double free_space_tolerance = 0.01;
+  /// An object of the model's shape but taller (a larger cup) fits the model about as well as the
+  /// model's own object: the errors count the model's points, not the scene's. With this set, a
+  /// hypothesis the errors recognise is not recognised (kSceneAboveModel) when more than
+  /// max_above_model_fraction of the scene's points over the model at the pose found rise above
+  /// its top (above_model.h; upright fits only: the scan's z is up).
+  bool check_above_model = false;
+  AboveModelParams above_model;
+  double max_above_model_fraction = 0.05;
   IcpParams icp;
   RecognitionParams recognition;
   std::uint64_t seed = 1;  ///< RANSAC's (the table plane)
@@ -66,13 +75,15 @@ struct LocaliserParams {
 struct LocalisationHypothesis {
   Transform X_SO_start;
   Recognition recognition;
-  double free_space_fraction = -1.0;  ///< -1: not computed (use_free_space off)
-  std::size_t position = 0;           ///< index of the starting position
+  double free_space_fraction = -1.0;   ///< -1: not computed (use_free_space off)
+  double above_model_fraction = -1.0;  ///< -1: not computed (check_above_model off)
+  std::size_t position = 0;            ///< index of the starting position
 };
 
 struct Localisation {
   Recognition recognition;  ///< its icp.X_SM is the model frame's pose in the scan's frame
   double free_space_fraction = -1.0;          ///< the chosen hypothesis's (-1: not computed)
+  double above_model_fraction = -1.0;         ///< the chosen hypothesis's (-1: not computed)
   std::vector<LocalisationHypothesis> tried;  ///< every ICP run, in the order made
   std::size_t points_near = 0;                ///< scan points in the cube
   std::size_t points_scene = 0;               ///< ... after the table plane

@@ -18,8 +18,12 @@ struct ObjectModelParams {
   CropBox box;                       ///< in the scan's frame (X_FB identity: axes of that frame)
   bool remove_plane = true;          ///< remove the table's level plane inside the box
   double plane_threshold_m = 0.012;  ///< RANSAC inlier distance of the table plane
-  double voxel_m = 0.0;              ///< > 0: thin the model on a grid of this cell
-  std::uint64_t seed = 1;            ///< RANSAC's
+  /// The table's plane is looked for among the points within this of the box's floor only (the
+  /// box drawn from the table top up): higher up, a level face of the object itself (a cup's top)
+  /// can hold more points than the table's sliver inside the box, and was removed in its place.
+  double table_slab_m = 0.03;
+  double voxel_m = 0.0;    ///< > 0: thin the model on a grid of this cell
+  std::uint64_t seed = 1;  ///< RANSAC's
   /// clever::InputError naming the field.
   void Validate() const;
 };

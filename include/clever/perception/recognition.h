@@ -42,6 +42,7 @@ enum class RecognitionStatus {
   kMseAboveThreshold,
   kSurfaceMseAboveThreshold,
   kTooFewInliers,
+  kSceneAboveModel,  ///< the scene rises above the fitted model (localiser.h, above_model.h)
   kAlignmentFailed,  ///< the ICP result is not usable (see its status)
 };
 

@@ -405,6 +405,10 @@ struct ReplaySettings {
   /// (perception/localiser.h), within this tolerance.
   bool free_space = false;
   double free_space_tolerance = 0.01;
+  /// Not recognised where more than this fraction of the scan's points over the model at the pose
+  /// found rise above its top: an object of its shape but taller (perception/above_model.h).
+  bool above_model = false;
+  double max_above_model_fraction = 0.05;
   /// The object's part of the motion turned about the object's axis to meet the arm as taught,
   /// its feature (a handle) kept within max_feature_turn_deg of its taught side or the opposite
   /// (skills/replay.h).
@@ -425,6 +429,10 @@ struct ReplaySettings {
   double max_tracking_error_m = 0.002;
   double max_wait_s = 5.0;
   std::string truth_body;  ///< the object's body, for the localisation error (metrics only)
+  /// The body the model's truth sidecar names, when the object replayed is another of the same make
+  /// (a cup of the three other than the one modelled: its model frame sits in it as in that one).
+  /// Empty: truth_body.
+  std::string truth_sidecar_body;
   /// The container (metrics only): its body and its inside in its frame, [half x, half y, wall
   /// height] about its origin (on the container's floor, centred).
   std::string container_body;

@@ -723,6 +723,12 @@ void VisitFields(V& v, ReplaySettings& s) {
           "(perception/localiser.h)");
   v.Field("free_space_tolerance", s.free_space_tolerance, "",
           "... up to this fraction of the model's points more than the fewest", Range(0, 1));
+  v.Field("above_model", s.above_model, "",
+          "not recognised where the scan rises above the model at the pose found (an object of "
+          "its shape but taller; perception/above_model.h)");
+  v.Field("max_above_model_fraction", s.max_above_model_fraction, "",
+          "... more than this fraction of the scan's points over the model above its top",
+          Range(0, 1));
   v.Field("grasp_about_axis", s.grasp_about_axis, "",
           "turn the object's part of the motion about the object's axis to meet the arm as taught "
           "(skills/replay.h)");
@@ -750,6 +756,9 @@ void VisitFields(V& v, ReplaySettings& s) {
   v.Field("max_wait_s", s.max_wait_s, "s",
           "the clock waiting longer than this at a time: failed, unreachable", Range(0.25, 600));
   v.Field("truth_body", s.truth_body, "", "the object's MJCF body (localisation error metrics)");
+  v.Field("truth_sidecar_body", s.truth_sidecar_body, "",
+          "the body the model's truth sidecar names when truth_body is another of the same make "
+          "(empty: truth_body)");
   v.Field("container_body", s.container_body, "", "the container's MJCF body (metrics)");
   v.Field("container_inside_m", s.container_inside_m, "m",
           "the container's inside in its frame: [half x, half y, wall height] (its origin on the "
