@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
-#include <vector>
 
 #include "clever/control/rotations.h"
 #include "clever/core/error.h"
@@ -87,16 +86,32 @@ bool PrimaryWithinTolerance(const TaskError& err, const DlsIk::Params& P) {
          err.primary_orientation_rad <= P.orientation_tolerance_rad;
 }
 
+// The IK's vectors and matrices over the joints, of at most MaxN joints (Eigen::Dynamic: any
+// number, on the heap). Solve takes MaxN = kMaxFixedJoints for chains up to that size: no
+// allocation inside a call.
+constexpr int kMaxFixedJoints = 8;
+
+template <int MaxN>
+struct Dims {
+  using VecN = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MaxN, 1>;
+  using MatNN = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MaxN, MaxN>;
+  using Mat6N = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, MaxN>;
+  using Flags = Eigen::Array<bool, Eigen::Dynamic, 1, 0, MaxN, 1>;
+};
+
 // The box for one call: joint limits intersected with the per-call step bound.
+template <int MaxN>
 struct JointBox {
-  Eigen::VectorXd lo, hi;        // the box
-  Eigen::VectorXd q_min, q_max;  // the joint limits (the elbow's bound on its side included)
+  typename Dims<MaxN>::VecN lo, hi;  // the box
+  typename Dims<MaxN>::VecN q_min,
+      q_max;  // the joint limits (the elbow's bound on its side included)
 };
 
 // The elbow's side: the sign of its start, or of q_pref at a start of exactly 0 (+ without one).
 // The side's bound is elbow_min_bend_rad from 0, or the start itself when that is nearer 0 (no
 // jump, never further in).
-void BoundElbow(const DlsIk::Params& P, const Eigen::VectorXd& q_start, JointBox& box) {
+template <int MaxN>
+void BoundElbow(const DlsIk::Params& P, const Eigen::VectorXd& q_start, JointBox<MaxN>& box) {
   const int e = P.elbow_joint;
   if (e < 0) return;
   const double q = std::clamp(q_start[e], box.q_min[e], box.q_max[e]);
@@ -111,9 +126,12 @@ void BoundElbow(const DlsIk::Params& P, const Eigen::VectorXd& q_start, JointBox
   }
 }
 
-JointBox MakeBox(const SerialChain& chain, const DlsIk::Params& P, const Eigen::VectorXd& q_start) {
+template <int MaxN>
+JointBox<MaxN> MakeBox(const SerialChain& chain, const DlsIk::Params& P,
+                       const Eigen::VectorXd& q_start) {
   const int n = chain.num_joints();
-  JointBox box{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n)};
+  using VecN = typename Dims<MaxN>::VecN;
+  JointBox<MaxN> box{VecN(n), VecN(n), VecN(n), VecN(n)};
   for (int i = 0; i < n; ++i) {
     box.q_min[i] = chain.joints()[i].q_min_rad;
     box.q_max[i] = chain.joints()[i].q_max_rad;
@@ -128,13 +146,15 @@ JointBox MakeBox(const SerialChain& chain, const DlsIk::Params& P, const Eigen::
 }
 
 // Null-space goal: posture and joint-limit margin.
-Eigen::VectorXd NullSpaceGoal(const DlsIk::Params& P, bool has_posture, const Eigen::VectorXd& q,
-                              const JointBox& box) {
+template <int MaxN>
+typename Dims<MaxN>::VecN NullSpaceGoal(const DlsIk::Params& P, bool has_posture,
+                                        const typename Dims<MaxN>::VecN& q,
+                                        const JointBox<MaxN>& box) {
+  using VecN = typename Dims<MaxN>::VecN;
   const int n = static_cast<int>(q.size());
   // Built in place, not assigned: GCC 12 reports a false -Wuse-after-free for a resizing
   // assignment here once this is inlined into Solve.
-  Eigen::VectorXd goal = has_posture ? Eigen::VectorXd(P.null_space_gain * (P.q_pref_rad - q))
-                                     : Eigen::VectorXd(Eigen::VectorXd::Zero(n));
+  VecN goal = has_posture ? VecN(P.null_space_gain * (P.q_pref_rad - q)) : VecN(VecN::Zero(n));
   for (int i = 0; i < n; ++i) {
     const double into_lower = P.limit_margin_rad - (q[i] - box.q_min[i]);
     const double into_upper = P.limit_margin_rad - (box.q_max[i] - q[i]);
@@ -144,9 +164,10 @@ Eigen::VectorXd NullSpaceGoal(const DlsIk::Params& P, bool has_posture, const Ei
   return goal;
 }
 
+template <int MaxN>
 struct Step {
-  Eigen::VectorXd dq;       // task + null-space step, scaled to max_iteration_step_rad
-  Eigen::VectorXd dq_null;  // its null-space part
+  typename Dims<MaxN>::VecN dq;       // task + null-space step, scaled to max_iteration_step_rad
+  typename Dims<MaxN>::VecN dq_null;  // its null-space part
   // |Jᵀ e| / (σ_max |e|) of each level (J projected for the second): 0 when its error is
   // orthogonal to every motion left to it. 1 for a level without axes.
   double primary_gradient_cosine = 1.0;
@@ -157,41 +178,51 @@ struct Step {
 // frozen joints zero, already projected into what higher levels leave free) and removes J's row
 // space from `N`. `rank_max` is the rank J has away from singularities. Returns the level's
 // gradient cosine.
-double AddLevel(const DlsIk::Params& P, const Eigen::MatrixXd& J, const Eigen::VectorXd& e,
-                int rank_max, Eigen::VectorXd& dq, Eigen::MatrixXd& N, int* rank = nullptr) {
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeFullV);
-  const Eigen::VectorXd& sigma = svd.singularValues();
+template <int MaxN>
+double AddLevel(const DlsIk::Params& P, const typename Dims<MaxN>::Mat6N& J,
+                const DlsIk::Vector6d& e, int rank_max, typename Dims<MaxN>::VecN& dq,
+                typename Dims<MaxN>::MatNN& N, int* rank = nullptr) {
+  const Eigen::JacobiSVD<typename Dims<MaxN>::Mat6N> svd(J,
+                                                         Eigen::ComputeThinU | Eigen::ComputeFullV);
+  const auto& sigma = svd.singularValues();
   const double sigma_min = rank_max > 0 ? sigma[rank_max - 1] : 0.0;
   double lambda2 = 0.0;
   if (sigma_min < P.singular_value_threshold) {
     const double ratio = sigma_min / P.singular_value_threshold;
     lambda2 = P.damping_max * P.damping_max * (1.0 - ratio * ratio);
   }
-  const Eigen::VectorXd uTe = svd.matrixU().transpose() * e;
+  const DlsIk::Vector6d uTe = svd.matrixU().transpose() * e;
   const double sigma_tol = 1e-9 * std::max(1.0, sigma.size() > 0 ? sigma[0] : 0.0);
   int r = 0;
   for (int k = 0; k < sigma.size(); ++k) {
     if (sigma[k] <= sigma_tol) continue;
-    const Eigen::VectorXd v = svd.matrixV().col(k);
+    const typename Dims<MaxN>::VecN v = svd.matrixV().col(k);
     dq += v * (sigma[k] / (sigma[k] * sigma[k] + lambda2) * uTe[k]);
     N -= v * v.transpose();
     ++r;
   }
   if (rank) *rank = r;
   const double e_norm = e.norm();
-  return (e_norm > 0 && sigma.size() > 0 && sigma[0] > 0)
-             ? (J.transpose() * e).norm() / (sigma[0] * e_norm)
-             : 0.0;
+  if (!(e_norm > 0 && sigma.size() > 0 && sigma[0] > 0)) return 0.0;
+  // |Jᵀ e| summed by hand: GCC 12 reports a false -Wmaybe-uninitialized for Eigen's vectorised
+  // norm of a fixed-capacity vector (the packet past its size).
+  const typename Dims<MaxN>::VecN JTe = J.transpose() * e;
+  double JTe2 = 0.0;
+  for (Eigen::Index k = 0; k < JTe.size(); ++k) JTe2 += JTe[k] * JTe[k];
+  return std::sqrt(JTe2) / (sigma[0] * e_norm);
 }
 
 // One damped least-squares step, primary level first, with the columns of the frozen joints
 // removed. `ew` is the weighted error of all axes.
-Step DampedStep(const DlsIk::Params& P, const Levels& levels, const SerialChain::Jacobian6& Jw,
-                const DlsIk::Vector6d& ew, const Eigen::VectorXd& goal,
-                const std::vector<bool>& frozen) {
+template <int MaxN>
+Step<MaxN> DampedStep(const DlsIk::Params& P, const Levels& levels,
+                      const typename Dims<MaxN>::Mat6N& Jw, const DlsIk::Vector6d& ew,
+                      const typename Dims<MaxN>::VecN& goal,
+                      const typename Dims<MaxN>::Flags& frozen) {
+  using D = Dims<MaxN>;
   const int n = static_cast<int>(frozen.size());
-  Step step;
-  Eigen::MatrixXd Jl = Jw;
+  Step<MaxN> step;
+  typename D::Mat6N Jl = Jw;
   int free_cols = 0;
   for (int i = 0; i < n; ++i) {
     if (frozen[i]) {
@@ -205,25 +236,25 @@ Step DampedStep(const DlsIk::Params& P, const Levels& levels, const SerialChain:
     for (int i = 0; i < 6; ++i) count += (mask[i] > 0 && P.task_weights[i] > 0) ? 1 : 0;
     return count;
   };
-  Eigen::VectorXd dq_task = Eigen::VectorXd::Zero(n);
-  Eigen::MatrixXd N = Eigen::MatrixXd::Identity(n, n);
+  typename D::VecN dq_task = D::VecN::Zero(n);
+  typename D::MatNN N = D::MatNN::Identity(n, n);
   if (levels.has_primary) {
-    const Eigen::MatrixXd J1 = levels.primary.asDiagonal() * Jl;
-    const Eigen::VectorXd e1 = levels.primary.asDiagonal() * ew;
+    const typename D::Mat6N J1 = levels.primary.asDiagonal() * Jl;
+    const DlsIk::Vector6d e1 = levels.primary.asDiagonal() * ew;
     int rank1 = 0;
     step.primary_gradient_cosine =
-        AddLevel(P, J1, e1, std::min(rows(levels.primary), free_cols), dq_task, N, &rank1);
+        AddLevel<MaxN>(P, J1, e1, std::min(rows(levels.primary), free_cols), dq_task, N, &rank1);
     // What the primary leaves free: J_2 N_1, toward the error the primary step leaves.
-    const Eigen::MatrixXd J2 = levels.secondary.asDiagonal() * Jl;
-    const Eigen::VectorXd e2 = levels.secondary.asDiagonal() * ew - J2 * dq_task;
+    const typename D::Mat6N J2 = levels.secondary.asDiagonal() * Jl;
+    const DlsIk::Vector6d e2 = levels.secondary.asDiagonal() * ew - J2 * dq_task;
     step.gradient_cosine =
-        AddLevel(P, Eigen::MatrixXd(J2 * N), e2,
-                 std::min(rows(levels.secondary), free_cols - rank1), dq_task, N);
+        AddLevel<MaxN>(P, typename D::Mat6N(J2 * N), e2,
+                       std::min(rows(levels.secondary), free_cols - rank1), dq_task, N);
   } else {
     step.gradient_cosine =
-        AddLevel(P, Jl, ew, std::min(rows(levels.secondary), free_cols), dq_task, N);
+        AddLevel<MaxN>(P, Jl, ew, std::min(rows(levels.secondary), free_cols), dq_task, N);
   }
-  Eigen::VectorXd g = goal;
+  typename D::VecN g = goal;
   for (int i = 0; i < n; ++i) {
     if (frozen[i]) g[i] = 0.0;
   }
@@ -239,14 +270,17 @@ Step DampedStep(const DlsIk::Params& P, const Levels& levels, const SerialChain:
 
 // The step of one iteration within the box. Sets `step_limited` when a joint is frozen on the
 // per-call step bound.
-Step StepWithinBox(const DlsIk::Params& P, const Levels& levels, const SerialChain::Jacobian6& Jw,
-                   const DlsIk::Vector6d& ew, const Eigen::VectorXd& goal, const Eigen::VectorXd& q,
-                   const JointBox& box, bool& step_limited) {
+template <int MaxN>
+Step<MaxN> StepWithinBox(const DlsIk::Params& P, const Levels& levels,
+                         const typename Dims<MaxN>::Mat6N& Jw, const DlsIk::Vector6d& ew,
+                         const typename Dims<MaxN>::VecN& goal, const typename Dims<MaxN>::VecN& q,
+                         const JointBox<MaxN>& box, bool& step_limited) {
+  using D = Dims<MaxN>;
   const int n = static_cast<int>(q.size());
-  std::vector<bool> frozen(n, false);
-  Step step{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n), 1.0, 1.0};
+  typename D::Flags frozen = D::Flags::Constant(n, false);
+  Step<MaxN> step{D::VecN::Zero(n), D::VecN::Zero(n), 1.0, 1.0};
   for (int pass = 0; pass <= n; ++pass) {
-    step = DampedStep(P, levels, Jw, ew, goal, frozen);
+    step = DampedStep<MaxN>(P, levels, Jw, ew, goal, frozen);
     // Freeze the joints that sit on a bound of the box and push out of it, then solve again.
     bool newly_frozen = false;
     for (int i = 0; i < n; ++i) {
@@ -266,9 +300,10 @@ Step StepWithinBox(const DlsIk::Params& P, const Levels& levels, const SerialCha
   return step;
 }
 
+template <int MaxN>
 struct Trial {
   bool accepted = false;
-  Eigen::VectorXd q;
+  typename Dims<MaxN>::VecN q;
   TaskError err;
 };
 
@@ -295,20 +330,23 @@ DlsIk::Vector6d ClampedError(const DlsIk::Params& P, const Levels& levels,
 // space, but its curvature moves the primary axes by O(|dq|²), which would make the line search
 // halve every step that makes progress on the other axes. A few damped Gauss-Newton steps on the
 // primary axes alone (within the box) remove that before the step is judged.
+template <int MaxN>
 void RestorePrimary(const SerialChain& chain, const Transform& X_base_target,
-                    const DlsIk::Params& P, const Levels& levels, const JointBox& box,
-                    Eigen::VectorXd& q, TaskError& err) {
+                    const DlsIk::Params& P, const Levels& levels, const JointBox<MaxN>& box,
+                    typename Dims<MaxN>::VecN& q, TaskError& err) {
+  using D = Dims<MaxN>;
   const int n = static_cast<int>(q.size());
+  typename D::Mat6N J(6, n);
   for (int pass = 0; pass < 3 && !PrimaryWithinTolerance(err, P); ++pass) {
-    const Eigen::MatrixXd J1 =
-        levels.primary.asDiagonal() * (P.task_weights.asDiagonal() * chain.Jacobian(q));
-    const Eigen::VectorXd e1 = levels.primary.asDiagonal() *
+    chain.Jacobian(q, J);
+    const typename D::Mat6N J1 = levels.primary.asDiagonal() * (P.task_weights.asDiagonal() * J);
+    const DlsIk::Vector6d e1 = levels.primary.asDiagonal() *
                                (P.task_weights.asDiagonal() * ClampedError(P, levels, err.e));
-    Eigen::VectorXd dq = Eigen::VectorXd::Zero(n);
-    Eigen::MatrixXd N = Eigen::MatrixXd::Identity(n, n);
+    typename D::VecN dq = D::VecN::Zero(n);
+    typename D::MatNN N = D::MatNN::Identity(n, n);
     int rows = 0;
     for (int i = 0; i < 6; ++i) rows += levels.primary[i] > 0 ? 1 : 0;
-    AddLevel(P, J1, e1, std::min(rows, n), dq, N);
+    AddLevel<MaxN>(P, J1, e1, std::min(rows, n), dq, N);
     const double largest = dq.cwiseAbs().maxCoeff();
     if (largest > P.max_iteration_step_rad) dq *= P.max_iteration_step_rad / largest;
     q = (q + dq).cwiseMax(box.lo).cwiseMin(box.hi);
@@ -323,21 +361,23 @@ void RestorePrimary(const SerialChain& chain, const Transform& X_base_target,
 // over a call the primary error never grows beyond max(its start, tolerance), and the other error
 // never grows while the primary is met. Without primary axes: a step is taken if it does not
 // increase the weighted error.
-Trial Backtrack(const SerialChain& chain, const Transform& X_base_target, const DlsIk::Params& P,
-                const Levels& levels, const Eigen::VectorXd& q, Eigen::VectorXd dq,
-                const TaskError& err, const JointBox& box) {
+template <int MaxN>
+Trial<MaxN> Backtrack(const SerialChain& chain, const Transform& X_base_target,
+                      const DlsIk::Params& P, const Levels& levels,
+                      const typename Dims<MaxN>::VecN& q, typename Dims<MaxN>::VecN dq,
+                      const TaskError& err, const JointBox<MaxN>& box) {
   const DlsIk::Vector6d& weights = P.task_weights;
   const DlsIk::Vector6d w1 = weights.cwiseProduct(levels.primary);
   const DlsIk::Vector6d w2 = weights.cwiseProduct(levels.secondary);
   const double old_primary = (w1.asDiagonal() * err.e).norm();
   const double old_secondary = (w2.asDiagonal() * err.e).norm();
   const bool primary_was_met = PrimaryWithinTolerance(err, P);
-  Trial trial{false, q, err};
+  Trial<MaxN> trial{false, q, err};
   for (int halving = 0; halving < 12 && !trial.accepted; ++halving, dq *= 0.5) {
     trial.q = (q + dq).cwiseMax(box.lo).cwiseMin(box.hi);
     trial.err = ComputeError(X_base_target, chain.ForwardKinematics(trial.q), weights, levels);
     if (levels.has_primary)
-      RestorePrimary(chain, X_base_target, P, levels, box, trial.q, trial.err);
+      RestorePrimary<MaxN>(chain, X_base_target, P, levels, box, trial.q, trial.err);
     const double primary = (w1.asDiagonal() * trial.err.e).norm();
     const bool primary_holds = primary <= old_primary || PrimaryWithinTolerance(trial.err, P);
     trial.accepted = WithinTolerance(trial.err, P) || (!primary_was_met && primary < old_primary) ||
@@ -355,6 +395,71 @@ bool BeyondReach(const SerialChain& chain, const Transform& X_base_target,
     if (weights[i] > 0) masked_distance2 += d[i] * d[i];
   }
   return std::sqrt(masked_distance2) > chain.ReachBound_m();
+}
+
+// Solve's iterations on a checked input (q_start of the chain's size, finite).
+template <int MaxN>
+DlsIk::Result SolveChecked(const SerialChain& chain, const DlsIk::Params& P,
+                           const Transform& X_base_target, const Eigen::VectorXd& q_start) {
+  using D = Dims<MaxN>;
+  const int n = chain.num_joints();
+  DlsIk::Result result;
+  const DlsIk::Vector6d& weights = P.task_weights;
+  const bool has_posture = P.q_pref_rad.size() == n;
+  const Levels levels = MakeLevels(P);
+
+  const JointBox<MaxN> box = MakeBox<MaxN>(chain, P, q_start);
+  typename D::VecN q = q_start.cwiseMax(box.lo).cwiseMin(box.hi);
+
+  TaskError err = ComputeError(X_base_target, chain.ForwardKinematics(q), weights, levels);
+  bool stalled = false;
+  bool step_limited = false;
+  typename D::Mat6N J(6, n);
+  int it = 0;
+  for (; it < P.max_iterations; ++it) {
+    const bool task_done = WithinTolerance(err, P);
+    if (task_done && !has_posture) break;
+
+    chain.Jacobian(q, J);
+    const typename D::Mat6N Jw = weights.asDiagonal() * J;
+    const DlsIk::Vector6d ew = weights.asDiagonal() * ClampedError(P, levels, err.e);
+    const typename D::VecN goal = NullSpaceGoal<MaxN>(P, has_posture, q, box);
+
+    const Step<MaxN> step = StepWithinBox<MaxN>(P, levels, Jw, ew, goal, q, box, step_limited);
+    if (task_done && step.dq_null.cwiseAbs().maxCoeff() < P.null_space_tolerance_rad) break;
+    const Trial<MaxN> trial =
+        Backtrack<MaxN>(chain, X_base_target, P, levels, q, step.dq, err, box);
+    const double moved = trial.accepted ? (trial.q - q).cwiseAbs().maxCoeff() : 0.0;
+    if (trial.accepted) {
+      q = trial.q;
+      err = trial.err;
+    }
+    // A local minimum of the error: on each level the error is met or orthogonal to every
+    // feasible motion left to it, or nothing moves.
+    const bool primary_stuck =
+        PrimaryWithinTolerance(err, P) || step.primary_gradient_cosine < 1e-6;
+    if (!WithinTolerance(err, P) &&
+        ((primary_stuck && step.gradient_cosine < 1e-6) || moved < 1e-12)) {
+      stalled = true;
+      ++it;
+      break;
+    }
+  }
+
+  result.q = q;
+  result.iterations = it;
+  result.position_error_m = err.position_m;
+  result.orientation_error_rad = err.orientation_rad;
+  result.converged = WithinTolerance(err, P);
+  result.primary_position_error_m = err.primary_position_m;
+  result.primary_orientation_error_rad = err.primary_orientation_rad;
+  result.primary_converged = PrimaryWithinTolerance(err, P);
+  result.step_limited = step_limited && !result.converged;
+  if (!result.converged) {
+    const bool beyond_reach = BeyondReach(chain, X_base_target, weights);
+    result.clamped_to_reach = beyond_reach || (stalled && !result.step_limited);
+  }
+  return result;
 }
 
 }  // namespace
@@ -419,70 +524,16 @@ DlsIk::DlsIk(const SerialChain& chain, const Params& params) : chain_(chain), pa
 
 DlsIk::Result DlsIk::Solve(const Transform& X_base_target, const Eigen::VectorXd& q_start) const {
   const int n = chain_.num_joints();
-  Result result;
-  result.q = q_start;
-  if (q_start.size() != n) {
-    result.status = Status::kSizeMismatch;
+  if (q_start.size() != n || !q_start.allFinite() || !X_base_target.R.allFinite() ||
+      !X_base_target.p.allFinite()) {
+    Result result;
+    result.q = q_start;
+    result.status = q_start.size() != n ? Status::kSizeMismatch : Status::kNonFiniteInput;
     return result;
   }
-  if (!q_start.allFinite() || !X_base_target.R.allFinite() || !X_base_target.p.allFinite()) {
-    result.status = Status::kNonFiniteInput;
-    return result;
-  }
-  const Params& P = params_;
-  const Vector6d& weights = P.task_weights;
-  const bool has_posture = P.q_pref_rad.size() == n;
-  const Levels levels = MakeLevels(P);
-
-  const JointBox box = MakeBox(chain_, P, q_start);
-  Eigen::VectorXd q = q_start.cwiseMax(box.lo).cwiseMin(box.hi);
-
-  TaskError err = ComputeError(X_base_target, chain_.ForwardKinematics(q), weights, levels);
-  bool stalled = false;
-  bool step_limited = false;
-  int it = 0;
-  for (; it < P.max_iterations; ++it) {
-    const bool task_done = WithinTolerance(err, P);
-    if (task_done && !has_posture) break;
-
-    const SerialChain::Jacobian6 Jw = weights.asDiagonal() * chain_.Jacobian(q);
-    const Vector6d ew = weights.asDiagonal() * ClampedError(P, levels, err.e);
-    const Eigen::VectorXd goal = NullSpaceGoal(P, has_posture, q, box);
-
-    const Step step = StepWithinBox(P, levels, Jw, ew, goal, q, box, step_limited);
-    if (task_done && step.dq_null.cwiseAbs().maxCoeff() < P.null_space_tolerance_rad) break;
-    const Trial trial = Backtrack(chain_, X_base_target, P, levels, q, step.dq, err, box);
-    const double moved = trial.accepted ? (trial.q - q).cwiseAbs().maxCoeff() : 0.0;
-    if (trial.accepted) {
-      q = trial.q;
-      err = trial.err;
-    }
-    // A local minimum of the error: on each level the error is met or orthogonal to every
-    // feasible motion left to it, or nothing moves.
-    const bool primary_stuck =
-        PrimaryWithinTolerance(err, P) || step.primary_gradient_cosine < 1e-6;
-    if (!WithinTolerance(err, P) &&
-        ((primary_stuck && step.gradient_cosine < 1e-6) || moved < 1e-12)) {
-      stalled = true;
-      ++it;
-      break;
-    }
-  }
-
-  result.q = q;
-  result.iterations = it;
-  result.position_error_m = err.position_m;
-  result.orientation_error_rad = err.orientation_rad;
-  result.converged = WithinTolerance(err, P);
-  result.primary_position_error_m = err.primary_position_m;
-  result.primary_orientation_error_rad = err.primary_orientation_rad;
-  result.primary_converged = PrimaryWithinTolerance(err, P);
-  result.step_limited = step_limited && !result.converged;
-  if (!result.converged) {
-    const bool beyond_reach = BeyondReach(chain_, X_base_target, weights);
-    result.clamped_to_reach = beyond_reach || (stalled && !result.step_limited);
-  }
-  return result;
+  if (n <= kMaxFixedJoints)
+    return SolveChecked<kMaxFixedJoints>(chain_, params_, X_base_target, q_start);
+  return SolveChecked<Eigen::Dynamic>(chain_, params_, X_base_target, q_start);
 }
 
 Transform WithPlanarPartOf(const Transform& X_goal, const Transform& X_reached) {

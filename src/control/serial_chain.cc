@@ -59,16 +59,16 @@ SerialChain::SerialChain(std::vector<RevoluteJoint> joints, const Transform& X_l
   reach_bound_m_ += X_last_tip_.p.norm();
 }
 
-void SerialChain::CheckSize(const Eigen::VectorXd& q) const {
-  if (q.size() != num_joints()) {
-    throw std::invalid_argument("SerialChain: q has " + std::to_string(q.size()) +
+void SerialChain::CheckSize(Eigen::Index size) const {
+  if (size != num_joints()) {
+    throw std::invalid_argument("SerialChain: q has " + std::to_string(size) +
                                 " entries, the chain has " + std::to_string(num_joints()) +
                                 " joints");
   }
 }
 
-Transform SerialChain::ForwardKinematics(const Eigen::VectorXd& q) const {
-  CheckSize(q);
+Transform SerialChain::ForwardKinematics(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  CheckSize(q.size());
   Transform X;
   for (int i = 0; i < num_joints(); ++i) {
     X = X * joints_[i].X_parent_joint * JointRotation(joints_[i].axis_J, q[i]);
@@ -77,23 +77,30 @@ Transform SerialChain::ForwardKinematics(const Eigen::VectorXd& q) const {
 }
 
 SerialChain::Jacobian6 SerialChain::Jacobian(const Eigen::VectorXd& q) const {
-  CheckSize(q);
+  CheckSize(q.size());
+  Jacobian6 J(6, num_joints());
+  Jacobian(q, J);
+  return J;
+}
+
+void SerialChain::Jacobian(const Eigen::Ref<const Eigen::VectorXd>& q,
+                           Eigen::Ref<Jacobian6> J) const {
+  CheckSize(q.size());
+  CheckSize(J.cols());
   const int n = num_joints();
-  Eigen::Matrix3Xd origins(3, n), axes(3, n);
+  // The joint origins in rows 0-2 until the tip is known, the axes in rows 3-5.
   Transform X;
   for (int i = 0; i < n; ++i) {
     X = X * joints_[i].X_parent_joint;
-    origins.col(i) = X.p;
-    axes.col(i) = X.R * joints_[i].axis_J;
+    J.block<3, 1>(0, i) = X.p;
+    J.block<3, 1>(3, i) = X.R * joints_[i].axis_J;
     X = X * JointRotation(joints_[i].axis_J, q[i]);
   }
   const Eigen::Vector3d p_tip = (X * X_last_tip_).p;
-  Jacobian6 J(6, n);
   for (int i = 0; i < n; ++i) {
-    J.block<3, 1>(0, i) = axes.col(i).cross(p_tip - origins.col(i));
-    J.block<3, 1>(3, i) = axes.col(i);
+    const Eigen::Vector3d o_i = J.block<3, 1>(0, i);
+    J.block<3, 1>(0, i) = J.block<3, 1>(3, i).cross(p_tip - o_i);
   }
-  return J;
 }
 
 double ManipulabilityOf(const SerialChain::Jacobian6& J, const std::array<bool, 6>& task_rows) {
@@ -117,7 +124,7 @@ double SerialChain::Manipulability(const Eigen::VectorXd& q,
 }
 
 Eigen::VectorXd SerialChain::ClampToLimits(const Eigen::VectorXd& q) const {
-  CheckSize(q);
+  CheckSize(q.size());
   Eigen::VectorXd out = q;
   for (int i = 0; i < num_joints(); ++i)
     out[i] = std::clamp(q[i], joints_[i].q_min_rad, joints_[i].q_max_rad);
@@ -125,7 +132,7 @@ Eigen::VectorXd SerialChain::ClampToLimits(const Eigen::VectorXd& q) const {
 }
 
 bool SerialChain::WithinLimits(const Eigen::VectorXd& q) const {
-  CheckSize(q);
+  CheckSize(q.size());
   for (int i = 0; i < num_joints(); ++i) {
     if (!(q[i] >= joints_[i].q_min_rad && q[i] <= joints_[i].q_max_rad)) return false;
   }

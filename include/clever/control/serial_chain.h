@@ -36,11 +36,14 @@ class SerialChain {
   [[nodiscard]] const Transform& X_last_tip() const { return X_last_tip_; }
 
   /// X_base_tip(q). Throws std::invalid_argument when q.size() != num_joints().
-  [[nodiscard]] Transform ForwardKinematics(const Eigen::VectorXd& q) const;
+  [[nodiscard]] Transform ForwardKinematics(const Eigen::Ref<const Eigen::VectorXd>& q) const;
 
   /// Geometric Jacobian of the tip in the base frame: rows 0-2 linear velocity of the tip point,
   /// rows 3-5 angular velocity; column i = (z_i × (p_tip - o_i), z_i). Throws on a size mismatch.
   [[nodiscard]] Jacobian6 Jacobian(const Eigen::VectorXd& q) const;
+  /// The same into `J`, which must have num_joints() columns (no allocation: J may be a
+  /// fixed-capacity matrix). Throws on a size mismatch.
+  void Jacobian(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Jacobian6> J) const;
 
   /// Yoshikawa's measure sqrt(det(J Jᵀ)), computed as the product of the singular values of J
   /// (0 when J has fewer columns than rows).
@@ -64,7 +67,7 @@ class SerialChain {
   }
 
  private:
-  void CheckSize(const Eigen::VectorXd& q) const;
+  void CheckSize(Eigen::Index size) const;
   std::vector<RevoluteJoint> joints_;
   Transform X_last_tip_;
   double reach_bound_m_ = 0.0;
