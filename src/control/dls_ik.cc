@@ -177,13 +177,30 @@ struct Step {
 // Adds to `dq` the damped least-squares solution of `J dq = e` (J: the level's rows, columns of
 // frozen joints zero, already projected into what higher levels leave free) and removes J's row
 // space from `N`. `rank_max` is the rank J has away from singularities. Returns the level's
-// gradient cosine.
+// gradient cosine. The rows of J and e outside `level` (and those of weight 0) are zero and left
+// out of the decomposition: their singular values are 0 and their directions unused, so the
+// solution is that of the whole J, at the cost of a decomposition of the level's rows only (3 of
+// 6 for the arm's two levels).
 template <int MaxN>
-double AddLevel(const DlsIk::Params& P, const typename Dims<MaxN>::Mat6N& J,
-                const DlsIk::Vector6d& e, int rank_max, typename Dims<MaxN>::VecN& dq,
-                typename Dims<MaxN>::MatNN& N, int* rank = nullptr) {
-  const Eigen::JacobiSVD<typename Dims<MaxN>::Mat6N> svd(J,
-                                                         Eigen::ComputeThinU | Eigen::ComputeFullV);
+double AddLevel(const DlsIk::Params& P, const DlsIk::Vector6d& level,
+                const typename Dims<MaxN>::Mat6N& J, const DlsIk::Vector6d& e, int rank_max,
+                typename Dims<MaxN>::VecN& dq, typename Dims<MaxN>::MatNN& N, int* rank = nullptr) {
+  using MatRN = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, MaxN>;
+  using VecR = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+  std::array<int, 6> row_of{};
+  int rows = 0;
+  for (int i = 0; i < 6; ++i) {
+    if (level[i] > 0 && P.task_weights[i] > 0) row_of[static_cast<std::size_t>(rows++)] = i;
+  }
+  if (rank) *rank = 0;
+  if (rows == 0) return 0.0;  // no axes: J is zero, nothing to add
+  MatRN Jr(rows, J.cols());
+  VecR er(rows);
+  for (int k = 0; k < rows; ++k) {
+    Jr.row(k) = J.row(row_of[static_cast<std::size_t>(k)]);
+    er[k] = e[row_of[static_cast<std::size_t>(k)]];
+  }
+  const Eigen::JacobiSVD<MatRN> svd(Jr, Eigen::ComputeThinU | Eigen::ComputeFullV);
   const auto& sigma = svd.singularValues();
   const double sigma_min = rank_max > 0 ? sigma[rank_max - 1] : 0.0;
   double lambda2 = 0.0;
@@ -191,7 +208,7 @@ double AddLevel(const DlsIk::Params& P, const typename Dims<MaxN>::Mat6N& J,
     const double ratio = sigma_min / P.singular_value_threshold;
     lambda2 = P.damping_max * P.damping_max * (1.0 - ratio * ratio);
   }
-  const DlsIk::Vector6d uTe = svd.matrixU().transpose() * e;
+  const VecR uTe = svd.matrixU().transpose() * er;
   const double sigma_tol = 1e-9 * std::max(1.0, sigma.size() > 0 ? sigma[0] : 0.0);
   int r = 0;
   for (int k = 0; k < sigma.size(); ++k) {
@@ -206,7 +223,7 @@ double AddLevel(const DlsIk::Params& P, const typename Dims<MaxN>::Mat6N& J,
   if (!(e_norm > 0 && sigma.size() > 0 && sigma[0] > 0)) return 0.0;
   // |Jᵀ e| summed by hand: GCC 12 reports a false -Wmaybe-uninitialized for Eigen's vectorised
   // norm of a fixed-capacity vector (the packet past its size).
-  const typename Dims<MaxN>::VecN JTe = J.transpose() * e;
+  const typename Dims<MaxN>::VecN JTe = Jr.transpose() * er;
   double JTe2 = 0.0;
   for (Eigen::Index k = 0; k < JTe.size(); ++k) JTe2 += JTe[k] * JTe[k];
   return std::sqrt(JTe2) / (sigma[0] * e_norm);
@@ -242,17 +259,17 @@ Step<MaxN> DampedStep(const DlsIk::Params& P, const Levels& levels,
     const typename D::Mat6N J1 = levels.primary.asDiagonal() * Jl;
     const DlsIk::Vector6d e1 = levels.primary.asDiagonal() * ew;
     int rank1 = 0;
-    step.primary_gradient_cosine =
-        AddLevel<MaxN>(P, J1, e1, std::min(rows(levels.primary), free_cols), dq_task, N, &rank1);
+    step.primary_gradient_cosine = AddLevel<MaxN>(
+        P, levels.primary, J1, e1, std::min(rows(levels.primary), free_cols), dq_task, N, &rank1);
     // What the primary leaves free: J_2 N_1, toward the error the primary step leaves.
     const typename D::Mat6N J2 = levels.secondary.asDiagonal() * Jl;
     const DlsIk::Vector6d e2 = levels.secondary.asDiagonal() * ew - J2 * dq_task;
     step.gradient_cosine =
-        AddLevel<MaxN>(P, typename D::Mat6N(J2 * N), e2,
+        AddLevel<MaxN>(P, levels.secondary, typename D::Mat6N(J2 * N), e2,
                        std::min(rows(levels.secondary), free_cols - rank1), dq_task, N);
   } else {
-    step.gradient_cosine =
-        AddLevel<MaxN>(P, Jl, ew, std::min(rows(levels.secondary), free_cols), dq_task, N);
+    step.gradient_cosine = AddLevel<MaxN>(P, levels.secondary, Jl, ew,
+                                          std::min(rows(levels.secondary), free_cols), dq_task, N);
   }
   typename D::VecN g = goal;
   for (int i = 0; i < n; ++i) {
@@ -346,7 +363,7 @@ void RestorePrimary(const SerialChain& chain, const Transform& X_base_target,
     typename D::MatNN N = D::MatNN::Identity(n, n);
     int rows = 0;
     for (int i = 0; i < 6; ++i) rows += levels.primary[i] > 0 ? 1 : 0;
-    AddLevel<MaxN>(P, J1, e1, std::min(rows, n), dq, N);
+    AddLevel<MaxN>(P, levels.primary, J1, e1, std::min(rows, n), dq, N);
     const double largest = dq.cwiseAbs().maxCoeff();
     if (largest > P.max_iteration_step_rad) dq *= P.max_iteration_step_rad / largest;
     q = (q + dq).cwiseMax(box.lo).cwiseMin(box.hi);
