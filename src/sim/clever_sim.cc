@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "clever/core/error.h"
 
@@ -349,7 +350,13 @@ void CleverSim::BaseTrueVelocity_W(double* speed_mps, double* yaw_rate_radps) co
 Pose2 CleverSim::BaseTruePose_W() const {
   const mjtNum* q = data_->qpos + base_qpos_adr_;
   const double w = q[3], x = q[4], y = q[5], z = q[6];
-  return Pose2{q[0], q[1], std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))};
+  // Compared bit for bit (a signed zero gives a signed heading); the initial all-zero key holds
+  // atan2(0, 1) = 0, its own heading.
+  if (std::memcmp(q + 3, base_yaw_quat_.data(), sizeof(base_yaw_quat_)) != 0) {
+    std::memcpy(base_yaw_quat_.data(), q + 3, sizeof(base_yaw_quat_));
+    base_yaw_rad_ = std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
+  }
+  return Pose2{q[0], q[1], base_yaw_rad_};
 }
 
 ArmVector CleverSim::ArmQ_rad() const {

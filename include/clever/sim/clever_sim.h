@@ -250,6 +250,11 @@ class CleverSim {
   std::vector<char> gripper_subtree_geom_;  ///< per geom: on the gripper or a body below it
   std::vector<char> distal_geom_;           ///< the same, or on the held body
   mutable int distal_contacts_ = -1;  ///< DistalExternalContacts of this instant (-1: not yet)
+  /// BaseTruePose_W's heading for the free joint's quaternion (w, x, y, z) it was computed from:
+  /// the loop asks for the same instant's pose up to three times (operator, metrics, trajectory
+  /// row), one atan2 each. Keyed on the quaternion's bits, so no state change can leave it stale.
+  mutable std::array<mjtNum, 4> base_yaw_quat_{0.0, 0.0, 0.0, 0.0};
+  mutable double base_yaw_rad_ = 0.0;
   // The model's eq_active and eq_data, restored by Reset().
   std::vector<mjtByte> eq_active_initial_;
   std::vector<mjtNum> eq_data_initial_;
