@@ -352,8 +352,11 @@ Pose2 CleverSim::BaseTruePose_W() const {
   const double w = q[3], x = q[4], y = q[5], z = q[6];
   // Compared bit for bit (a signed zero gives a signed heading); the initial all-zero key holds
   // atan2(0, 1) = 0, its own heading.
-  if (std::memcmp(q + 3, base_yaw_quat_.data(), sizeof(base_yaw_quat_)) != 0) {
-    std::memcpy(base_yaw_quat_.data(), q + 3, sizeof(base_yaw_quat_));
+  std::array<std::uint64_t, 4> bits{};
+  static_assert(sizeof(bits) == 4 * sizeof(mjtNum));
+  std::memcpy(bits.data(), q + 3, sizeof(bits));
+  if (bits != base_yaw_quat_bits_) {
+    base_yaw_quat_bits_ = bits;
     base_yaw_rad_ = std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
   }
   return Pose2{q[0], q[1], base_yaw_rad_};

@@ -7,6 +7,7 @@
 /// S the F/T sensor site `ft_site`; TCP the site `tcp`.
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -253,7 +254,7 @@ class CleverSim {
   /// BaseTruePose_W's heading for the free joint's quaternion (w, x, y, z) it was computed from:
   /// the loop asks for the same instant's pose up to three times (operator, metrics, trajectory
   /// row), one atan2 each. Keyed on the quaternion's bits, so no state change can leave it stale.
-  mutable std::array<mjtNum, 4> base_yaw_quat_{0.0, 0.0, 0.0, 0.0};
+  mutable std::array<std::uint64_t, 4> base_yaw_quat_bits_{0, 0, 0, 0};
   mutable double base_yaw_rad_ = 0.0;
   // The model's eq_active and eq_data, restored by Reset().
   std::vector<mjtByte> eq_active_initial_;
