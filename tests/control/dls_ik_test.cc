@@ -66,6 +66,26 @@ TEST(DlsIk, ReachesRandomReachableTargetsOnASevenJointChain) {
   EXPECT_EQ(converged, kTrials);
 }
 
+TEST(DlsIk, AChainLongerThanTheFixedCapacityReachesRandomReachableTargets) {
+  // Up to 8 joints a Solve runs on fixed-capacity matrices; a 10-joint chain takes the same code on
+  // heap matrices. The same targets as on the seven-joint chain (FK of random q, start perturbed).
+  const SerialChain chain = RandomChain(2025, 10);
+  ASSERT_EQ(chain.num_joints(), 10);
+  const DlsIk ik(chain, DlsIk::Params{});
+  Rng rng(32, "ik_targets_long");
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q_true = RandomConfiguration(chain, rng, 0.8);
+    Eigen::VectorXd q0 = q_true;
+    for (int i = 0; i < q0.size(); ++i) q0[i] += rng.Uniform(-0.6, 0.6);
+    q0 = chain.ClampToLimits(q0);
+    const Transform target = chain.ForwardKinematics(q_true);
+    const DlsIk::Result result = SolveOverPeriods(ik, target, q0, 40);
+    EXPECT_TRUE(result.converged) << "trial " << trial << "\n q_true = " << q_true.transpose()
+                                  << "\n q0 = " << q0.transpose();
+    EXPECT_LT((chain.ForwardKinematics(result.q).p - target.p).norm(), 1e-4) << "trial " << trial;
+  }
+}
+
 TEST(DlsIk, AnOutOfReachTargetIsClampedWithBoundedJointSteps) {
   // A target three reach bounds away: every call moves each joint by at most 0.25 rad, the solution
   // settles at the closest reachable pose, and says so.

@@ -67,6 +67,17 @@ TEST(SerialChain, JacobianMatchesFiniteDifferencesOnARandomSevenJointChain) {
   }
 }
 
+TEST(SerialChain, TheJacobianIntoAFixedCapacityMatrixIsTheReturnedOneAndChecksItsSize) {
+  const SerialChain chain = RandomChain(4321);
+  Rng rng(98, "jacobian_into");
+  const Eigen::VectorXd q = RandomConfiguration(chain, rng);
+  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 8> J(6, chain.num_joints());
+  chain.Jacobian(q, J);
+  EXPECT_EQ(SerialChain::Jacobian6(J), chain.Jacobian(q));  // the same computation, to the bit
+  SerialChain::Jacobian6 wrong(6, chain.num_joints() - 1);
+  EXPECT_THROW(chain.Jacobian(q, wrong), std::invalid_argument);
+}
+
 TEST(SerialChain, TheTipNeverLeavesTheReachBound) {
   const SerialChain chain = RandomChain(5);
   Rng rng(6, "reach");
