@@ -10,6 +10,7 @@
 #include "clever/core/error.h"
 #include "clever/core/rng.h"
 #include "clever/perception/synthetic_shapes.h"
+#include "cup_scene.h"
 
 namespace clever::perception {
 namespace {
@@ -39,14 +40,9 @@ TEST(AboveModel, TheSameCupHasNoPointAboveItsModel) {
 }
 
 TEST(AboveModel, ACupOneAndAHalfTimesLargerRisesAboveTheModelLyingOnItsWall) {
-  CupShape large;
-  large.radius_m *= 1.5;
-  large.height_m *= 1.5;
-  large.handle_radius_m *= 1.5;
-  large.handle_thickness_m *= 1.5;
   // The large cup's wall through the small cup's on the side facing the scanner (-y), as ICP
   // leaves the model of the small cup on it.
-  const PointCloud scene = ViewOfCup(large, {0, 0.02, 0}, 3);
+  const PointCloud scene = ViewOfCup(testing::ScaledCup(1.5), {0, 0.02, 0}, 3);
   const AboveModelScore s = ScoreAboveModel(ModelOfCup(1), Transform{}, scene, {});
   EXPECT_GT(s.over, 100u);
   // The upper third of the large cup's wall (0.10 to 0.15 m) stands over the model.

@@ -25,6 +25,16 @@ struct CupScene {
   PointCloud model_O;            // with normals
 };
 
+// The cup scaled by `k` in every dimension (1.5: the larger cup recognition must reject).
+inline CupShape ScaledCup(double k) {
+  CupShape cup;
+  cup.radius_m *= k;
+  cup.height_m *= k;
+  cup.handle_radius_m *= k;
+  cup.handle_thickness_m *= k;
+  return cup;
+}
+
 inline std::vector<Pose2> ThreeCupsOnTable() {
   return {{-0.25, 0.05, -1.0}, {0.0, 0.0, -1.2}, {0.25, -0.05, -1.6}};
 }

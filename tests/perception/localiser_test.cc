@@ -92,13 +92,8 @@ TEST_F(LocaliserOnThreeCups, NothingNearTheGuessIsNotRecognised) {
 }
 
 TEST(LocaliserAboveModel, ACupOneAndAHalfTimesLargerThatTheErrorsLetThroughIsNotRecognised) {
-  CupShape large;
-  large.radius_m *= 1.5;
-  large.height_m *= 1.5;
-  large.handle_radius_m *= 1.5;
-  large.handle_thickness_m *= 1.5;
   const testing::CupScene small = MakeCupScene(7);
-  const testing::CupScene big = MakeCupScene(7, large);
+  const testing::CupScene big = MakeCupScene(7, testing::ScaledCup(1.5));
   LocaliserParams p = SearchingParams();
   p.icp.keep_height = true;
   p.recognition.max_mse_m2 = 1e-3;  // errors alone let anything cup-like through
