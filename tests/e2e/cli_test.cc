@@ -25,8 +25,8 @@ const std::string kDemo = kSource + "/scenarios/demo_push.yaml";
 class Cli : public ::clever::test::TempDirTest {
  protected:
   Cli() : TempDirTest("clever_e2e_") {}
-  std::string WriteScenario(const std::string& body) const {
-    const std::string path = Out("s.yaml");
+  [[nodiscard]] std::string WriteScenario(const std::string& body) const {
+    std::string path = Out("s.yaml");
     std::ofstream(path) << body;
     return path;
   }
@@ -82,6 +82,21 @@ TEST_F(Cli, AFailedExpectationExitsOneAndSaysWhich) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_THAT(r.output, HasSubstr("base_forward_displacement_m gt 100"));
   EXPECT_THAT(r.output, HasSubstr("FAILED"));
+}
+
+// A path component longer than the file system allows (255 bytes on ext4) made std::filesystem
+// throw out of `sweep collect` and `render` (exit 1, the library's text): such a path is bad input.
+TEST_F(Cli, APathTheFileSystemCannotUseOnTheCommandLineExitsTwoNamingIt) {
+  const std::string too_long = Out(std::string(300, 'a'));
+  std::string run_args = "run " + kDemo;
+  run_args += " --set duration_s=1 --out ";
+  run_args += too_long;
+  run_args += "/r";
+  for (const std::string& args : {"sweep collect " + too_long, run_args}) {
+    const auto r = RunClever(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_THAT(r.output, HasSubstr(std::string(300, 'a'))) << args;
+  }
 }
 
 TEST_F(Cli, AnUnknownMetricIsBadInputBeforeTheRun) {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <system_error>
 
 #include "clever/build_info.h"
 #include "clever/core/error.h"
@@ -352,6 +353,16 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the system cannot use at all (given on the command line, or made from one: a run
+    // directory's files) is bad input; any other file-system failure is a failed run.
+    const std::error_code c = e.code();
+    const bool bad_path = c == std::errc::filename_too_long ||
+                          c == std::errc::too_many_symbolic_link_levels ||
+                          c == std::errc::not_a_directory || c == std::errc::invalid_argument;
+    std::cerr << "error: " << e.path1().string() << ": "
+              << (bad_path ? "the path cannot be used: " : "") << c.message() << "\n";
+    return bad_path ? kExitBadInput : kExitFailed;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitFailed;

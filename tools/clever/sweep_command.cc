@@ -245,6 +245,8 @@ int RunSweepCommand(const SweepOptions& o) {
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const std::filesystem::filesystem_error&) {
+    throw;  // main tells a path the system cannot use (bad input) from a failure
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitFailed;
