@@ -37,6 +37,13 @@ DlsIk::Result SolveOverPeriods(const DlsIk& ik, const Transform& target, Eigen::
   return result;
 }
 
+// The warm start of tracking: q perturbed by up to ±0.6 rad per joint, within the limits.
+Eigen::VectorXd PerturbedStart(const SerialChain& chain, const Eigen::VectorXd& q, Rng& rng) {
+  Eigen::VectorXd q0 = q;
+  for (int i = 0; i < q0.size(); ++i) q0[i] += rng.Uniform(-0.6, 0.6);
+  return chain.ClampToLimits(q0);
+}
+
 TEST(DlsIk, ReachesRandomReachableTargetsOnASevenJointChain) {
   // Targets from FK of random q; the start is that q perturbed by up to ±0.6 rad per joint (the
   // warm start of tracking). Tolerance asked: 1e-4 m / 1e-3 rad (the solver stops at 1e-5 m / 1e-4
@@ -48,9 +55,7 @@ TEST(DlsIk, ReachesRandomReachableTargetsOnASevenJointChain) {
   const int kTrials = 100;
   for (int trial = 0; trial < kTrials; ++trial) {
     const Eigen::VectorXd q_true = RandomConfiguration(chain, rng, 0.8);
-    Eigen::VectorXd q0 = q_true;
-    for (int i = 0; i < q0.size(); ++i) q0[i] += rng.Uniform(-0.6, 0.6);
-    q0 = chain.ClampToLimits(q0);
+    const Eigen::VectorXd q0 = PerturbedStart(chain, q_true, rng);
     const Transform target = chain.ForwardKinematics(q_true);
     const DlsIk::Result result = SolveOverPeriods(ik, target, q0, 40);
     EXPECT_TRUE(result.converged) << "trial " << trial << "\n q_true = " << q_true.transpose()
@@ -75,9 +80,7 @@ TEST(DlsIk, AChainLongerThanTheFixedCapacityReachesRandomReachableTargets) {
   Rng rng(32, "ik_targets_long");
   for (int trial = 0; trial < 20; ++trial) {
     const Eigen::VectorXd q_true = RandomConfiguration(chain, rng, 0.8);
-    Eigen::VectorXd q0 = q_true;
-    for (int i = 0; i < q0.size(); ++i) q0[i] += rng.Uniform(-0.6, 0.6);
-    q0 = chain.ClampToLimits(q0);
+    const Eigen::VectorXd q0 = PerturbedStart(chain, q_true, rng);
     const Transform target = chain.ForwardKinematics(q_true);
     const DlsIk::Result result = SolveOverPeriods(ik, target, q0, 40);
     EXPECT_TRUE(result.converged) << "trial " << trial << "\n q_true = " << q_true.transpose()
