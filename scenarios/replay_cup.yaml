@@ -31,6 +31,11 @@ replay:
   # from the first joint's axis at the table top's height, the first joint 0.12 m ahead of P) meets
   # the table's near edge (x 0.40 m) with 2 cm to spare at 0.182 m (docs/teaching.md).
   max_drive_m: 0.18
+  # When that bound keeps the cup farther than taught, the platform first turns in place toward where the
+  # motion fits the arm best, at most 15 degrees either way: turned 15 degrees and driven in to the bound,
+  # the chassis' front corner passes the table's near leg (x 0.40-0.45 m, |y| 0.45-0.50 m) 5.8 cm clear
+  # (20 degrees: 0.9 cm); the turn itself, where the platform stood, 8 cm (docs/teaching.md).
+  max_turn_deg: 15
   # Recognition thresholds of this station (docs/teaching.md), kept from the half-shell model: above the
   # same cup's largest errors over the 50 development scans with the model that has the cup's top
   # (point-to-point 3.4e-5, surface 6.1e-6 m^2), far below the workpiece's smallest (8.1e-4, 7.2e-4).

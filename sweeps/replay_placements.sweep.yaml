@@ -26,4 +26,5 @@ parameters:
 metrics: [replay_done, replay_failure, replay_recognised, replay_icp_mse_m2, replay_icp_surface_mse_m2,
           replay_icp_inlier_fraction, localisation_position_error_m, localisation_angle_error_deg,
           object_in_container, object_upright, object_dropped, object_holds, replay_waited_s, replay_done_s, replay_drive_m,
-          replay_free_space_fraction, replay_above_model_fraction, replay_grasp_turn_deg, object_tilt_deg]
+          replay_free_space_fraction, replay_above_model_fraction, replay_grasp_turn_deg, object_tilt_deg,
+          replay_turn_deg, replay_placement_mismatch_m]

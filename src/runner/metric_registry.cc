@@ -420,6 +420,12 @@ const Entry kAfter[] = {
     {"replay_drive_m", "m",
      "the platform's drive along its heading for the object's part of the motion (0: none)",
      P::kReplay},
+    {"replay_turn_deg", "deg",
+     "the platform's turn in place before that drive (0: none; positive to the left)", P::kReplay},
+    {"replay_placement_mismatch_m", "m",
+     "how far the object's part of the motion, as placed, is from the taught path relative to "
+     "the arm's first joint (turned about its axis; -1: not computed)",
+     P::kReplay},
     {"replay_max_tracking_error_m", "m",
      "largest IK residual of a period the motion's clock waited in", P::kReplay},
     {"replay_recognised", "0/1", "1 when ICP recognised the model in the scan", P::kReplay},

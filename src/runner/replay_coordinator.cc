@@ -38,6 +38,8 @@ skills::ReplayParams ParamsOf(const scenario::Scenario& s, const skills::TaughtM
   p.platform_speed_mps = r.platform_speed_mps;
   p.min_drive_m = r.min_drive_m;
   p.max_drive_m = r.max_drive_m;
+  p.max_turn_deg = r.max_turn_deg;
+  p.platform_turn_speed_radps = r.turn_speed_radps;
   for (const std::string& f : motion.frames()) {
     if (f != skills::kWorldFrame) p.object_frame = f;
   }
@@ -180,7 +182,7 @@ SkillStatus ReplayCoordinator::EndPeriod(const ControlInput& in, bool has_arm, S
   out.mode = kMode;
   if (ro.gripper_command_m >= 0.0) out.gripper_command_m = ro.gripper_command_m;
   out.v_lin_mps = ro.v_lin_mps;
-  out.v_rot_radps = 0.0;
+  out.v_rot_radps = ro.v_rot_radps;
   return SkillStatus::Ok();
 }
 
@@ -216,6 +218,8 @@ void ReplayCoordinator::AddMetrics(std::map<std::string, double>& m) {
   m["replay_max_tracking_error_m"] = replay_.max_tracking_error_m();
   m["replay_waited_s"] = replay_.waited_s();
   m["replay_drive_m"] = replay_.object_drive_m();
+  m["replay_turn_deg"] = replay_.object_turn_rad() / kDeg;
+  m["replay_placement_mismatch_m"] = replay_.placement_mismatch_m();
   m["replay_done_s"] = replay_.done_s();
   const auto& loc = replay_.localisation();
   m["replay_recognised"] = loc && loc->recognised() ? 1.0 : 0.0;

@@ -71,6 +71,13 @@ void ReplayParams::Validate() const {
   require(std::isfinite(min_drive_m) && std::isfinite(max_drive_m) && min_drive_m <= 0.0 &&
               max_drive_m >= 0.0,
           "min_drive_m, max_drive_m", "min <= 0 <= max");
+  require(std::isfinite(max_turn_deg) && max_turn_deg >= 0.0 && max_turn_deg < 90.0, "max_turn_deg",
+          ">= 0 and < 90");
+  require(std::isfinite(turn_step_deg) && turn_step_deg > 0.0, "turn_step_deg", "> 0");
+  require(std::isfinite(platform_turn_speed_radps) && platform_turn_speed_radps > 0.0,
+          "platform_turn_speed_radps", "> 0");
+  require(std::isfinite(platform_turn_tolerance_rad) && platform_turn_tolerance_rad > 0.0,
+          "platform_turn_tolerance_rad", "> 0");
   require(std::isfinite(finger_clearance_m) && finger_clearance_m >= 0.0, "finger_clearance_m",
           ">= 0");
   require(std::isfinite(finger_offset_m) && finger_offset_m >= 0.0, "finger_offset_m", ">= 0");
@@ -109,14 +116,43 @@ Replay::Replay(const ReplayParams& params, TaughtMotion motion, control::SerialC
   }
 }
 
-double Replay::DriveFor(double t_s) const {
+Replay::PlatformMove Replay::MoveFor(double t_s) const {
   const auto& w = motion_.waypoints();
   std::string frame = w.front().frame;
   for (const auto& x : w) {
     if (x.t_s > t_s + 1e-9) break;
     frame = x.frame;
   }
-  return frame == kWorldFrame ? 0.0 : object_drive_m_;
+  return frame == kWorldFrame ? PlatformMove{} : object_move_;
+}
+
+Pose2 Replay::MovedPose(const Pose2& p_W, const PlatformMove& move) {
+  Pose2 p = p_W;
+  p.phi_rad = p_W.phi_rad + move.turn_rad;
+  p.x_m += move.drive_m * std::cos(p.phi_rad);
+  p.y_m += move.drive_m * std::sin(p.phi_rad);
+  return p;
+}
+
+double Replay::PlacementMismatch(const std::vector<Eigen::Vector3d>& taught_J,
+                                 const std::vector<Eigen::Vector3d>& now_J) {
+  if (taught_J.size() != now_J.size()) {
+    throw InputError("replay: PlacementMismatch needs as many points now as taught");
+  }
+  // The turn about z that fits best (least squares over the horizontal parts), then the worst
+  // point's distance.
+  double cross = 0.0;
+  double dot = 0.0;
+  for (std::size_t i = 0; i < taught_J.size(); ++i) {
+    cross += taught_J[i].x() * now_J[i].y() - taught_J[i].y() * now_J[i].x();
+    dot += taught_J[i].x() * now_J[i].x() + taught_J[i].y() * now_J[i].y();
+  }
+  const Eigen::Matrix3d turn =
+      Eigen::AngleAxisd(std::atan2(cross, dot), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  double worst = 0.0;
+  for (std::size_t i = 0; i < taught_J.size(); ++i)
+    worst = std::max(worst, (now_J[i] - turn * taught_J[i]).norm());
+  return worst;
 }
 
 double Replay::GraspYaw(double yaw_found_rad, double yaw_arm_rad, double max_feature_turn_rad) {
@@ -215,48 +251,38 @@ void Replay::OnScan(const perception::PointCloud& cloud_P, const Eigen::Vector3d
   X_WO_ = localisation_->X_SO();
   p_start_W_ = p_W;
   p_start_known_ = true;
-  if (params_.move_platform) {
-    // The object at the distance from the first joint (in x, y of P) it was taught at: the drive
-    // along the heading that puts it there with its sideways offset as it is now.
-    const Eigen::Vector3d j1_P = chain_.FirstJointOrigin();
-    const Transform X_WP_taught = PlatformPose(*motion_.taught_platform_pose());
-    const Eigen::Vector3d p_PO_taught =
-        X_WP_taught.inverse() * motion_.taught_frame_poses().at(params_.object_frame).p;
-    const Eigen::Vector3d p_PO_now = X_WP.inverse() * X_WO_.p;
-    const double r_taught = (p_PO_taught - j1_P).head<2>().norm();
-    const double y_rel = p_PO_now.y() - j1_P.y();
-    if (std::abs(y_rel) < r_taught) {
-      const double x_rel = std::sqrt(r_taught * r_taught - y_rel * y_rel);
-      const double d = p_PO_now.x() - j1_P.x() - x_rel;
-      object_drive_m_ = std::clamp(d, params_.min_drive_m, params_.max_drive_m);
-      if (std::abs(object_drive_m_) < 0.01) object_drive_m_ = 0.0;  // within the arm's reach
-    }
-  }
+  leg_turn_rad_ = 0.0;
+  object_move_ = PlatformMove{};
+  placement_mismatch_m_ = -1.0;
   X_WO_motion_ = X_WO_;
   grasp_turn_rad_ = 0.0;
-  if (params_.grasp_about_axis) {
-    // The heading at which the object meets the arm as taught: its taught heading relative to
-    // the platform, turned by how much farther round the arm's first joint it stands now (after
-    // the drive, which keeps the heading); the arm turns at its first joint, the rest as taught.
-    const Eigen::Vector3d j1_P = chain_.FirstJointOrigin();
-    const Pose2 p_taught = *motion_.taught_platform_pose();
-    const Transform X_WP_taught = PlatformPose(p_taught);
-    const Transform& X_WO_taught = motion_.taught_frame_poses().at(params_.object_frame);
-    const Eigen::Vector3d p_PO_taught = X_WP_taught.inverse() * X_WO_taught.p;
-    Eigen::Vector3d p_PO_there = X_WP.inverse() * X_WO_.p;
-    p_PO_there.x() -= object_drive_m_;
-    const double bearing_taught =
-        std::atan2(p_PO_taught.y() - j1_P.y(), p_PO_taught.x() - j1_P.x());
-    const double bearing_there = std::atan2(p_PO_there.y() - j1_P.y(), p_PO_there.x() - j1_P.x());
-    const double yaw_arm =
-        p_W.phi_rad + (YawOf(X_WO_taught.R) - p_taught.phi_rad) + (bearing_there - bearing_taught);
-    const double yaw_found = YawOf(X_WO_.R);
-    // About the object's axis: the tool's place in the object's frame when the jaws closed, and
-    // the jaws' opening just before.
-    Eigen::Vector3d axis_O = Eigen::Vector3d::Zero();
-    Transform X_OT_grasp;
+  if (!params_.move_platform && !params_.grasp_about_axis) {
+    phase_ = ReplayPhase::kToStart;
+    return;
+  }
+  const Eigen::Vector3d j1_P = chain_.FirstJointOrigin();
+  const Pose2 p_taught = *motion_.taught_platform_pose();
+  const Transform X_WP_taught = PlatformPose(p_taught);
+  const Transform& X_WO_taught = motion_.taught_frame_poses().at(params_.object_frame);
+  const Eigen::Vector3d p_PO_taught = X_WP_taught.inverse() * X_WO_taught.p;
+  const Eigen::Vector3d p_PO_now = X_WP.inverse() * X_WO_.p;
+  // The object in the platform's frame after `move` (turned at P, then driven along x).
+  auto object_after = [&](const PlatformMove& move) {
+    Eigen::Vector3d p = p_PO_now;
+    if (move.turn_rad != 0.0) {
+      p = Eigen::AngleAxisd(-move.turn_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() * p;
+    }
+    p.x() -= move.drive_m;
+    return p;
+  };
+
+  // The grasp: the tool's place in the object's frame when the jaws closed (the object's axis
+  // for grasp_about_axis), and the jaws' opening just before.
+  Eigen::Vector3d axis_O = Eigen::Vector3d::Zero();
+  Transform X_OT_grasp;
+  double open_m = 0.0;
+  {
     double opening = -1.0;
-    double open_m = 0.0;
     for (const TaughtWaypoint& w : motion_.waypoints()) {
       if (w.frame == params_.object_frame && opening >= 0.0 && w.gripper_opening_m < opening) {
         axis_O = w.X_FT.p;
@@ -266,7 +292,101 @@ void Replay::OnScan(const perception::PointCloud& cloud_P, const Eigen::Vector3d
       }
       opening = w.gripper_opening_m;
     }
-    const Eigen::Vector3d axis_W = X_WO_ * Eigen::Vector3d(axis_O.x(), axis_O.y(), 0.0);
+  }
+  const Eigen::Vector3d axis_W = X_WO_ * Eigen::Vector3d(axis_O.x(), axis_O.y(), 0.0);
+  const double yaw_found = YawOf(X_WO_.R);
+  const double feature_bound = params_.max_feature_turn_deg * kPi / 180.0;
+  // The heading at which the object meets the arm as taught, the platform moved by `move`: its
+  // taught heading relative to the platform, turned by how much farther round the arm's first
+  // joint it stands then; the arm turns at its first joint, the rest as taught.
+  auto yaw_arm_after = [&](const PlatformMove& move) {
+    const Eigen::Vector3d p_PO_there = object_after(move);
+    const double bearing_taught =
+        std::atan2(p_PO_taught.y() - j1_P.y(), p_PO_taught.x() - j1_P.x());
+    const double bearing_there = std::atan2(p_PO_there.y() - j1_P.y(), p_PO_there.x() - j1_P.x());
+    return p_W.phi_rad + move.turn_rad + (YawOf(X_WO_taught.R) - p_taught.phi_rad) +
+           (bearing_there - bearing_taught);
+  };
+
+  // The object's part of the motion: its tool points relative to the first joint when taught, and
+  // where they go with the platform moved by `m` and the part placed at X_WO_m.
+  std::vector<Eigen::Vector3d> taught_J;
+  std::vector<Eigen::Vector3d> points_O;
+  for (const TaughtWaypoint& w : motion_.waypoints()) {
+    if (w.frame != params_.object_frame) continue;
+    points_O.push_back(w.X_FT.p);
+    taught_J.push_back(X_WP_taught.inverse() * (X_WO_taught * w.X_FT.p) - j1_P);
+  }
+  auto mismatch = [&](const PlatformMove& m, const Transform& X_WO_m) {
+    const Transform X_PW_m = PlatformPose(MovedPose(p_W, m)).inverse();
+    std::vector<Eigen::Vector3d> now_J;
+    now_J.reserve(points_O.size());
+    for (const Eigen::Vector3d& p : points_O) now_J.push_back(X_PW_m * (X_WO_m * p) - j1_P);
+    return PlacementMismatch(taught_J, now_J);
+  };
+
+  if (params_.move_platform) {
+    // The object at the distance from the first joint (in x, y of P) it was taught at: the drive
+    // along the heading that puts it there with its sideways offset as it is then. The bounds
+    // are on the first joint's advance along the start's heading.
+    const double r_taught = (p_PO_taught - j1_P).head<2>().norm();
+    auto move_for_turn = [&](double turn_rad, bool* short_of_it) {
+      PlatformMove m;
+      m.turn_rad = turn_rad;
+      const Eigen::Vector3d p = object_after(m);
+      const double y_rel = p.y() - j1_P.y();
+      if (std::abs(y_rel) >= r_taught) {
+        if (short_of_it != nullptr) *short_of_it = true;
+        return m;
+      }
+      const double x_rel = std::sqrt(r_taught * r_taught - y_rel * y_rel);
+      const double d = p.x() - j1_P.x() - x_rel;
+      double lo = params_.min_drive_m;
+      double hi = params_.max_drive_m;
+      if (turn_rad != 0.0) {
+        // advance(d) = cos(turn) (j1.x + d) - sin(turn) j1.y - j1.x
+        const double c = std::cos(turn_rad);
+        const double sn = std::sin(turn_rad);
+        lo = (j1_P.x() + params_.min_drive_m + sn * j1_P.y()) / c - j1_P.x();
+        hi = (j1_P.x() + params_.max_drive_m + sn * j1_P.y()) / c - j1_P.x();
+      }
+      m.drive_m = std::clamp(d, lo, hi);
+      if (short_of_it != nullptr) *short_of_it = d < lo || d > hi;
+      if (std::abs(m.drive_m) < 0.01) m.drive_m = 0.0;  // within the arm's reach
+      return m;
+    };
+    bool short_straight = false;
+    object_move_ = move_for_turn(0.0, &short_straight);
+    if (short_straight && params_.max_turn_deg > 0.0) {
+      // The turns tried from the smallest out, each way: the first of the least mismatch wins
+      // (the grasp turned as below, without the clearance check).
+      auto mismatch_for = [&](const PlatformMove& m) {
+        Transform X_WO_m = X_WO_;
+        if (params_.grasp_about_axis) {
+          const double yaw = GraspYaw(yaw_found, yaw_arm_after(m), feature_bound);
+          X_WO_m = TurnedAbout(X_WO_, axis_W, WrapAngle(yaw - yaw_found));
+        }
+        return mismatch(m, X_WO_m);
+      };
+      const double step = params_.turn_step_deg * kPi / 180.0;
+      const int steps =
+          static_cast<int>(std::floor(params_.max_turn_deg / params_.turn_step_deg + 1e-9));
+      double best = mismatch_for(object_move_);
+      for (int k = 1; k <= steps; ++k) {
+        for (const double sign : {1.0, -1.0}) {
+          const PlatformMove m = move_for_turn(sign * k * step, nullptr);
+          const double e = mismatch_for(m);
+          if (e < best) {
+            best = e;
+            object_move_ = m;
+          }
+        }
+      }
+    }
+  }
+
+  if (params_.grasp_about_axis) {
+    const double yaw_arm = yaw_arm_after(object_move_);
     std::vector<Eigen::Vector3d> obstacles_W;
     if (params_.finger_clearance_m > 0.0) {
       // The object's body: within its model's median distance from the axis (its wall), and 1 cm.
@@ -301,18 +421,58 @@ void Replay::OnScan(const perception::PointCloud& cloud_P, const Eigen::Vector3d
       }
       return n;
     };
-    const double bound = params_.max_feature_turn_deg * kPi / 180.0;
-    double yaw = GraspYaw(yaw_found, yaw_arm, bound);
+    double yaw = GraspYaw(yaw_found, yaw_arm, feature_bound);
     grasp_obstacle_points_ = 0;
     if (params_.finger_clearance_m > 0.0) {
       grasp_obstacle_points_ = obstacle_points(yaw);
-      yaw = ClearGraspYaw(yaw_found, yaw_arm, bound, params_.grasp_yaw_step_deg * kPi / 180.0,
-                          [&](double y) { return obstacle_points(y) == 0; });
+      yaw =
+          ClearGraspYaw(yaw_found, yaw_arm, feature_bound, params_.grasp_yaw_step_deg * kPi / 180.0,
+                        [&](double y) { return obstacle_points(y) == 0; });
     }
     grasp_turn_rad_ = WrapAngle(yaw - yaw_found);
     X_WO_motion_ = TurnedAbout(X_WO_, axis_W, grasp_turn_rad_);
   }
+  placement_mismatch_m_ = mismatch(object_move_, X_WO_motion_);
   phase_ = ReplayPhase::kToStart;
+}
+
+double Replay::AlongLeg(const Pose2& p_W) const {
+  const double heading = p_start_W_.phi_rad + leg_turn_rad_;
+  return (p_W.x_m - p_start_W_.x_m) * std::cos(heading) +
+         (p_W.y_m - p_start_W_.y_m) * std::sin(heading);
+}
+
+Replay::PlatformCommand Replay::DriveTowards(const Pose2& p_W, const PlatformMove& target) {
+  PlatformCommand c;
+  auto speed = [&](double to_go_m) {
+    return std::clamp(params_.platform_gain_per_s * to_go_m, -params_.platform_speed_mps,
+                      params_.platform_speed_mps);
+  };
+  auto turn_rate = [&](double to_go_rad) {
+    return std::clamp(params_.platform_gain_per_s * to_go_rad, -params_.platform_turn_speed_radps,
+                      params_.platform_turn_speed_radps);
+  };
+  if (target.turn_rad != leg_turn_rad_) {
+    // Another heading: back to where the platform stood along this one, then turn in place.
+    const double along = AlongLeg(p_W);
+    if (std::abs(along) > params_.platform_tolerance_m) {
+      c.v_lin_mps = speed(-along);
+      return c;
+    }
+    const double heading_error = WrapAngle(p_start_W_.phi_rad + target.turn_rad - p_W.phi_rad);
+    if (std::abs(heading_error) > params_.platform_turn_tolerance_rad) {
+      c.v_rot_radps = turn_rate(heading_error);
+      return c;
+    }
+    leg_turn_rad_ = target.turn_rad;
+  }
+  const double to_go = target.drive_m - AlongLeg(p_W);
+  if (std::abs(to_go) <= params_.platform_tolerance_m) {
+    c.there = true;
+    return c;
+  }
+  c.v_lin_mps = speed(to_go);
+  return c;
 }
 
 Replay::Output Replay::Step(const Input& in) {
@@ -334,19 +494,26 @@ Replay::Output Replay::Step(const Input& in) {
     case ReplayPhase::kScanning:
       break;  // OnScan moves on
     case ReplayPhase::kDriving: {
-      const double heading = p_start_W_.phi_rad;
-      const double along = (in.p_W.x_m - p_start_W_.x_m) * std::cos(heading) +
-                           (in.p_W.y_m - p_start_W_.y_m) * std::sin(heading);
-      const double to_go = DriveFor(follow_t_s_ + params_.control_period_s) - along;
-      if (std::abs(to_go) <= params_.platform_tolerance_m) {
+      const PlatformCommand c =
+          DriveTowards(in.p_W, MoveFor(follow_t_s_ + params_.control_period_s));
+      if (c.there) {
         phase_ = ReplayPhase::kFollowing;
         break;
       }
-      out.v_lin_mps = std::clamp(params_.platform_gain_per_s * to_go, -params_.platform_speed_mps,
-                                 params_.platform_speed_mps);
+      out.v_lin_mps = c.v_lin_mps;
+      out.v_rot_radps = c.v_rot_radps;
       break;
     }
     case ReplayPhase::kToStart: {
+      if (params_.move_platform && p_start_known_) {
+        // A motion that begins in the object's frame: the platform goes there first.
+        const PlatformCommand c = DriveTowards(in.p_W, MoveFor(0.0));
+        if (!c.there) {
+          out.v_lin_mps = c.v_lin_mps;
+          out.v_rot_radps = c.v_rot_radps;
+          break;
+        }
+      }
       const FramePoses frames{{params_.object_frame, X_WO_motion_}};
       const WorldWaypoint first = motion_.At(0.0, frames);
       const double max_step = params_.joint_speed_radps * params_.control_period_s;
@@ -375,10 +542,9 @@ Replay::Output Replay::Step(const Input& in) {
       const FramePoses frames{{params_.object_frame, X_WO_motion_}};
       const double t_next = std::min(follow_t_s_ + params_.control_period_s, motion_.duration_s());
       if (params_.move_platform && p_start_known_) {
-        const double heading = p_start_W_.phi_rad;
-        const double along = (in.p_W.x_m - p_start_W_.x_m) * std::cos(heading) +
-                             (in.p_W.y_m - p_start_W_.y_m) * std::sin(heading);
-        if (std::abs(DriveFor(t_next) - along) > 2.0 * params_.platform_tolerance_m) {
+        const PlatformMove next = MoveFor(t_next);
+        if (next.turn_rad != leg_turn_rad_ ||
+            std::abs(next.drive_m - AlongLeg(in.p_W)) > 2.0 * params_.platform_tolerance_m) {
           phase_ = ReplayPhase::kDriving;  // the arm held, the clock waiting
           break;
         }

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <vector>
 
 #include "../perception/cup_scene.h"
 #include "clever/core/error.h"
@@ -92,6 +95,40 @@ class ReplaySkill : public ::testing::Test {
     return jaws;
   }
 
+  // The motion of Motion() with the poses it was taught at (the platform at kPlatform_W).
+  static TaughtMotion MotionWithTaughtPoses() {
+    TaughtMotion m = Motion();
+    m.SetTaughtPlatformPose(kPlatform_W);
+    m.SetTaughtFramePose("cup", scene_->table.X_WO[1]);
+    return m;
+  }
+
+  // As RunToEnd with the platform starting at p_start and moving as commanded (a unicycle, each
+  // period's command held for the period); the scan taken where it started. The platform's poses,
+  // one a period, in `path`.
+  static void RunMovingPlatform(Replay* r, const Pose2& p_start, std::vector<Pose2>* path) {
+    const Transform X_WP = Replay::PlatformPose(p_start);
+    const perception::PointCloud scan_P = scene_->table.scene_W.Transformed(X_WP.inverse(), "P");
+    Replay::Input in;
+    in.q = sim_->HomeArmQ();
+    in.q_goal_prev = in.q;
+    in.p_W = p_start;
+    r->Start(in.q);
+    const double T = 0.25;
+    for (int k = 0; k < 800 && !r->finished(); ++k) {
+      in.t_s = T * k;
+      const Replay::Output out = r->Step(in);
+      if (out.request_scan) r->OnScan(scan_P, X_WP.inverse() * scene_->table.p_scanner_W, p_start);
+      in.q = out.q_goal;
+      in.q_goal_prev = out.q_goal;
+      const double phi_mid = in.p_W.phi_rad + 0.5 * out.v_rot_radps * T;
+      in.p_W.x_m += out.v_lin_mps * T * std::cos(phi_mid);
+      in.p_W.y_m += out.v_lin_mps * T * std::sin(phi_mid);
+      in.p_W.phi_rad += out.v_rot_radps * T;
+      path->push_back(in.p_W);
+    }
+  }
+
   static CupScene* scene_;
   static sim::CleverSim* sim_;
   static ReplayArm last_q_;
@@ -141,6 +178,59 @@ TEST_F(ReplaySkill, MovingThePlatformNeedsTheTaughtPoses) {
   ReplayParams p = Params();
   p.move_platform = true;
   EXPECT_THROW((void)Replay(p, Motion(), sim::BuildArmChain(*sim_), scene_->model_O), InputError);
+}
+
+// The platform 15 cm farther back and 12 cm to the right of where the motion was taught, its drive
+// toward the table bounded at 10 cm: driven straight, the cup stays farther from the arm than
+// taught. With turns of up to 15 degrees allowed, the platform turns toward the cup first, drives,
+// and after the cup's part of the motion drives back and turns back to where it stood.
+TEST_F(ReplaySkill, ThePlatformTurnsTowardACupItsDriveCannotBringNearAndComesBackToWhereItStood) {
+  const Pose2 p_start{-0.75, -0.12, 0.0};
+  ReplayParams p = Params();
+  p.move_platform = true;
+  p.max_drive_m = 0.10;
+
+  Replay straight(p, MotionWithTaughtPoses(), sim::BuildArmChain(*sim_), scene_->model_O);
+  std::vector<Pose2> straight_path;
+  RunMovingPlatform(&straight, p_start, &straight_path);
+  ASSERT_TRUE(straight.localisation() && straight.localisation()->recognised());
+  EXPECT_EQ(straight.object_turn_rad(), 0.0);
+  EXPECT_NEAR(straight.object_drive_m(), 0.10, 1e-12);  // at the bound
+
+  p.max_turn_deg = 15.0;
+  Replay r(p, MotionWithTaughtPoses(), sim::BuildArmChain(*sim_), scene_->model_O);
+  std::vector<Pose2> path;
+  RunMovingPlatform(&r, p_start, &path);
+  ASSERT_EQ(r.phase(), ReplayPhase::kDone) << ToString(r.failure());
+  // Toward the cup (to the left), within the bound; the first joint's advance within its bound.
+  EXPECT_GT(r.object_turn_rad(), 0.0);
+  EXPECT_LE(r.object_turn_rad(), 15.0 * kPi / 180.0 + 1e-12);
+  const double j1_x = sim::BuildArmChain(*sim_).FirstJointOrigin().x();
+  const double advance =
+      std::cos(r.object_turn_rad()) * (j1_x + r.object_drive_m()) - j1_x;  // j1 on P's x axis
+  EXPECT_LE(advance, 0.10 + 1e-9);
+  // The motion as placed nearer to what the arm did when taught than from the straight drive.
+  EXPECT_LT(r.placement_mismatch_m(), straight.placement_mismatch_m());
+  // The platform turned by the turn chosen, then came back to where it stood.
+  double largest_turn = 0.0;
+  for (const Pose2& q : path) largest_turn = std::max(largest_turn, q.phi_rad - p_start.phi_rad);
+  EXPECT_NEAR(largest_turn, r.object_turn_rad(), 0.004);
+  EXPECT_NEAR(path.back().x_m, p_start.x_m, 0.004);
+  EXPECT_NEAR(path.back().y_m, p_start.y_m, 0.004);
+  EXPECT_NEAR(path.back().phi_rad, p_start.phi_rad, 0.004);
+}
+
+TEST_F(ReplaySkill, ACupTheStraightDriveBringsToItsTaughtDistanceIsReachedWithoutATurn) {
+  ReplayParams p = Params();
+  p.move_platform = true;
+  p.max_turn_deg = 15.0;
+  Replay r(p, MotionWithTaughtPoses(), sim::BuildArmChain(*sim_), scene_->model_O);
+  std::vector<Pose2> path;
+  RunMovingPlatform(&r, Pose2{-0.70, 0.0, 0.0}, &path);
+  ASSERT_EQ(r.phase(), ReplayPhase::kDone) << ToString(r.failure());
+  EXPECT_EQ(r.object_turn_rad(), 0.0);
+  EXPECT_NEAR(r.object_drive_m(), 0.10, 0.01);  // the cup 10 cm farther than taught
+  for (const Pose2& q : path) EXPECT_EQ(q.phi_rad, 0.0);
 }
 
 }  // namespace

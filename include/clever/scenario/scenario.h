@@ -424,6 +424,10 @@ struct ReplaySettings {
   /// The drive's bounds along the heading (skills/replay.h): what the station leaves the platform.
   double min_drive_m = -0.15;
   double max_drive_m = 0.5;
+  /// ... and when they keep the object from its taught distance, the platform turns in place
+  /// first, at most this far either way (skills/replay.h; 0: never), at most turn_speed_radps.
+  double max_turn_deg = 0.0;
+  double turn_speed_radps = 0.2;
   /// The motion's clock advances only when the IK came within this of the path (skills/replay.h),
   /// waiting at most max_wait_s at a time.
   double max_tracking_error_m = 0.002;

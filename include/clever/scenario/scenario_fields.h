@@ -750,6 +750,12 @@ void VisitFields(V& v, ReplaySettings& s) {
   v.Field("max_drive_m", s.max_drive_m, "m",
           "the drive along the heading at most (>= 0): what the station leaves the platform",
           Range(0, 2));
+  v.Field("max_turn_deg", s.max_turn_deg, "deg",
+          "the platform's turn in place before the drive when the drive's bounds keep the object "
+          "from its taught distance, at most (0: never; what the station leaves the chassis)",
+          Range(0, 89));
+  v.Field("turn_speed_radps", s.turn_speed_radps, "rad/s", "the platform's turn rate, at most",
+          Range(0.01, 1));
   v.Field("max_tracking_error_m", s.max_tracking_error_m, "m",
           "the motion's clock advances only when the IK comes within this of the path",
           Range(0.0001, 0.1));

@@ -9,7 +9,9 @@
 ///                 (OnScan): the object model is localised by ICP from the guess (Localiser);
 ///                 recognised: X_WO = X_WP(odometry) X_PO; not: failed, not recognised
 ///   to start      the arm goes to the first waypoint placed where the object is, through the IK
-///                 (each period at most joint_speed_radps per joint), until it is there
+///                 (each period at most joint_speed_radps per joint), until it is there; with
+///                 move_platform and a motion that begins in the object's frame, the platform
+///                 moves first (as in driving)
 ///   following     every control period the next point of the motion (TaughtMotion::At, the object
 ///                 frame at X_WO, W where it was) through the IK from the bridge's goal, each joint
 ///                 at most joint_speed_radps; the motion's clock advances only when the IK came
@@ -18,15 +20,17 @@
 ///                 out of reach: failed, unreachable. The jaw command whenever a waypoint changes
 ///                 it
 ///   driving       (move_platform) before a part of the motion in another frame, the platform
-///                 drives straight to where that part needs it (the object's part: the object at
-///                 its taught distance from the arm's first joint; W's: back to the start), the arm
-///                 held, the motion's clock waiting
+///                 moves to where that part needs it (the object's part: the object at its taught
+///                 distance from the arm's first joint, the platform turned in place first when
+///                 the drive's bounds keep it farther; W's: back to the start, then turned back),
+///                 the arm held, the motion's clock waiting
 ///   done          the motion's end held; failed: the arm held where it is, jaws as they were
 /// The tool poses are taken in P through the odometry.
 #include <Eigen/Core>
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "clever/control/dls_ik.h"
 #include "clever/control/serial_chain.h"
@@ -76,8 +80,22 @@ struct ReplayParams {
   double platform_speed_mps = 0.15;     ///< at most
   double platform_gain_per_s = 1.0;     ///< speed per metre to go
   double platform_tolerance_m = 0.003;  ///< there when this close
-  double min_drive_m = -0.15;           ///< the drive's bounds along the heading
+  /// The drive's bounds: how far the arm's first joint may come along the heading at the start
+  /// (toward the table and back), whichever way the platform turned; P's own drive when it does
+  /// not turn.
+  double min_drive_m = -0.15;
   double max_drive_m = 0.5;
+  /// When the bounds keep the object farther from (or nearer to) the arm than taught, the
+  /// platform first turns in place, by at most this much either way (0: it never turns), to the
+  /// heading (in steps of turn_step_deg) from which the drive leaves the object's part of the
+  /// motion nearest to what the arm did when taught: the largest distance, over the part's
+  /// waypoints, between where the tool is to go and where it went when taught, both relative to
+  /// the arm's first joint, the taught path turned about that joint's axis to fit best
+  /// (PlacementMismatch). The turn is made where the platform stood, and undone there.
+  double max_turn_deg = 0.0;
+  double turn_step_deg = 0.5;
+  double platform_turn_speed_radps = 0.2;      ///< at most
+  double platform_turn_tolerance_rad = 0.003;  ///< there when this close (the gain as above)
   /// An object that is a body of revolution but for one feature the jaws must keep clear of (a
   /// cup and its handle) can be grasped from any side but the feature's. With this set the
   /// object's part of the motion is turned about the object's axis (the taught grasp's centre:
@@ -114,6 +132,7 @@ class Replay {
     bool request_scan = false;        ///< take a head scan now and hand it to OnScan
     double tracking_error_m = 0.0;    ///< the IK's position residual this period (following)
     double v_lin_mps = 0.0;           ///< the platform's speed along its heading
+    double v_rot_radps = 0.0;         ///< the platform's turn rate
   };
 
   /// `chain` is the arm in P; `model_O` the object's model cloud. clever::InputError for bad
@@ -164,8 +183,24 @@ class Replay {
   [[nodiscard]] double follow_start_s() const { return follow_start_s_; }
   [[nodiscard]] double done_s() const { return done_s_; }
   [[nodiscard]] const TaughtMotion& motion() const { return motion_; }
-  /// The drive along the heading for the object's part of the motion (0 without one).
-  [[nodiscard]] double object_drive_m() const { return object_drive_m_; }
+  /// Where the platform goes for the object's part of the motion, from where it stood: turned in
+  /// place by turn_rad, then driven drive_m along the new heading (both 0 without a move).
+  struct PlatformMove {
+    double turn_rad = 0.0;
+    double drive_m = 0.0;
+  };
+  [[nodiscard]] double object_drive_m() const { return object_move_.drive_m; }
+  [[nodiscard]] double object_turn_rad() const { return object_move_.turn_rad; }
+  /// With move_platform or grasp_about_axis: the PlacementMismatch of the object's part of the
+  /// motion as placed, from where the platform goes for it (-1 otherwise).
+  [[nodiscard]] double placement_mismatch_m() const { return placement_mismatch_m_; }
+  /// How far tool points a_i (taught) and b_i (now), each relative to the arm's first joint in
+  /// its platform frame, are from the same path: the largest |b_i - Rz(a) a_i| with the turn a
+  /// about the joint's axis that fits best in the least-squares sense. 0 for the same path turned.
+  [[nodiscard]] static double PlacementMismatch(const std::vector<Eigen::Vector3d>& taught_J,
+                                                const std::vector<Eigen::Vector3d>& now_J);
+  /// The platform's pose after `move` from p_W.
+  [[nodiscard]] static Pose2 MovedPose(const Pose2& p_W, const PlatformMove& move);
 
   /// X_WP of an odometry pose (the platform on the floor).
   static Transform PlatformPose(const Pose2& p_W);
@@ -200,11 +235,24 @@ class Replay {
   double max_tracking_error_m_ = 0.0;
   double wait_s_ = 0.0;
   double waited_s_ = 0.0;
-  // The platform: where it stood at the start, the drive for the object's frames.
+  // The platform: where it stood at the start, the move for the object's frames.
   Pose2 p_start_W_;
   bool p_start_known_ = false;
-  double object_drive_m_ = 0.0;
-  [[nodiscard]] double DriveFor(double t_s) const;  ///< along the heading, for the frame at t_s
+  PlatformMove object_move_;
+  double placement_mismatch_m_ = -1.0;
+  [[nodiscard]] PlatformMove MoveFor(double t_s) const;  ///< for the frame at t_s
+  /// The heading (from the start's) the platform drives along now: a turn is made where the
+  /// platform stood, so a move to another heading drives back there first.
+  double leg_turn_rad_ = 0.0;
+  struct PlatformCommand {
+    double v_lin_mps = 0.0;
+    double v_rot_radps = 0.0;
+    bool there = false;
+  };
+  /// The platform's command toward `target` (kDriving; it updates leg_turn_rad_).
+  [[nodiscard]] PlatformCommand DriveTowards(const Pose2& p_W, const PlatformMove& target);
+  /// The platform's displacement along the leg's heading from where it stood.
+  [[nodiscard]] double AlongLeg(const Pose2& p_W) const;
 };
 
 }  // namespace clever::skills
