@@ -238,6 +238,29 @@ control::DlsIk::Result Replay::Solve(const Transform& X_WT, const Pose2& p_W,
   return ik.Solve(X_PT, Eigen::VectorXd(q_from));
 }
 
+/// What OnScan's choices need: the taught poses, where the object is now, the grasp.
+struct Replay::ScanGeometry {
+  Pose2 p_W;  ///< odometry at the scan
+  Eigen::Vector3d j1_P;
+  Pose2 p_taught;
+  Transform X_WP_taught;
+  Transform X_WO_taught;
+  Eigen::Vector3d p_PO_taught;
+  Eigen::Vector3d p_PO_now;
+  // The grasp: the tool's place in the object's frame when the jaws closed (the object's axis
+  // for grasp_about_axis), and the jaws' opening just before.
+  Eigen::Vector3d axis_O = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis_W = Eigen::Vector3d::Zero();
+  Transform X_OT_grasp;
+  double open_m = 0.0;
+  double yaw_found = 0.0;
+  double feature_bound = 0.0;
+  // The object's part of the motion: its tool points in O, and relative to the first joint in P
+  // when taught.
+  std::vector<Eigen::Vector3d> points_O;
+  std::vector<Eigen::Vector3d> taught_J;
+};
+
 void Replay::OnScan(const perception::PointCloud& cloud_P, const Eigen::Vector3d& viewpoint_P,
                     const Pose2& p_W) {
   if (phase_ != ReplayPhase::kScanning) return;
@@ -256,184 +279,186 @@ void Replay::OnScan(const perception::PointCloud& cloud_P, const Eigen::Vector3d
   placement_mismatch_m_ = -1.0;
   X_WO_motion_ = X_WO_;
   grasp_turn_rad_ = 0.0;
-  if (!params_.move_platform && !params_.grasp_about_axis) {
-    phase_ = ReplayPhase::kToStart;
-    return;
+  if (params_.move_platform || params_.grasp_about_axis) {
+    const ScanGeometry g = Geometry(p_W);
+    if (params_.move_platform) object_move_ = ChooseMove(g);
+    if (params_.grasp_about_axis) PlaceGrasp(g, cloud_W);
+    placement_mismatch_m_ = Mismatch(g, object_move_, X_WO_motion_);
   }
-  const Eigen::Vector3d j1_P = chain_.FirstJointOrigin();
-  const Pose2 p_taught = *motion_.taught_platform_pose();
-  const Transform X_WP_taught = PlatformPose(p_taught);
-  const Transform& X_WO_taught = motion_.taught_frame_poses().at(params_.object_frame);
-  const Eigen::Vector3d p_PO_taught = X_WP_taught.inverse() * X_WO_taught.p;
-  const Eigen::Vector3d p_PO_now = X_WP.inverse() * X_WO_.p;
-  // The object in the platform's frame after `move` (turned at P, then driven along x).
-  auto object_after = [&](const PlatformMove& move) {
-    Eigen::Vector3d p = p_PO_now;
-    if (move.turn_rad != 0.0) {
-      p = Eigen::AngleAxisd(-move.turn_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() * p;
-    }
-    p.x() -= move.drive_m;
-    return p;
-  };
+  phase_ = ReplayPhase::kToStart;
+}
 
-  // The grasp: the tool's place in the object's frame when the jaws closed (the object's axis
-  // for grasp_about_axis), and the jaws' opening just before.
-  Eigen::Vector3d axis_O = Eigen::Vector3d::Zero();
-  Transform X_OT_grasp;
-  double open_m = 0.0;
-  {
-    double opening = -1.0;
-    for (const TaughtWaypoint& w : motion_.waypoints()) {
-      if (w.frame == params_.object_frame && opening >= 0.0 && w.gripper_opening_m < opening) {
-        axis_O = w.X_FT.p;
-        X_OT_grasp = w.X_FT;
-        open_m = opening;
-        break;
-      }
-      opening = w.gripper_opening_m;
+Replay::ScanGeometry Replay::Geometry(const Pose2& p_W) const {
+  ScanGeometry g;
+  g.p_W = p_W;
+  g.j1_P = chain_.FirstJointOrigin();
+  g.p_taught = *motion_.taught_platform_pose();
+  g.X_WP_taught = PlatformPose(g.p_taught);
+  g.X_WO_taught = motion_.taught_frame_poses().at(params_.object_frame);
+  g.p_PO_taught = g.X_WP_taught.inverse() * g.X_WO_taught.p;
+  g.p_PO_now = PlatformPose(p_W).inverse() * X_WO_.p;
+  double opening = -1.0;
+  for (const TaughtWaypoint& w : motion_.waypoints()) {
+    if (w.frame == params_.object_frame && opening >= 0.0 && w.gripper_opening_m < opening) {
+      g.axis_O = w.X_FT.p;
+      g.X_OT_grasp = w.X_FT;
+      g.open_m = opening;
+      break;
     }
+    opening = w.gripper_opening_m;
   }
-  const Eigen::Vector3d axis_W = X_WO_ * Eigen::Vector3d(axis_O.x(), axis_O.y(), 0.0);
-  const double yaw_found = YawOf(X_WO_.R);
-  const double feature_bound = params_.max_feature_turn_deg * kPi / 180.0;
-  // The heading at which the object meets the arm as taught, the platform moved by `move`: its
-  // taught heading relative to the platform, turned by how much farther round the arm's first
-  // joint it stands then; the arm turns at its first joint, the rest as taught.
-  auto yaw_arm_after = [&](const PlatformMove& move) {
-    const Eigen::Vector3d p_PO_there = object_after(move);
-    const double bearing_taught =
-        std::atan2(p_PO_taught.y() - j1_P.y(), p_PO_taught.x() - j1_P.x());
-    const double bearing_there = std::atan2(p_PO_there.y() - j1_P.y(), p_PO_there.x() - j1_P.x());
-    return p_W.phi_rad + move.turn_rad + (YawOf(X_WO_taught.R) - p_taught.phi_rad) +
-           (bearing_there - bearing_taught);
-  };
-
-  // The object's part of the motion: its tool points relative to the first joint when taught, and
-  // where they go with the platform moved by `m` and the part placed at X_WO_m.
-  std::vector<Eigen::Vector3d> taught_J;
-  std::vector<Eigen::Vector3d> points_O;
+  g.axis_W = X_WO_ * Eigen::Vector3d(g.axis_O.x(), g.axis_O.y(), 0.0);
+  g.yaw_found = YawOf(X_WO_.R);
+  g.feature_bound = params_.max_feature_turn_deg * kPi / 180.0;
   for (const TaughtWaypoint& w : motion_.waypoints()) {
     if (w.frame != params_.object_frame) continue;
-    points_O.push_back(w.X_FT.p);
-    taught_J.push_back(X_WP_taught.inverse() * (X_WO_taught * w.X_FT.p) - j1_P);
+    g.points_O.push_back(w.X_FT.p);
+    g.taught_J.push_back(g.X_WP_taught.inverse() * (g.X_WO_taught * w.X_FT.p) - g.j1_P);
   }
-  auto mismatch = [&](const PlatformMove& m, const Transform& X_WO_m) {
-    const Transform X_PW_m = PlatformPose(MovedPose(p_W, m)).inverse();
-    std::vector<Eigen::Vector3d> now_J;
-    now_J.reserve(points_O.size());
-    for (const Eigen::Vector3d& p : points_O) now_J.push_back(X_PW_m * (X_WO_m * p) - j1_P);
-    return PlacementMismatch(taught_J, now_J);
+  return g;
+}
+
+Eigen::Vector3d Replay::ObjectAfter(const ScanGeometry& g, const PlatformMove& move) {
+  // Turned at P, then driven along x.
+  Eigen::Vector3d p = g.p_PO_now;
+  if (move.turn_rad != 0.0) {
+    p = Eigen::AngleAxisd(-move.turn_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() * p;
+  }
+  p.x() -= move.drive_m;
+  return p;
+}
+
+double Replay::YawArmAfter(const ScanGeometry& g, const PlatformMove& move) {
+  // The object's taught heading relative to the platform, turned by how much farther round the
+  // arm's first joint it stands after the move; the arm turns at its first joint, the rest as
+  // taught.
+  const Eigen::Vector3d p_PO_there = ObjectAfter(g, move);
+  const double bearing_taught =
+      std::atan2(g.p_PO_taught.y() - g.j1_P.y(), g.p_PO_taught.x() - g.j1_P.x());
+  const double bearing_there = std::atan2(p_PO_there.y() - g.j1_P.y(), p_PO_there.x() - g.j1_P.x());
+  return g.p_W.phi_rad + move.turn_rad + (YawOf(g.X_WO_taught.R) - g.p_taught.phi_rad) +
+         (bearing_there - bearing_taught);
+}
+
+double Replay::Mismatch(const ScanGeometry& g, const PlatformMove& move, const Transform& X_WO_m) {
+  const Transform X_PW_m = PlatformPose(MovedPose(g.p_W, move)).inverse();
+  std::vector<Eigen::Vector3d> now_J;
+  now_J.reserve(g.points_O.size());
+  for (const Eigen::Vector3d& p : g.points_O) now_J.push_back(X_PW_m * (X_WO_m * p) - g.j1_P);
+  return PlacementMismatch(g.taught_J, now_J);
+}
+
+Replay::PlatformMove Replay::MoveForTurn(const ScanGeometry& g, double turn_rad,
+                                         bool* bounded) const {
+  // The object at the distance from the first joint (in x, y of P) it was taught at: the drive
+  // along the heading that puts it there with its sideways offset as it is then. The bounds are
+  // on the first joint's advance along the start's heading.
+  PlatformMove m;
+  m.turn_rad = turn_rad;
+  if (bounded != nullptr) *bounded = false;
+  const double r_taught = (g.p_PO_taught - g.j1_P).head<2>().norm();
+  const Eigen::Vector3d p = ObjectAfter(g, m);
+  const double y_rel = p.y() - g.j1_P.y();
+  if (std::abs(y_rel) >= r_taught) {
+    if (bounded != nullptr) *bounded = true;
+    return m;
+  }
+  const double x_rel = std::sqrt(r_taught * r_taught - y_rel * y_rel);
+  const double d = p.x() - g.j1_P.x() - x_rel;
+  double lo = params_.min_drive_m;
+  double hi = params_.max_drive_m;
+  if (turn_rad != 0.0) {
+    // advance(d) = cos(turn) (j1.x + d) - sin(turn) j1.y - j1.x
+    const double c = std::cos(turn_rad);
+    const double sn = std::sin(turn_rad);
+    lo = (g.j1_P.x() + params_.min_drive_m + sn * g.j1_P.y()) / c - g.j1_P.x();
+    hi = (g.j1_P.x() + params_.max_drive_m + sn * g.j1_P.y()) / c - g.j1_P.x();
+  }
+  m.drive_m = std::clamp(d, lo, hi);
+  if (bounded != nullptr) *bounded = d < lo || d > hi;
+  if (std::abs(m.drive_m) < 0.01) m.drive_m = 0.0;  // within the arm's reach
+  return m;
+}
+
+Replay::PlatformMove Replay::ChooseMove(const ScanGeometry& g) const {
+  bool bounded = false;
+  PlatformMove best_move = MoveForTurn(g, 0.0, &bounded);
+  if (!bounded || params_.max_turn_deg <= 0.0) return best_move;
+  // The turns tried from the smallest out, each way: the first of the least mismatch wins (the
+  // grasp turned as PlaceGrasp turns it, without the clearance check).
+  auto mismatch_for = [&](const PlatformMove& m) {
+    Transform X_WO_m = X_WO_;
+    if (params_.grasp_about_axis) {
+      const double yaw = GraspYaw(g.yaw_found, YawArmAfter(g, m), g.feature_bound);
+      X_WO_m = TurnedAbout(X_WO_, g.axis_W, WrapAngle(yaw - g.yaw_found));
+    }
+    return Mismatch(g, m, X_WO_m);
   };
-
-  if (params_.move_platform) {
-    // The object at the distance from the first joint (in x, y of P) it was taught at: the drive
-    // along the heading that puts it there with its sideways offset as it is then. The bounds
-    // are on the first joint's advance along the start's heading.
-    const double r_taught = (p_PO_taught - j1_P).head<2>().norm();
-    auto move_for_turn = [&](double turn_rad, bool* short_of_it) {
-      PlatformMove m;
-      m.turn_rad = turn_rad;
-      const Eigen::Vector3d p = object_after(m);
-      const double y_rel = p.y() - j1_P.y();
-      if (std::abs(y_rel) >= r_taught) {
-        if (short_of_it != nullptr) *short_of_it = true;
-        return m;
-      }
-      const double x_rel = std::sqrt(r_taught * r_taught - y_rel * y_rel);
-      const double d = p.x() - j1_P.x() - x_rel;
-      double lo = params_.min_drive_m;
-      double hi = params_.max_drive_m;
-      if (turn_rad != 0.0) {
-        // advance(d) = cos(turn) (j1.x + d) - sin(turn) j1.y - j1.x
-        const double c = std::cos(turn_rad);
-        const double sn = std::sin(turn_rad);
-        lo = (j1_P.x() + params_.min_drive_m + sn * j1_P.y()) / c - j1_P.x();
-        hi = (j1_P.x() + params_.max_drive_m + sn * j1_P.y()) / c - j1_P.x();
-      }
-      m.drive_m = std::clamp(d, lo, hi);
-      if (short_of_it != nullptr) *short_of_it = d < lo || d > hi;
-      if (std::abs(m.drive_m) < 0.01) m.drive_m = 0.0;  // within the arm's reach
-      return m;
-    };
-    bool short_straight = false;
-    object_move_ = move_for_turn(0.0, &short_straight);
-    if (short_straight && params_.max_turn_deg > 0.0) {
-      // The turns tried from the smallest out, each way: the first of the least mismatch wins
-      // (the grasp turned as below, without the clearance check).
-      auto mismatch_for = [&](const PlatformMove& m) {
-        Transform X_WO_m = X_WO_;
-        if (params_.grasp_about_axis) {
-          const double yaw = GraspYaw(yaw_found, yaw_arm_after(m), feature_bound);
-          X_WO_m = TurnedAbout(X_WO_, axis_W, WrapAngle(yaw - yaw_found));
-        }
-        return mismatch(m, X_WO_m);
-      };
-      const double step = params_.turn_step_deg * kPi / 180.0;
-      const int steps =
-          static_cast<int>(std::floor(params_.max_turn_deg / params_.turn_step_deg + 1e-9));
-      double best = mismatch_for(object_move_);
-      for (int k = 1; k <= steps; ++k) {
-        for (const double sign : {1.0, -1.0}) {
-          const PlatformMove m = move_for_turn(sign * k * step, nullptr);
-          const double e = mismatch_for(m);
-          if (e < best) {
-            best = e;
-            object_move_ = m;
-          }
-        }
+  const double step = params_.turn_step_deg * kPi / 180.0;
+  const int steps =
+      static_cast<int>(std::floor(params_.max_turn_deg / params_.turn_step_deg + 1e-9));
+  double best = mismatch_for(best_move);
+  for (int k = 1; k <= steps; ++k) {
+    for (const double sign : {1.0, -1.0}) {
+      const PlatformMove m = MoveForTurn(g, sign * k * step, nullptr);
+      const double e = mismatch_for(m);
+      if (e < best) {
+        best = e;
+        best_move = m;
       }
     }
   }
+  return best_move;
+}
 
-  if (params_.grasp_about_axis) {
-    const double yaw_arm = yaw_arm_after(object_move_);
-    std::vector<Eigen::Vector3d> obstacles_W;
-    if (params_.finger_clearance_m > 0.0) {
-      // The object's body: within its model's median distance from the axis (its wall), and 1 cm.
-      std::vector<double> r_model;
-      for (const Eigen::Vector3d& p : model_O_.points())
-        r_model.push_back((p - axis_O).head<2>().norm());
-      const std::size_t half = r_model.size() / 2;
-      std::nth_element(r_model.begin(), r_model.begin() + static_cast<std::ptrdiff_t>(half),
-                       r_model.end());
-      const double r_body = r_model[half] + 0.01;
-      const double reach = 0.05 + open_m + params_.finger_offset_m + params_.finger_clearance_m +
-                           X_OT_grasp.p.head<2>().norm();
-      for (const Eigen::Vector3d& p : cloud_W.points()) {
-        const double above = p.z() - X_WO_.p.z();
-        const double r = (p - axis_W).head<2>().norm();
-        if (above > 0.01 && above < 0.3 && r > r_body && r < reach) obstacles_W.push_back(p);
-      }
+void Replay::PlaceGrasp(const ScanGeometry& g, const perception::PointCloud& cloud_W) {
+  const double yaw_arm = YawArmAfter(g, object_move_);
+  std::vector<Eigen::Vector3d> obstacles_W;
+  if (params_.finger_clearance_m > 0.0) {
+    // The object's body: within its model's median distance from the axis (its wall), and 1 cm.
+    std::vector<double> r_model;
+    r_model.reserve(model_O_.size());
+    for (const Eigen::Vector3d& p : model_O_.points())
+      r_model.push_back((p - g.axis_O).head<2>().norm());
+    const std::size_t half = r_model.size() / 2;
+    std::nth_element(r_model.begin(), r_model.begin() + static_cast<std::ptrdiff_t>(half),
+                     r_model.end());
+    const double r_body = r_model[half] + 0.01;
+    const double reach = 0.05 + g.open_m + params_.finger_offset_m + params_.finger_clearance_m +
+                         g.X_OT_grasp.p.head<2>().norm();
+    for (const Eigen::Vector3d& p : cloud_W.points()) {
+      const double above = p.z() - X_WO_.p.z();
+      const double r = (p - g.axis_W).head<2>().norm();
+      if (above > 0.01 && above < 0.3 && r > r_body && r < reach) obstacles_W.push_back(p);
     }
-    // The scan points within the clearance of the two open fingers at the grasp, the part placed
-    // at `yaw`.
-    auto obstacle_points = [&](double yaw) {
-      const Transform X_WT = TurnedAbout(X_WO_, axis_W, WrapAngle(yaw - yaw_found)) * X_OT_grasp;
-      Eigen::Vector3d jaw_W = X_WT.R.col(1);  // the jaws close along the tool's y
-      jaw_W.z() = 0.0;
-      if (jaw_W.norm() < 1e-6) return 0;
-      jaw_W.normalize();
-      int n = 0;
-      for (const double side : {1.0, -1.0}) {
-        const Eigen::Vector3d finger_W = X_WT.p + side * (open_m + params_.finger_offset_m) * jaw_W;
-        for (const Eigen::Vector3d& p : obstacles_W)
-          if ((p - finger_W).head<2>().norm() <= params_.finger_clearance_m) ++n;
-      }
-      return n;
-    };
-    double yaw = GraspYaw(yaw_found, yaw_arm, feature_bound);
-    grasp_obstacle_points_ = 0;
-    if (params_.finger_clearance_m > 0.0) {
-      grasp_obstacle_points_ = obstacle_points(yaw);
-      yaw =
-          ClearGraspYaw(yaw_found, yaw_arm, feature_bound, params_.grasp_yaw_step_deg * kPi / 180.0,
+  }
+  // The scan points within the clearance of the two open fingers at the grasp, the part placed
+  // at `yaw`.
+  auto obstacle_points = [&](double yaw) {
+    const Transform X_WT =
+        TurnedAbout(X_WO_, g.axis_W, WrapAngle(yaw - g.yaw_found)) * g.X_OT_grasp;
+    Eigen::Vector3d jaw_W = X_WT.R.col(1);  // the jaws close along the tool's y
+    jaw_W.z() = 0.0;
+    if (jaw_W.norm() < 1e-6) return 0;
+    jaw_W.normalize();
+    int n = 0;
+    for (const double side : {1.0, -1.0}) {
+      const Eigen::Vector3d finger_W = X_WT.p + side * (g.open_m + params_.finger_offset_m) * jaw_W;
+      for (const Eigen::Vector3d& p : obstacles_W)
+        if ((p - finger_W).head<2>().norm() <= params_.finger_clearance_m) ++n;
+    }
+    return n;
+  };
+  double yaw = GraspYaw(g.yaw_found, yaw_arm, g.feature_bound);
+  grasp_obstacle_points_ = 0;
+  if (params_.finger_clearance_m > 0.0) {
+    grasp_obstacle_points_ = obstacle_points(yaw);
+    yaw = ClearGraspYaw(g.yaw_found, yaw_arm, g.feature_bound,
+                        params_.grasp_yaw_step_deg * kPi / 180.0,
                         [&](double y) { return obstacle_points(y) == 0; });
-    }
-    grasp_turn_rad_ = WrapAngle(yaw - yaw_found);
-    X_WO_motion_ = TurnedAbout(X_WO_, axis_W, grasp_turn_rad_);
   }
-  placement_mismatch_m_ = mismatch(object_move_, X_WO_motion_);
-  phase_ = ReplayPhase::kToStart;
+  grasp_turn_rad_ = WrapAngle(yaw - g.yaw_found);
+  X_WO_motion_ = TurnedAbout(X_WO_, g.axis_W, grasp_turn_rad_);
 }
 
 double Replay::AlongLeg(const Pose2& p_W) const {

@@ -25,6 +25,7 @@ std::vector<Eigen::Vector3d> TaughtPath() {
 std::vector<Eigen::Vector3d> Turned(const std::vector<Eigen::Vector3d>& path, double yaw_rad) {
   const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   std::vector<Eigen::Vector3d> out;
+  out.reserve(path.size());
   for (const Eigen::Vector3d& p : path) out.push_back(R * p);
   return out;
 }

@@ -240,6 +240,20 @@ class Replay {
   bool p_start_known_ = false;
   PlatformMove object_move_;
   double placement_mismatch_m_ = -1.0;
+  // OnScan's parts: where the platform goes for the object's part of the motion, and where that
+  // part is placed (grasp_about_axis).
+  struct ScanGeometry;
+  [[nodiscard]] ScanGeometry Geometry(const Pose2& p_W) const;
+  [[nodiscard]] static Eigen::Vector3d ObjectAfter(const ScanGeometry& g, const PlatformMove& move);
+  [[nodiscard]] static double YawArmAfter(const ScanGeometry& g, const PlatformMove& move);
+  [[nodiscard]] static double Mismatch(const ScanGeometry& g, const PlatformMove& move,
+                                       const Transform& X_WO_m);
+  /// The drive for a turn, within the bounds; *bounded: the bounds (or a sideways offset beyond
+  /// the taught distance) keep the object from its taught distance.
+  [[nodiscard]] PlatformMove MoveForTurn(const ScanGeometry& g, double turn_rad,
+                                         bool* bounded) const;
+  [[nodiscard]] PlatformMove ChooseMove(const ScanGeometry& g) const;
+  void PlaceGrasp(const ScanGeometry& g, const perception::PointCloud& cloud_W);
   [[nodiscard]] PlatformMove MoveFor(double t_s) const;  ///< for the frame at t_s
   /// The heading (from the start's) the platform drives along now: a turn is made where the
   /// platform stood, so a move to another heading drives back there first.
